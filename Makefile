@@ -1,0 +1,28 @@
+# The README's quick start: `make run` and `make test`.
+BUILD ?= build
+JOBS  ?= 2
+SCENARIO ?= scenes/three_rooms/loop.yaml
+OUT ?= runs/loop
+
+.PHONY: run test build deps configure bench clean
+
+run: build
+	$(BUILD)/salsa run $(SCENARIO) --out $(OUT)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+configure: deps
+	@test -f $(BUILD)/CMakeCache.txt || cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+deps:
+	@scripts/install_deps.sh
+
+bench: build
+	@for b in $(BUILD)/tests/bench/*_bench; do echo "== $$b"; $$b; done
+
+clean:
+	rm -rf $(BUILD)

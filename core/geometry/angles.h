@@ -1,0 +1,21 @@
+// Angle helpers shared by the core: wrapping and degree conversion.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+namespace salsa::geometry {
+
+inline constexpr double kPi = std::numbers::pi;
+
+// Wraps an angle to (-pi, pi].
+inline double WrapAngle(double a_rad) {
+  double w = std::remainder(a_rad, 2.0 * kPi);  // in [-pi, pi]
+  if (w <= -kPi) w += 2.0 * kPi;
+  return w;
+}
+
+inline constexpr double DegToRad(double deg) { return deg * kPi / 180.0; }
+inline constexpr double RadToDeg(double rad) { return rad * 180.0 / kPi; }
+
+}  // namespace salsa::geometry

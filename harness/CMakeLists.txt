@@ -1,0 +1,15 @@
+# salsa_harness: scenario loading, runner, metrics, reports; and the `salsa` CLI.
+file(GLOB harness_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/harness/*.cc)
+list(FILTER harness_srcs EXCLUDE REGEX ".*/main\\.cc$")
+add_library(salsa_harness STATIC ${harness_srcs})
+target_include_directories(salsa_harness PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(salsa_harness PUBLIC
+  salsa_core salsa_sim yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+if(OpenCV_saliency_FOUND OR TARGET opencv_saliency)
+  target_link_libraries(salsa_harness PUBLIC opencv_saliency)
+  target_compile_definitions(salsa_harness PUBLIC SALSA_HAVE_CV_SALIENCY=1)
+endif()
+target_compile_definitions(salsa_harness PUBLIC SALSA_VERSION="${SALSA_VERSION}")
+
+add_executable(salsa ${CMAKE_SOURCE_DIR}/harness/main.cc)
+target_link_libraries(salsa PRIVATE salsa_harness)

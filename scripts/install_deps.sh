@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian packages salsa needs, if any are missing.
+# Not root and something missing: names the packages and the command, exits 1.
+set -euo pipefail
+pkgs=(
+  build-essential cmake pkg-config git
+  libmujoco-dev
+  libopencv-dev libopencv-contrib-dev
+  libeigen3-dev
+  libegl-dev libgl1-mesa-dri libegl-mesa0 libgl-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+missing=()
+for p in "${pkgs[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+[[ ${#missing[@]} -eq 0 ]] && exit 0
+if [[ $(id -u) -ne 0 ]]; then
+  echo "salsa: missing Debian packages: ${missing[*]}" >&2
+  echo "install them with: sudo apt-get update && sudo apt-get install -y ${missing[*]}" >&2
+  exit 1
+fi
+echo "salsa: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"

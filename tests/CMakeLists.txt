@@ -1,0 +1,12 @@
+include(GoogleTest)
+salsa_tests(test_core_geometry tests/core/geometry salsa_core_geometry)
+salsa_tests(test_core_saliency tests/core/saliency salsa_core_saliency)
+salsa_tests(test_core_stereo tests/core/stereo salsa_core_stereo)
+salsa_tests(test_core_slam tests/core/slam salsa_core_slam)
+salsa_tests(test_core_mapping tests/core/mapping salsa_core_mapping)
+salsa_tests(test_sim tests/sim salsa_sim)
+salsa_tests(test_harness tests/harness salsa_harness)
+
+if(SALSA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
