@@ -35,3 +35,6 @@ if(SALSA_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+# The deterministic recipe that makes the scene's textures (not built by default).
+add_subdirectory(assets)

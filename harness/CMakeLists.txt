@@ -1,11 +1,16 @@
 # salsa_harness: scenario loading, runner, metrics, reports; and the `salsa` CLI.
+# harness/metrics: metric formulas (pure, testable); harness/io: file writers.
+salsa_module(salsa_harness_metrics harness/metrics salsa_core ${OpenCV_LIBS} Eigen3::Eigen)
+salsa_module(salsa_harness_io harness/io salsa_core ${OpenCV_LIBS} Eigen3::Eigen nlohmann_json::nlohmann_json)
+
 file(GLOB harness_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/harness/*.cc)
 list(FILTER harness_srcs EXCLUDE REGEX ".*/main\\.cc$")
 add_library(salsa_harness STATIC ${harness_srcs})
 target_include_directories(salsa_harness PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(salsa_harness PUBLIC
-  salsa_core salsa_sim yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
-if(OpenCV_saliency_FOUND OR TARGET opencv_saliency)
+  salsa_core salsa_sim salsa_harness_metrics salsa_harness_io
+  yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+if(TARGET opencv_saliency)
   target_link_libraries(salsa_harness PUBLIC opencv_saliency)
   target_compile_definitions(salsa_harness PUBLIC SALSA_HAVE_CV_SALIENCY=1)
 endif()

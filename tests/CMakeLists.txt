@@ -5,6 +5,8 @@ salsa_tests(test_core_stereo tests/core/stereo salsa_core_stereo)
 salsa_tests(test_core_slam tests/core/slam salsa_core_slam)
 salsa_tests(test_core_mapping tests/core/mapping salsa_core_mapping)
 salsa_tests(test_sim tests/sim salsa_sim)
+salsa_tests(test_harness_metrics tests/harness/metrics salsa_harness_metrics)
+salsa_tests(test_harness_io tests/harness/io salsa_harness_io)
 salsa_tests(test_harness tests/harness salsa_harness)
 
 if(SALSA_BUILD_BENCH)
