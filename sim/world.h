@@ -1,0 +1,105 @@
+// The simulated world: a scene file with the robot added, rendered off-screen
+// through EGL and swept by the laser. Fixed model apart from mutable state: the
+// only state is the robot pose.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/camera_options.h"
+#include "sim/egl_context.h"
+#include "sim/frame.h"
+#include "sim/laser_options.h"
+#include "sim/pose.h"
+#include "sim/random.h"
+#include "sim/truth_grid.h"
+
+namespace salsa::sim {
+
+struct WorldOptions {
+  StereoCameraOptions camera;  // the stereo camera on the robot
+  LaserOptions laser;          // the laser on the robot
+
+  // nullopt when valid, else the first broken field ("camera.width_px ...").
+  std::optional<std::string> Validate() const;
+};
+
+// The first thing in the way of a straight drive at laser height.
+struct Blocker {
+  int geom_id = -1;        // MuJoCo geom id
+  std::string geom_name;   // may be empty (unnamed geom)
+  std::string body_name;   // the geom's body ("world" for worldbody geoms)
+  double clearance_m = 0;  // smallest distance from the segment to the geom's cross-section (0: crosses it)
+
+  // "geom 'wall_a' of body 'world'" or "unnamed geom 12 of body 'feature_fridge'".
+  std::string Describe() const;
+};
+
+class World {
+ public:
+  // Loads scene_xml and adds the robot through a virtual wrapper file that
+  // <include>s it (the scene file is never edited; its texture paths stay
+  // relative to it). The robot is the mocap body "robot" with cameras
+  // "robot_camera_left"/"robot_camera_right" and site "robot_laser"; its one
+  // geom is in group 3 (not rendered) and is excluded from laser rays.
+  // Throws InputError for invalid options, a missing file, or a MuJoCo compile
+  // error (MuJoCo's message passed on); EnvironmentError when EGL or OpenGL fail.
+  static World Load(const std::filesystem::path& scene_xml, const WorldOptions& options);
+
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // Moves the robot (mocap body) and updates kinematics and cameras.
+  void SetRobotPose(const Pose2D& pose);
+  Pose2D robot_pose() const;
+
+  // Renders left RGB + depth + segmentation and right RGB at the current pose.
+  StereoFrame RenderStereo();
+
+  // One scan at the current pose; range noise drawn from `noise` (exactly one
+  // sample per beam, hit or not, so the stream advances the same either way).
+  LaserScan CastLaser(GaussianStream& noise) const;
+  // The exact ranges only (no noise drawn): ranges_m == truth_ranges_m.
+  LaserScan CastLaserNoiseFree() const;
+
+  // Every body named feature_<name>, in body-id order; object_ids index this.
+  const std::vector<FeatureObject>& features() const;
+
+  // Occupancy of the scene geometry at the laser height. cell_m > 0, else
+  // InputError.
+  TruthGrid RasterizeTruthGrid(double cell_m = 0.1) const;
+
+  // The first geom (at laser height, robot excluded) that a disc of radius
+  // clearance_m swept from a to b would touch, or nullopt when the way is
+  // clear. A point inside an obstacle counts as blocked (a == b allowed).
+  std::optional<Blocker> FindBlocker(const Pose2D& a, const Pose2D& b, double clearance_m) const;
+  // Convenience wrapper: true when blocked; *what (if not null) gets Describe().
+  bool SegmentBlocked(const Pose2D& a, const Pose2D& b, double clearance_m,
+                      std::string* what = nullptr) const;
+
+  CameraIntrinsics intrinsics() const;
+  const WorldOptions& options() const;
+  const RendererInfo& renderer() const;
+  // Non-fatal problems found while loading, e.g. "scene has no feature_ body".
+  const std::vector<std::string>& warnings() const;
+
+  // MuJoCo names, for tools and tests.
+  std::string GeomName(int geom_id) const;
+  std::string BodyName(int body_id) const;
+  // The object-id class of a geom: feature index, kWall, kOther or kFloor
+  // (robot geoms: kNone).
+  int GeomClass(int geom_id) const;
+
+ private:
+  struct Impl;
+  explicit World(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace salsa::sim
