@@ -1,3 +1,18 @@
 # salsa_sim: MuJoCo world, EGL context, stereo camera, laser, drive, odometry,
 # ground truth. Never includes core/.
+
+# Debian's libmujoco-dev 2.2.2 CMake config lists /usr/include/libqhull_r/,
+# which the package does not install; CMake refuses a target with a missing
+# include directory. Keep only the directories that exist.
+get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+if(_mujoco_includes)
+  set(_existing "")
+  foreach(_dir ${_mujoco_includes})
+    if(EXISTS "${_dir}" OR _dir MATCHES "\\$<")
+      list(APPEND _existing "${_dir}")
+    endif()
+  endforeach()
+  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_existing}")
+endif()
+
 salsa_module(salsa_sim sim mujoco::mujoco OpenGL::EGL ${OpenCV_LIBS} Eigen3::Eigen)

@@ -96,8 +96,9 @@ class World {
   // (robot geoms: kNone).
   int GeomClass(int geom_id) const;
 
+  struct Impl;  // internal (sim/world_impl.h)
+
  private:
-  struct Impl;
   explicit World(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
