@@ -1,0 +1,43 @@
+#include "harness/metrics/consistency.h"
+
+#include <Eigen/Cholesky>
+#include <cassert>
+#include <limits>
+
+#include "core/geometry/angles.h"
+
+namespace salsa::harness {
+
+double PoseNees(const geometry::Pose2& truth, const geometry::Pose2& estimate,
+                const Eigen::Matrix3d& covariance) {
+  const Eigen::Vector3d e(estimate.x_m - truth.x_m, estimate.y_m - truth.y_m,
+                          geometry::WrapAngle(estimate.theta_rad - truth.theta_rad));
+  const Eigen::LLT<Eigen::Matrix3d> llt(covariance);
+  if (llt.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
+  return e.dot(llt.solve(e));
+}
+
+ConsistencyMetrics ComputeConsistency(const std::vector<geometry::Pose2>& truth,
+                                      const std::vector<geometry::Pose2>& estimate,
+                                      const std::vector<Eigen::Matrix3d>& covariances,
+                                      const NeesBounds& bounds) {
+  assert(truth.size() == estimate.size() && truth.size() == covariances.size());
+  ConsistencyMetrics m;
+  m.samples = static_cast<int>(truth.size());
+  if (truth.empty()) {
+    m.nees_pose_mean = m.nees_pose_in_bounds_frac = std::numeric_limits<double>::quiet_NaN();
+    return m;
+  }
+  double sum = 0.0;
+  int inside = 0;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const double nees = PoseNees(truth[i], estimate[i], covariances[i]);
+    sum += nees;
+    if (nees >= bounds.lower && nees <= bounds.upper) ++inside;
+  }
+  m.nees_pose_mean = sum / m.samples;
+  m.nees_pose_in_bounds_frac = static_cast<double>(inside) / m.samples;
+  return m;
+}
+
+}  // namespace salsa::harness

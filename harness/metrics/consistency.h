@@ -1,0 +1,40 @@
+// Filter consistency: is the pose covariance the EKF reports honest about its
+// actual error?
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/geometry/pose2.h"
+
+namespace salsa::harness {
+
+// Normalised estimation error squared of one pose:
+//   e = (x_est - x_truth, y_est - y_truth, WrapAngle(theta_est - theta_truth)),
+//   nees = e^T P^-1 e,
+// P the estimate's 3x3 covariance of (x_m, y_m, theta_rad) in the world frame.
+// +infinity when P is not positive definite (Cholesky fails).
+double PoseNees(const geometry::Pose2& truth, const geometry::Pose2& estimate,
+                const Eigen::Matrix3d& covariance);
+
+// The two-sided 95 % acceptance interval of chi^2 with 3 degrees of freedom,
+// the distribution of a consistent filter's pose NEES at one step.
+struct NeesBounds {
+  double lower = 0.216;  // chi^2_3 quantile 0.025
+  double upper = 9.348;  // chi^2_3 quantile 0.975
+};
+
+struct ConsistencyMetrics {
+  double nees_pose_mean = 0.0;            // (1/N) * sum_i nees_i; 3 for a consistent filter
+  double nees_pose_in_bounds_frac = 0.0;  // #{i : lower <= nees_i <= upper} / N; ~0.95 if consistent
+  int samples = 0;                        // N
+};
+
+// NEES over one run; truth, estimate and covariances are time-aligned and of
+// equal length (asserted). Both fractions are NaN for N = 0.
+ConsistencyMetrics ComputeConsistency(const std::vector<geometry::Pose2>& truth,
+                                      const std::vector<geometry::Pose2>& estimate,
+                                      const std::vector<Eigen::Matrix3d>& covariances,
+                                      const NeesBounds& bounds = {});
+
+}  // namespace salsa::harness

@@ -1,0 +1,66 @@
+#include "harness/metrics/consistency.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+
+#include <cmath>
+#include <random>
+
+#include "core/geometry/angles.h"
+
+namespace salsa::harness {
+namespace {
+
+using geometry::Pose2;
+
+TEST(PoseNees, IsTheMahalanobisNormWithWrappedHeading) {
+  Eigen::Matrix3d p = Eigen::Vector3d(0.04, 0.01, 0.0025).asDiagonal();
+  const Pose2 truth{1.0, 2.0, geometry::kPi - 0.02};
+  const Pose2 est{1.2, 1.9, -geometry::kPi + 0.03};  // heading error +0.05 across pi
+  const double expected = 0.2 * 0.2 / 0.04 + 0.1 * 0.1 / 0.01 + 0.05 * 0.05 / 0.0025;
+  EXPECT_NEAR(PoseNees(truth, est, p), expected, 1e-9);
+}
+
+TEST(PoseNees, IsInfiniteForASingularCovariance) {
+  EXPECT_TRUE(std::isinf(PoseNees({0, 0, 0}, {0.1, 0, 0}, Eigen::Matrix3d::Zero())));
+}
+
+TEST(Consistency, SamplesDrawnFromTheCovarianceAreConsistent) {
+  // Errors drawn from N(0, P): mean NEES near 3, ~95 % inside the bounds.
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::Matrix3d p;
+  p << 0.04, 0.01, 0.0, 0.01, 0.02, 0.001, 0.0, 0.001, 0.005;
+  const Eigen::Matrix3d l = p.llt().matrixL();
+  std::vector<Pose2> truth, est;
+  std::vector<Eigen::Matrix3d> covs;
+  for (int i = 0; i < 4000; ++i) {
+    const Eigen::Vector3d e = l * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    truth.push_back({0.01 * i, 0.0, 0.1});
+    est.push_back({0.01 * i + e.x(), e.y(), 0.1 + e.z()});
+    covs.push_back(p);
+  }
+  const ConsistencyMetrics m = ComputeConsistency(truth, est, covs);
+  EXPECT_EQ(m.samples, 4000);
+  EXPECT_NEAR(m.nees_pose_mean, 3.0, 0.2);
+  EXPECT_NEAR(m.nees_pose_in_bounds_frac, 0.95, 0.015);
+}
+
+TEST(Consistency, AnOverconfidentFilterFallsOutsideTheBounds) {
+  std::vector<Pose2> truth(10, Pose2{0, 0, 0}), est(10, Pose2{0.1, 0.1, 0.05});
+  std::vector<Eigen::Matrix3d> covs(10, Eigen::Matrix3d::Identity() * 1e-4);
+  const ConsistencyMetrics m = ComputeConsistency(truth, est, covs);
+  EXPECT_GT(m.nees_pose_mean, 9.348);
+  EXPECT_DOUBLE_EQ(m.nees_pose_in_bounds_frac, 0.0);
+}
+
+TEST(Consistency, EmptyRunIsNaN) {
+  const ConsistencyMetrics m = ComputeConsistency({}, {}, {});
+  EXPECT_EQ(m.samples, 0);
+  EXPECT_TRUE(std::isnan(m.nees_pose_mean));
+  EXPECT_TRUE(std::isnan(m.nees_pose_in_bounds_frac));
+}
+
+}  // namespace
+}  // namespace salsa::harness
