@@ -1,0 +1,106 @@
+#include "core/slam/data_association.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/slam/descriptor_matching.h"
+
+namespace salsa::slam {
+namespace {
+
+struct Candidate {
+  int observation = -1;
+  int landmark = -1;
+  int matches = 0;
+  double mahalanobis_sq = 0.0;
+  std::vector<bool> rows;
+};
+
+bool BetterScore(const Candidate& a, const Candidate& b) {
+  if (a.matches != b.matches) return a.matches > b.matches;
+  if (a.mahalanobis_sq != b.mahalanobis_sq) return a.mahalanobis_sq < b.mahalanobis_sq;
+  return std::pair(a.observation, a.landmark) < std::pair(b.observation, b.landmark);
+}
+
+}  // namespace
+
+bool IsValidObservation(const stereo::Observation& o) {
+  if (!std::isfinite(o.range_m) || o.range_m <= 0.0 || !std::isfinite(o.bearing_rad)) return false;
+  const Eigen::Matrix2d& R = o.covariance;
+  if (!R.allFinite() || std::abs(R(0, 1) - R(1, 0)) > 1e-9 * (1.0 + R.cwiseAbs().maxCoeff())) {
+    return false;
+  }
+  return R.llt().info() == Eigen::Success && R(0, 0) > 0.0 && R(1, 1) > 0.0;
+}
+
+std::vector<AssociationProposal> AssociateObservations(
+    const EkfState& state, const LandmarkDatabase& database,
+    std::span<const stereo::Observation> observations, const SlamOptions& options) {
+  const int n_obs = static_cast<int>(observations.size());
+  const int n_lm = state.landmark_count();
+  std::vector<AssociationProposal> out(n_obs);
+  std::vector<Candidate> candidates;
+  std::vector<bool> in_association_gate(n_obs, false);
+
+  for (int i = 0; i < n_obs; ++i) {
+    const stereo::Observation& o = observations[i];
+    ObservationOutcome& oc = out[i].outcome;
+    if (!IsValidObservation(o)) {
+      oc.decision = AssociationDecision::kInvalidMeasurement;
+      continue;
+    }
+    const Eigen::Vector2d z = MeasurementOf(o);
+    double min_d2 = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < n_lm; ++j) {
+      const double d2 = state.Innovate(j, z, o.covariance).mahalanobis_sq;
+      min_d2 = std::min(min_d2, d2);
+      if (d2 > options.association_gate_chi2) continue;
+      in_association_gate[i] = true;
+      DescriptorMatch m = MatchDescriptors(o.descriptors, database[j].descriptors,
+                                           options.descriptor_ratio);
+      oc.descriptor_matches = std::max(oc.descriptor_matches, m.matches);
+      if (m.matches >= options.min_descriptor_matches) {
+        candidates.push_back({i, j, m.matches, d2, std::move(m.observation_row_matched)});
+      }
+    }
+    oc.mahalanobis_sq = n_lm > 0 ? min_d2 : -1.0;
+    oc.decision = AssociationDecision::kLostConflict;  // provisional, resolved below
+  }
+
+  std::sort(candidates.begin(), candidates.end(), BetterScore);
+  std::vector<bool> obs_taken(n_obs, false), lm_taken(n_lm, false), had_candidate(n_obs, false);
+  for (const Candidate& c : candidates) had_candidate[c.observation] = true;
+  for (Candidate& c : candidates) {
+    if (obs_taken[c.observation] || lm_taken[c.landmark]) continue;
+    obs_taken[c.observation] = lm_taken[c.landmark] = true;
+    ObservationOutcome& oc = out[c.observation].outcome;
+    oc.decision = AssociationDecision::kAssociated;
+    oc.landmark_id = c.landmark;
+    oc.mahalanobis_sq = c.mahalanobis_sq;
+    oc.descriptor_matches = c.matches;
+    out[c.observation].observation_row_matched = std::move(c.rows);
+  }
+
+  for (int i = 0; i < n_obs; ++i) {
+    ObservationOutcome& oc = out[i].outcome;
+    if (oc.decision != AssociationDecision::kLostConflict || had_candidate[i]) continue;
+    const stereo::Observation& o = observations[i];
+    if (in_association_gate[i]) {
+      oc.decision = AssociationDecision::kNoDescriptorMatch;
+    } else if (n_lm > 0 && oc.mahalanobis_sq <= options.new_landmark_gate_chi2) {
+      oc.decision = AssociationDecision::kAmbiguous;
+    } else if (o.range_m < options.min_new_landmark_range_m ||
+               o.range_m > options.max_new_landmark_range_m) {
+      oc.decision = AssociationDecision::kRangeOutOfBounds;
+    } else if (o.descriptors.rows < options.min_new_landmark_descriptors) {
+      oc.decision = AssociationDecision::kTooFewDescriptors;
+    } else {
+      oc.decision = AssociationDecision::kNewLandmark;
+    }
+  }
+  return out;
+}
+
+}  // namespace salsa::slam

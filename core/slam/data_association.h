@@ -1,0 +1,51 @@
+// Data association (PAPER_NOTES §5): decides, for every observation of one frame,
+// which landmark it is, whether it starts a new one, or neither.
+//
+// Policy, all against the state before the frame's updates:
+//  1. Candidates of observation i: landmarks j with d2(i, j) <= association_gate_chi2
+//     (d2: squared Mahalanobis distance of the innovation, S = H P H^T + R) AND at
+//     least min_descriptor_matches ratio-test descriptor matches (MatchDescriptors).
+//  2. Score of a candidate pair: more descriptor matches first, then smaller d2.
+//  3. Conflicts (one observation per landmark per frame): pairs are taken greedily
+//     in score order, skipping observations and landmarks already taken; an
+//     observation whose candidates were all taken is kLostConflict.
+//  4. An observation without a candidate starts a landmark only when d2 to every
+//     landmark exceeds new_landmark_gate_chi2, its range lies within
+//     [min_new_landmark_range_m, max_new_landmark_range_m] and it has at least
+//     min_new_landmark_descriptors rows; otherwise it does neither
+//     (kNoDescriptorMatch when some landmark was inside the association gate,
+//     kAmbiguous when one was only inside the new-landmark gate).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "core/slam/ekf_state.h"
+#include "core/slam/landmark_database.h"
+#include "core/slam/slam_options.h"
+#include "core/slam/update_summary.h"
+#include "core/stereo/observation.h"
+
+namespace salsa::slam {
+
+struct AssociationProposal {
+  ObservationOutcome outcome;                 // decision, landmark_id (-1 for kNewLandmark), d2, matches
+  std::vector<bool> observation_row_matched;  // descriptor rows matched by the chosen landmark
+};
+
+// True when range is finite and > 0, bearing finite and the covariance finite,
+// symmetric and positive definite.
+bool IsValidObservation(const stereo::Observation& observation);
+
+// z = (range_m, bearing_rad) of an observation.
+inline Eigen::Vector2d MeasurementOf(const stereo::Observation& o) {
+  return {o.range_m, o.bearing_rad};
+}
+
+// One proposal per observation, same order. O(observations x landmarks) gating plus
+// descriptor matching against the gated landmarks only.
+std::vector<AssociationProposal> AssociateObservations(
+    const EkfState& state, const LandmarkDatabase& database,
+    std::span<const stereo::Observation> observations, const SlamOptions& options);
+
+}  // namespace salsa::slam

@@ -1,0 +1,125 @@
+#include "core/slam/ekf_state.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <cassert>
+
+#include "core/geometry/angles.h"
+#include "core/slam/motion_model.h"
+#include "core/slam/observation_model.h"
+
+namespace salsa::slam {
+
+using geometry::Pose2;
+
+namespace {
+
+void MirrorLowerToUpper(Eigen::MatrixXd& P) {
+  for (Eigen::Index c = 1; c < P.cols(); ++c) {
+    for (Eigen::Index r = 0; r < c; ++r) P(r, c) = P(c, r);
+  }
+}
+
+}  // namespace
+
+EkfState::EkfState(const Pose2& initial_pose, const Eigen::Matrix3d& initial_pose_cov)
+    : X_(3), P_(initial_pose_cov) {
+  X_ << initial_pose.x_m, initial_pose.y_m, geometry::WrapAngle(initial_pose.theta_rad);
+  assert(initial_pose_cov.isApprox(initial_pose_cov.transpose()) || initial_pose_cov.isZero());
+}
+
+Pose2 EkfState::pose() const { return {X_(0), X_(1), X_(2)}; }
+
+EkfState::PredictTerms EkfState::Predict(const geometry::OdometryIncrement& u,
+                                         const EkfOptions& options) {
+  const Pose2 prior = pose();
+  PredictTerms t;
+  t.J_f_pose = MotionJacobianPose(prior, u);
+  const Eigen::Matrix3d Fu = MotionJacobianControl(prior, u);
+  t.process_noise = Fu * ControlNoise(u, options) * Fu.transpose();
+
+  const Pose2 next = PredictPose(prior, u);
+  X_.head<3>() << next.x_m, next.y_m, next.theta_rad;
+
+  const Eigen::Matrix3d& F = t.J_f_pose;
+  const Eigen::Matrix3d Prr = F * P_.topLeftCorner<3, 3>() * F.transpose() + t.process_noise;
+  P_.topLeftCorner<3, 3>() = 0.5 * (Prr + Prr.transpose());
+  const Eigen::Index m = P_.cols() - 3;
+  if (m > 0) {
+    const Eigen::MatrixXd Prm = F * P_.topRightCorner(3, m);
+    P_.topRightCorner(3, m) = Prm;
+    P_.bottomLeftCorner(m, 3) = Prm.transpose();
+  }
+  return t;
+}
+
+EkfState::Innovation EkfState::Innovate(int index, const Eigen::Vector2d& z,
+                                        const Eigen::Matrix2d& R) const {
+  assert(index >= 0 && index < landmark_count());
+  const int j = Offset(index);
+  const Pose2 p = pose();
+  const Eigen::Vector2d m = X_.segment<2>(j);
+  const ObservationJacobians J = ObservationJacobian(p, m);
+  const Eigen::Matrix<double, 2, 3>& Hp = J.J_h_pose;
+  const Eigen::Matrix2d& Hl = J.J_h_landmark;
+  const Eigen::Matrix<double, 2, 2> cross = Hp * P_.block<3, 2>(0, j) * Hl.transpose();
+  Innovation in;
+  in.S = Hp * P_.topLeftCorner<3, 3>() * Hp.transpose() + cross + cross.transpose() +
+         Hl * P_.block<2, 2>(j, j) * Hl.transpose() + R;
+  in.S = 0.5 * (in.S + in.S.transpose());
+  in.nu = slam::Innovation(z, PredictObservation(p, m));
+  in.mahalanobis_sq = in.nu.dot(in.S.ldlt().solve(in.nu));
+  return in;
+}
+
+// Joseph form without n x n products. With M = P H^T (n x 2, from the two non-zero
+// blocks of H) and P symmetric, H P = M^T and H P H^T = H M, so
+//   (I - K H) P (I - K H)^T + K R K^T = P - K M^T - M K^T + K S K^T
+// for any gain K (not only the optimal one, which is what makes Joseph robust).
+// With W = K S / 2 - M this is P + W K^T + K W^T: one symmetric rank-4 update.
+EkfState::Innovation EkfState::Update(int index, const Eigen::Vector2d& z,
+                                      const Eigen::Matrix2d& R) {
+  assert(index >= 0 && index < landmark_count());
+  const int j = Offset(index);
+  const Pose2 p = pose();
+  const ObservationJacobians J = ObservationJacobian(p, X_.segment<2>(j));
+  const Eigen::Matrix<double, 2, 3>& Hp = J.J_h_pose;
+  const Eigen::Matrix2d& Hl = J.J_h_landmark;
+
+  const Eigen::MatrixXd M = P_.leftCols<3>() * Hp.transpose() + P_.middleCols<2>(j) * Hl.transpose();
+  Innovation in;
+  in.S = Hp * M.topRows<3>() + Hl * M.middleRows<2>(j) + R;
+  in.S = 0.5 * (in.S + in.S.transpose());
+  in.nu = slam::Innovation(z, PredictObservation(p, X_.segment<2>(j)));
+  const Eigen::Matrix2d S_inv = in.S.inverse();
+  in.mahalanobis_sq = in.nu.dot(S_inv * in.nu);
+
+  const Eigen::MatrixXd K = M * S_inv;
+  X_.noalias() += K * in.nu;
+  X_(2) = geometry::WrapAngle(X_(2));
+
+  const Eigen::MatrixXd W = 0.5 * K * in.S - M;
+  for (int c = 0; c < 2; ++c) P_.selfadjointView<Eigen::Lower>().rankUpdate(W.col(c), K.col(c));
+  MirrorLowerToUpper(P_);
+  return in;
+}
+
+int EkfState::AddLandmark(const Eigen::Vector2d& z, const Eigen::Matrix2d& R) {
+  const Pose2 p = pose();
+  const InverseObservationJacobians G = InverseObservationJacobian(p, z);
+  const Eigen::Index n = X_.size();
+  const Eigen::MatrixXd Plx = G.J_g_pose * P_.topRows<3>();  // 2 x n: cross with everything
+  Eigen::Matrix2d Pll = G.J_g_pose * P_.topLeftCorner<3, 3>() * G.J_g_pose.transpose() +
+                        G.J_g_z * R * G.J_g_z.transpose();
+  Pll = 0.5 * (Pll + Pll.transpose());
+
+  X_.conservativeResize(n + 2);
+  X_.tail<2>() = InverseObservation(p, z);
+  P_.conservativeResize(n + 2, n + 2);
+  P_.bottomLeftCorner(2, n) = Plx;
+  P_.topRightCorner(n, 2) = Plx.transpose();
+  P_.bottomRightCorner<2, 2>() = Pll;
+  return landmark_count() - 1;
+}
+
+}  // namespace salsa::slam

@@ -1,0 +1,42 @@
+#include "core/slam/motion_model.h"
+
+#include <cmath>
+
+namespace salsa::slam {
+
+geometry::Pose2 PredictPose(const geometry::Pose2& pose, const geometry::OdometryIncrement& u) {
+  return geometry::ApplyIncrement(pose, u);
+}
+
+Eigen::Matrix3d MotionJacobianPose(const geometry::Pose2& pose,
+                                   const geometry::OdometryIncrement& u) {
+  const double a = pose.theta_rad + u.drot1_rad;
+  Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
+  J(0, 2) = -u.dtrans_m * std::sin(a);
+  J(1, 2) = u.dtrans_m * std::cos(a);
+  return J;
+}
+
+Eigen::Matrix3d MotionJacobianControl(const geometry::Pose2& pose,
+                                      const geometry::OdometryIncrement& u) {
+  const double a = pose.theta_rad + u.drot1_rad;
+  const double c = std::cos(a), s = std::sin(a);
+  Eigen::Matrix3d J;
+  J << -u.dtrans_m * s, c, 0.0,  //
+      u.dtrans_m * c, s, 0.0,    //
+      1.0, 0.0, 1.0;
+  return J;
+}
+
+Eigen::Matrix3d ControlNoise(const geometry::OdometryIncrement& u, const EkfOptions& o) {
+  const double r1 = u.drot1_rad * u.drot1_rad;
+  const double r2 = u.drot2_rad * u.drot2_rad;
+  const double t = u.dtrans_m * u.dtrans_m;
+  Eigen::Matrix3d Q = Eigen::Matrix3d::Zero();
+  Q(0, 0) = o.alpha1 * r1 + o.alpha2 * t + o.min_rot_var_rad2;
+  Q(1, 1) = o.alpha3 * t + o.alpha4 * (r1 + r2) + o.min_trans_var_m2;
+  Q(2, 2) = o.alpha1 * r2 + o.alpha2 * t + o.min_rot_var_rad2;
+  return Q;
+}
+
+}  // namespace salsa::slam

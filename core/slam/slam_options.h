@@ -1,0 +1,45 @@
+// SlamOptions: everything EkfSlam needs besides the noise model — association gates,
+// descriptor matching, landmark creation, loop-closure and smoother bookkeeping.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/slam/ekf_options.h"
+
+namespace salsa::slam {
+
+// What EkfSlam records at each Predict so that SmoothTrajectory can run afterwards.
+enum class SmootherHistory {
+  kNone,            // record nothing; Smooth() returns the filtered poses only
+  kPoseMarginal,    // pose mean/cov and Jacobians: O(1) per Predict, approximate (see rts_smoother.h)
+  kMapConditioned,  // plus the pose-on-map regression: O(n^3) per Predict, exact for the linearised model
+};
+
+struct SlamOptions {
+  EkfOptions ekf;  // the odometry noise model (YAML: slam.ekf.*)
+
+  // Data association (see data_association.h for the policy).
+  double association_gate_chi2 = 9.21;   // squared Mahalanobis distance, chi2(2) at 0.99
+  double new_landmark_gate_chi2 = 25.0;  // squared Mahalanobis distance; beyond it for every landmark, a new one may start
+  int min_descriptor_matches = 3;        // count of ratio-test matches a candidate needs (0: position only)
+  double descriptor_ratio = 0.8;         // Lowe ratio: nearest / second-nearest L2 distance below this
+
+  // Landmark database.
+  int max_descriptors_per_landmark = 64;     // rows kept per landmark
+  int anchor_descriptors_per_landmark = 32;  // rows from the first sighting that are never evicted
+  int min_new_landmark_descriptors = 3;      // rows an observation needs to start a landmark
+  double min_new_landmark_range_m = 0.2;     // m: closer observations never start a landmark
+  double max_new_landmark_range_m = 8.0;     // m: farther observations never start a landmark
+
+  // Loop closure: a re-association with a landmark last seen more than this much
+  // odometry travel ago.
+  double loop_min_travel_m = 5.0;  // m of travelled distance
+
+  SmootherHistory smoother_history = SmootherHistory::kMapConditioned;
+
+  // Empty when valid; otherwise a message naming the first broken field.
+  std::optional<std::string> Validate() const;
+};
+
+}  // namespace salsa::slam

@@ -1,0 +1,132 @@
+// Motion, observation and inverse-observation Jacobians against central differences.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "core/geometry/angles.h"
+#include "core/slam/motion_model.h"
+#include "core/slam/observation_model.h"
+
+namespace salsa::slam {
+namespace {
+
+using geometry::OdometryIncrement;
+using geometry::Pose2;
+using geometry::WrapAngle;
+
+constexpr double kStep = 1e-6;
+
+// Central-difference Jacobian of f: R^n -> R^m; `angle_rows` of the output are wrapped.
+Eigen::MatrixXd Numeric(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,
+                        const Eigen::VectorXd& x0, std::vector<int> angle_rows) {
+  const Eigen::VectorXd y0 = f(x0);
+  Eigen::MatrixXd J(y0.size(), x0.size());
+  for (Eigen::Index c = 0; c < x0.size(); ++c) {
+    Eigen::VectorXd xp = x0, xm = x0;
+    xp(c) += kStep;
+    xm(c) -= kStep;
+    Eigen::VectorXd d = f(xp) - f(xm);
+    for (int r : angle_rows) d(r) = WrapAngle(d(r));
+    J.col(c) = d / (2 * kStep);
+  }
+  return J;
+}
+
+Pose2 P(const Eigen::VectorXd& v) { return {v(0), v(1), v(2)}; }
+Eigen::VectorXd V(const Pose2& p) { return Eigen::Vector3d(p.x_m, p.y_m, p.theta_rad); }
+
+struct Case {
+  Pose2 pose;
+  OdometryIncrement u;
+};
+const Case kCases[] = {
+    {{0.3, -1.2, 0.4}, {0.2, 0.5, -0.1}},
+    {{2.0, 1.0, 3.1}, {0.05, 0.3, 0.04}},     // heading near +pi: wraps during the motion
+    {{-1.0, 0.5, -3.05}, {-0.3, 0.0, 0.0}},   // pure rotation across -pi
+    {{0.0, 0.0, 1.5}, {3.0, 1.2, -2.9}},
+};
+
+TEST(MotionModel, PoseJacobianMatchesNumericDifferentiation) {
+  for (const Case& c : kCases) {
+    const Eigen::MatrixXd num = Numeric(
+        [&](const Eigen::VectorXd& x) { return V(PredictPose(P(x), c.u)); }, V(c.pose), {2});
+    EXPECT_LT((MotionJacobianPose(c.pose, c.u) - num).cwiseAbs().maxCoeff(), 1e-7);
+  }
+}
+
+TEST(MotionModel, ControlJacobianMatchesNumericDifferentiation) {
+  for (const Case& c : kCases) {
+    const Eigen::MatrixXd num = Numeric(
+        [&](const Eigen::VectorXd& u) {
+          return V(PredictPose(c.pose, {u(0), u(1), u(2)}));
+        },
+        Eigen::Vector3d(c.u.drot1_rad, c.u.dtrans_m, c.u.drot2_rad), {2});
+    EXPECT_LT((MotionJacobianControl(c.pose, c.u) - num).cwiseAbs().maxCoeff(), 1e-7);
+  }
+}
+
+TEST(MotionModel, ControlNoiseFollowsThrunAlphas) {
+  EkfOptions o{.alpha1 = 0.1, .alpha2 = 0.2, .alpha3 = 0.3, .alpha4 = 0.4,
+               .min_rot_var_rad2 = 0.0, .min_trans_var_m2 = 0.0};
+  const Eigen::Matrix3d Q = ControlNoise({0.5, 2.0, -0.25}, o);
+  EXPECT_NEAR(Q(0, 0), 0.1 * 0.25 + 0.2 * 4.0, 1e-12);
+  EXPECT_NEAR(Q(1, 1), 0.3 * 4.0 + 0.4 * (0.25 + 0.0625), 1e-12);
+  EXPECT_NEAR(Q(2, 2), 0.1 * 0.0625 + 0.2 * 4.0, 1e-12);
+  EXPECT_EQ(Q(0, 1), 0.0);
+  // Pure rotation still has rotation noise and (through alpha4) translation noise.
+  const Eigen::Matrix3d Qr = ControlNoise({1.0, 0.0, 0.0}, o);
+  EXPECT_GT(Qr(0, 0), 0.0);
+  EXPECT_GT(Qr(1, 1), 0.0);
+}
+
+const std::pair<Pose2, Eigen::Vector2d> kGeometries[] = {
+    {{0.0, 0.0, 0.0}, {2.0, 1.0}},
+    {{1.0, -1.0, 2.5}, {-3.0, 0.2}},   // landmark behind, bearing near +-pi
+    {{-2.0, 0.5, -3.1}, {-4.0, 0.45}}, // heading near -pi, landmark straight ahead
+    {{0.5, 0.5, 1.0}, {0.6, 0.4}},     // close range
+};
+
+TEST(ObservationModel, JacobiansMatchNumericDifferentiation) {
+  for (const auto& [pose, m] : kGeometries) {
+    const ObservationJacobians J = ObservationJacobian(pose, m);
+    const Eigen::MatrixXd num_pose = Numeric(
+        [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return PredictObservation(P(x), m); },
+        V(pose), {1});
+    const Eigen::MatrixXd num_lm = Numeric(
+        [&](const Eigen::VectorXd& l) -> Eigen::VectorXd { return PredictObservation(pose, l); },
+        m, {1});
+    EXPECT_LT((J.J_h_pose - num_pose).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LT((J.J_h_landmark - num_lm).cwiseAbs().maxCoeff(), 1e-6);
+  }
+}
+
+TEST(ObservationModel, InverseJacobiansMatchNumericDifferentiation) {
+  for (const auto& [pose, m] : kGeometries) {
+    const Eigen::Vector2d z = PredictObservation(pose, m);
+    const InverseObservationJacobians G = InverseObservationJacobian(pose, z);
+    const Eigen::MatrixXd num_pose = Numeric(
+        [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return InverseObservation(P(x), z); },
+        V(pose), {});
+    const Eigen::MatrixXd num_z = Numeric(
+        [&](const Eigen::VectorXd& zz) -> Eigen::VectorXd { return InverseObservation(pose, zz); },
+        z, {});
+    EXPECT_LT((G.J_g_pose - num_pose).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LT((G.J_g_z - num_z).cwiseAbs().maxCoeff(), 1e-6);
+  }
+}
+
+TEST(ObservationModel, InverseUndoesForward) {
+  for (const auto& [pose, m] : kGeometries) {
+    EXPECT_LT((InverseObservation(pose, PredictObservation(pose, m)) - m).norm(), 1e-12);
+  }
+}
+
+TEST(ObservationModel, InnovationWrapsBearingAcrossPi) {
+  const Eigen::Vector2d nu = Innovation({1.0, geometry::DegToRad(179.0)},
+                                        {1.2, geometry::DegToRad(-179.0)});
+  EXPECT_NEAR(nu.x(), -0.2, 1e-12);
+  EXPECT_NEAR(nu.y(), geometry::DegToRad(-2.0), 1e-12);
+}
+
+}  // namespace
+}  // namespace salsa::slam
