@@ -1,0 +1,132 @@
+#include "core/stereo/stereo_measurer.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "core/stereo/epipolar_matcher.h"
+#include "core/stereo/measurement_covariance.h"
+#include "core/stereo/range_bearing.h"
+#include "core/stereo/row_index.h"
+#include "core/stereo/triangulation.h"
+
+namespace salsa::stereo {
+namespace {
+
+// Median of v (reordered); the mean of the two middle values for an even size.
+double Median(std::vector<double>& v) {
+  assert(!v.empty());
+  const size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + mid, v.end());
+  const double upper = v[mid];
+  if (v.size() % 2 == 1) return upper;
+  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + mid));
+}
+
+// Component-wise median of the points and 1.4826 × the median absolute deviation.
+void MedianAndSpread(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d* median,
+                     Eigen::Vector3d* spread) {
+  std::vector<double> c(points.size());
+  for (int k = 0; k < 3; ++k) {
+    for (size_t i = 0; i < points.size(); ++i) c[i] = points[i][k];
+    const double m = Median(c);
+    for (size_t i = 0; i < points.size(); ++i) c[i] = std::abs(points[i][k] - m);
+    (*median)[k] = m;
+    (*spread)[k] = 1.4826 * Median(c);
+  }
+}
+
+void CheckDescriptors(const std::vector<cv::KeyPoint>& keypoints, const cv::Mat& descriptors) {
+  (void)keypoints;
+  (void)descriptors;
+  assert(keypoints.empty() || (descriptors.type() == CV_32F &&
+                               descriptors.rows == static_cast<int>(keypoints.size())));
+}
+
+}  // namespace
+
+StereoMeasurer::StereoMeasurer(const StereoRig& rig, const StereoOptions& options)
+    : rig_(rig), options_(options) {
+  assert(!rig.Validate());
+  assert(!options.Validate());
+}
+
+StereoResult StereoMeasurer::Measure(const std::vector<FeatureKeypoints>& features,
+                                     const std::vector<cv::KeyPoint>& right_keypoints,
+                                     const cv::Mat& right_descriptors) const {
+  CheckDescriptors(right_keypoints, right_descriptors);
+  const RowIndex index(right_keypoints);
+  const RightView right{right_keypoints, right_descriptors, index};
+  const DisparityWindow positive{options_.min_disparity_px, options_.max_disparity_px};
+  const DisparityWindow negative{-options_.max_disparity_px, 0.0};
+
+  StereoResult result;
+  result.num_right_keypoints = static_cast<int>(right_keypoints.size());
+  result.features.reserve(features.size());
+  for (const FeatureKeypoints& feature : features) {
+    CheckDescriptors(feature.keypoints, feature.descriptors);
+    assert(feature.keypoints.empty() || right_keypoints.empty() ||
+           feature.descriptors.cols == right_descriptors.cols);
+    FeatureMeasurement& m = result.features.emplace_back();
+    m.feature_index = feature.feature_index;
+    m.num_keypoints = static_cast<int>(feature.keypoints.size());
+
+    const std::vector<StereoMatch> matches = MatchAlongRows(
+        feature.keypoints, feature.descriptors, right, options_, positive, &m.num_with_candidates);
+    m.num_matches = static_cast<int>(matches.size());
+    if (m.num_matches < options_.min_stereo_matches) {
+      m.status = StereoStatus::kTooFewMatches;
+      if (options_.diagnose_negative_disparity) {
+        m.num_negative_disparity_matches = static_cast<int>(
+            MatchAlongRows(feature.keypoints, feature.descriptors, right, options_, negative,
+                           nullptr)
+                .size());
+        if (m.num_negative_disparity_matches >= options_.min_stereo_matches)
+          m.status = StereoStatus::kBehindCamera;
+      }
+      continue;
+    }
+
+    std::vector<Eigen::Vector3d> uvds, points;
+    uvds.reserve(matches.size());
+    points.reserve(matches.size());
+    for (const StereoMatch& match : matches) {
+      const cv::Point2f& pl = feature.keypoints[match.left].pt;
+      uvds.emplace_back(pl.x, pl.y, match.disparity_px);
+      points.push_back(TriangulatePixel(rig_, uvds.back()));
+    }
+    Eigen::Vector3d p_camera, spread;
+    MedianAndSpread(points, &p_camera, &spread);
+    if (options_.median_space == MedianSpace::kPixelDisparity) {
+      Eigen::Vector3d uvd_median, unused;
+      MedianAndSpread(uvds, &uvd_median, &unused);
+      p_camera = TriangulatePixel(rig_, uvd_median);
+    }
+    const Eigen::Vector3d p_robot = rig_.T_robot_left_camera * p_camera;
+    const Eigen::Vector2d rb = RangeBearingOfPoint(p_robot.head<2>());
+    m.range_m = rb.x();
+    if (rb.x() > options_.max_range_m) {
+      m.status = StereoStatus::kTooFar;
+      continue;
+    }
+    if (rb.x() < options_.min_range_m || rb.x() <= 0.0) {
+      m.status = StereoStatus::kTooClose;
+      continue;
+    }
+
+    Observation obs;
+    obs.range_m = rb.x();
+    obs.bearing_rad = rb.y();
+    obs.covariance = RangeBearingCovariance(rig_, options_, p_camera, m.num_matches, spread);
+    obs.point_camera_m = p_camera;
+    obs.feature_index = feature.feature_index;
+    obs.descriptors.create(m.num_matches, feature.descriptors.cols, CV_32F);
+    for (int i = 0; i < m.num_matches; ++i)
+      feature.descriptors.row(matches[i].left).copyTo(obs.descriptors.row(i));
+    m.status = StereoStatus::kOk;
+    m.observation = std::move(obs);
+  }
+  return result;
+}
+
+}  // namespace salsa::stereo

@@ -1,0 +1,48 @@
+// StereoMeasurer: turns selected features into range-bearing observations with a
+// rectified stereo pair (PAPER_NOTES.md, "Stereo measurement").
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/stereo/feature_keypoints.h"
+#include "core/stereo/right_features.h"
+#include "core/stereo/stereo_options.h"
+#include "core/stereo/stereo_result.h"
+#include "core/stereo/stereo_rig.h"
+
+namespace salsa::stereo {
+
+class StereoMeasurer {
+ public:
+  // Asserts that the rig and options are valid.
+  StereoMeasurer(const StereoRig& rig, const StereoOptions& options);
+
+  // For each feature, each left keypoint (u, v) is matched to the right
+  // keypoints with |v - v_r| <= max_row_diff_px and min_disparity_px <= d =
+  // u - u_r <= max_disparity_px (a row-bucketed search): the best two by L2
+  // descriptor distance, the ratio test, max_descriptor_distance, and per
+  // feature a right keypoint used once. Each match is triangulated (see
+  // triangulation.h); the feature's point is the component-wise median of its
+  // matched points (kCameraPoint) or the triangulation of their median (u, v, d)
+  // (kPixelDisparity; for points at one depth the two agree); range, bearing and covariance follow in the robot frame
+  // (measurement_covariance.h). Observation::descriptors are the matched left
+  // rows. Every feature gets a FeatureMeasurement with a status.
+  // Asserts descriptors are CV_32F with one row per keypoint and equal widths.
+  StereoResult Measure(const std::vector<FeatureKeypoints>& features,
+                       const std::vector<cv::KeyPoint>& right_keypoints,
+                       const cv::Mat& right_descriptors) const;
+  StereoResult Measure(const std::vector<FeatureKeypoints>& features,
+                       const RightFeatures& right) const {
+    return Measure(features, right.keypoints, right.descriptors);
+  }
+
+  const StereoRig& rig() const { return rig_; }
+  const StereoOptions& options() const { return options_; }
+
+ private:
+  StereoRig rig_;
+  StereoOptions options_;
+};
+
+}  // namespace salsa::stereo
