@@ -21,6 +21,7 @@ find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
 include(cmake/salsa_module.cmake)

@@ -9,7 +9,7 @@ add_library(salsa_harness STATIC ${harness_srcs})
 target_include_directories(salsa_harness PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(salsa_harness PUBLIC
   salsa_core salsa_sim salsa_harness_metrics salsa_harness_io
-  yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+  yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt Threads::Threads)
 if(TARGET opencv_saliency)
   target_link_libraries(salsa_harness PUBLIC opencv_saliency)
   target_compile_definitions(salsa_harness PUBLIC SALSA_HAVE_CV_SALIENCY=1)

@@ -1,0 +1,158 @@
+// `salsa record SCENARIO`: drives the whole path and writes the sensor stream
+// with its ground truth as a dataset folder (README "Datasets"). index.json is
+// written last: a folder without it is incomplete.
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <string>
+
+#include "core/geometry/angles.h"
+#include "harness/commands.h"
+#include "harness/errors.h"
+#include "harness/interrupt.h"
+#include "harness/output_dir.h"
+#include "harness/progress.h"
+#include "harness/provenance.h"
+#include "harness/scenario.h"
+#include "harness/sensor_loop.h"
+#include "harness/truth_images.h"
+#include "harness/tum.h"
+#include "harness/world_loader.h"
+
+namespace salsa::harness {
+namespace {
+
+std::string Num(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : "nan"; }
+
+std::string RangesRow(int scan, const Tick& t, const std::vector<double>& ranges) {
+  std::string row = fmt::format("{},{},{}", scan, t.index, Num(t.t_s));
+  for (double r : ranges) row += "," + Num(r);
+  return row + "\n";
+}
+
+std::string OdometryRow(const Tick& t, const sim::OdometryReading& u) {
+  return fmt::format("{},{},{},{}\n", Num(t.t_s), Num(u.drot1_rad), Num(u.dtrans_m), Num(u.drot2_rad));
+}
+
+// Object ids as a 16-bit PNG: stored value = id + 16 (ids >= -16 fit).
+cv::Mat ObjectIdsPng(const cv::Mat& ids) {
+  cv::Mat out;
+  ids.convertTo(out, CV_16U, 1.0, 16.0);
+  return out;
+}
+
+}  // namespace
+
+int RunRecord(const CommonArgs& args) {
+  const Scenario sc = LoadScenario(args.scenario, args.overrides);
+  sim::World world = LoadWorld(sc);
+  SensorLoop loop(sc);
+  const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "record") : args.out_dir);
+
+  std::string frames = "frame,tick,t_s,left,right,depth,object_ids,x_m,y_m,theta_rad\n";
+  const std::string beams_header = [&] {
+    std::string h = "scan,tick,t_s";
+    for (int i = 0; i < sc.laser.beams; ++i) h += fmt::format(",r{}", i);
+    return h + "\n";
+  }();
+  std::string scans = beams_header, scans_truth = beams_header;
+  std::string odometry = "t_s,drot1_rad,dtrans_m,drot2_rad\n";
+  std::string odometry_truth = odometry;
+  std::vector<TumPose> truth_track;
+
+  Progress progress("record: frame", loop.total_camera_frames());
+  int n_scans = 0;
+  Tick t;
+  while (loop.Next(&t)) {
+    ThrowIfInterrupted();
+    world.SetRobotPose(t.truth_pose);
+    truth_track.push_back({t.t_s, t.truth_pose.x_m, t.truth_pose.y_m, t.truth_pose.theta_rad});
+    if (t.index > 0) {
+      odometry += OdometryRow(t, t.odometry);
+      odometry_truth += OdometryRow(t, t.truth_increment);
+    }
+    if (t.laser) {
+      const sim::LaserScan scan = world.CastLaser(loop.laser_noise());
+      scans += RangesRow(n_scans, t, scan.ranges_m);
+      scans_truth += RangesRow(n_scans, t, scan.truth_ranges_m);
+      ++n_scans;
+    }
+    if (t.camera) {
+      const sim::StereoFrame f = world.RenderStereo();
+      const std::string id = fmt::format("{:06d}", t.camera_frame);
+      out.WriteImage("left/" + id + ".png", f.left_bgr);
+      out.WriteImage("right/" + id + ".png", f.right_bgr);
+      out.WriteImage("depth/" + id + ".png", DepthMillimetres(f.depth_m));
+      out.WriteImage("object_ids/" + id + ".png", ObjectIdsPng(f.object_ids));
+      frames += fmt::format("{},{},{},left/{}.png,right/{}.png,depth/{}.png,object_ids/{}.png,{},{},{}\n",
+                            t.camera_frame, t.index, Num(t.t_s), id, id, id, id, Num(t.truth_pose.x_m),
+                            Num(t.truth_pose.y_m), Num(t.truth_pose.theta_rad));
+      progress.Update(t.camera_frame + 1, fmt::format("t {:.1f} s", t.t_s));
+    }
+  }
+  progress.Finish();
+
+  const sim::TruthGrid grid = world.RasterizeTruthGrid(sc.grid.cell_m);
+  out.WriteText("frames.csv", frames);
+  out.WriteText("scans.csv", scans);
+  out.WriteText("scans_truth.csv", scans_truth);
+  out.WriteText("odometry.csv", odometry);
+  out.WriteText("odometry_truth.csv", odometry_truth);
+  out.WriteText("truth_poses.tum", FormatTum(truth_track));
+  out.WriteImage("truth_grid.pgm", TruthGridImage(grid));
+  out.WriteText("truth_grid.yaml",
+                fmt::format("image: truth_grid.pgm\nresolution: {}\norigin: [{}, {}, 0.0]\nnegate: 0\n"
+                            "occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n",
+                            grid.cell_m, grid.origin_x_m, grid.origin_y_m));
+  std::string objects = "index,name,x_m,y_m,z_m\n";
+  for (std::size_t i = 0; i < world.features().size(); ++i) {
+    const auto& f = world.features()[i];
+    objects += fmt::format("{},{},{},{},{}\n", i, f.body_name, Num(f.position_world.x()),
+                           Num(f.position_world.y()), Num(f.position_world.z()));
+  }
+  out.WriteText("objects.csv", objects);
+
+  const auto K = world.intrinsics();
+  nlohmann::ordered_json index = {
+      {"format", "salsa-record-1"},
+      {"scenario", sc.name},
+      {"scene", sc.scene_path.filename().string()},
+      {"seed", sc.seed},
+      {"tick_hz", sc.drive.tick_hz},
+      {"frames", loop.total_camera_frames()},
+      {"scans", n_scans},
+      {"ticks", loop.total_ticks()},
+      {"path_length_m", loop.path_length_m()},
+      {"camera",
+       {{"width_px", sc.camera.width_px}, {"height_px", sc.camera.height_px},
+        {"fx", K.fx}, {"fy", K.fy}, {"cx", K.cx}, {"cy", K.cy},
+        {"baseline_m", sc.camera.baseline_m}, {"height_m", sc.camera.height_m},
+        {"rate_hz", sc.camera.rate_hz},
+        {"mounting", "left camera at robot (0, +baseline/2, height), looking along robot +x; "
+                     "right camera at (0, -baseline/2, height); rectified"}}},
+      {"laser",
+       {{"beams", sc.laser.beams}, {"fov_deg", sc.laser.fov_deg},
+        {"angle_min_rad", sc.laser.AngleMinRad()}, {"angle_increment_rad", sc.laser.AngleIncrementRad()},
+        {"max_range_m", sc.laser.max_range_m}, {"range_noise_m", sc.laser.range_noise_m},
+        {"height_m", sc.laser.height_m}, {"rate_hz", sc.laser.rate_hz}}},
+      {"files",
+       {{"frames.csv", "one row per stereo frame: image paths and the exact robot pose"},
+        {"left/, right/", "rectified stereo pair, 8-bit BGR PNG"},
+        {"depth/", "left camera z-depth, 16-bit PNG, millimetres, 0 = none"},
+        {"object_ids/", "left object-id mask, 16-bit PNG, value = id + 16: id >= 0 indexes objects.csv, "
+                        "-1 none, -2 wall, -3 other, -4 floor"},
+        {"scans.csv", "one row per scan: noisy ranges in metres per beam, nan = no return"},
+        {"scans_truth.csv", "the same beams, exact ranges"},
+        {"odometry.csv", "noisy odometry increment per tick (Thrun's rot1, trans, rot2)"},
+        {"odometry_truth.csv", "the exact increments"},
+        {"truth_poses.tum", "exact robot pose per tick, TUM format (t x y z qx qy qz qw)"},
+        {"truth_grid.pgm, truth_grid.yaml", "truth occupancy grid at laser height, ROS map_server"},
+        {"objects.csv", "the scene's feature_ bodies and their world positions"}}},
+      {"provenance", ProvenanceJson(sc, world.renderer())}};
+  out.WriteJson("index.json", index);
+  std::printf("salsa record: wrote %d frames and %d scans to %s\n", loop.total_camera_frames(), n_scans,
+              out.path().c_str());
+  return kExitPassed;
+}
+
+}  // namespace salsa::harness

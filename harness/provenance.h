@@ -1,0 +1,18 @@
+// Provenance of a run for its reports: salsa's version, the renderer that made
+// the images, the scenario seed and the seed of every noise stream.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "harness/scenario.h"
+#include "harness/sensor_loop.h"
+#include "sim/egl_context.h"
+
+namespace salsa::harness {
+
+nlohmann::ordered_json RendererJson(const sim::RendererInfo& info);
+nlohmann::ordered_json SeedsJson(std::uint64_t scenario_seed, const StreamSeeds& seeds);
+// {version, renderer, seed, seed_streams}
+nlohmann::ordered_json ProvenanceJson(const Scenario& scenario, const sim::RendererInfo& info);
+
+}  // namespace salsa::harness

@@ -1,0 +1,163 @@
+#include "harness/scenario_sections.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace salsa::harness {
+namespace {
+
+// An enum field spelled as one of `names` in YAML.
+template <typename E>
+void EnumField(YamlSection& s, const char* key, E* value,
+               const std::vector<std::pair<const char*, E>>& names) {
+  s.Custom(key, [&](const YAML::Node& n, const std::string& dotted) {
+    std::string allowed;
+    for (const auto& [name, v] : names) {
+      if (n.IsScalar() && n.Scalar() == name) {
+        *value = v;
+        return;
+      }
+      allowed += std::string(allowed.empty() ? "" : ", ") + name;
+    }
+    s.Fail(dotted, "must be one of " + allowed + ", got " + Describe(n));
+  });
+}
+
+}  // namespace
+
+void BindCamera(YamlSection& s, sim::StereoCameraOptions* o) {
+  s.Field("width_px", &o->width_px);
+  s.Field("height_px", &o->height_px);
+  s.Field("fovy_deg", &o->fovy_deg);
+  s.Field("baseline_m", &o->baseline_m);
+  s.Field("height_m", &o->height_m);
+  s.Field("rate_hz", &o->rate_hz);
+  s.Field("shadows", &o->shadows);
+  s.Field("reflections", &o->reflections);
+}
+
+void BindLaser(YamlSection& s, sim::LaserOptions* o) {
+  s.Field("beams", &o->beams);
+  s.Field("fov_deg", &o->fov_deg);
+  s.Field("max_range_m", &o->max_range_m);
+  s.Field("range_noise_m", &o->range_noise_m);
+  s.Field("height_m", &o->height_m);
+  s.Field("rate_hz", &o->rate_hz);
+}
+
+void BindOdometry(YamlSection& s, sim::OdometryOptions* o) {
+  s.Field("alpha1", &o->alpha1);
+  s.Field("alpha2", &o->alpha2);
+  s.Field("alpha3", &o->alpha3);
+  s.Field("alpha4", &o->alpha4);
+  s.Field("scale_error", &o->scale_error);
+  s.Field("heading_drift_rad_per_m", &o->heading_drift_rad_per_m);
+}
+
+void BindDrive(YamlSection& s, sim::DriveOptions* o) {
+  s.Field("speed_mps", &o->speed_mps);
+  s.Field("turn_rate_dps", &o->turn_rate_dps);
+  s.Field("tick_hz", &o->tick_hz);
+}
+
+void BindDetector(YamlSection& s, saliency::DetectorOptions* o) {
+  s.Field("sift_nfeatures", &o->sift_nfeatures);
+  s.Field("sift_octave_layers", &o->sift_octave_layers);
+  s.Field("sift_contrast_threshold", &o->sift_contrast_threshold);
+  s.Field("sift_edge_threshold", &o->sift_edge_threshold);
+  s.Field("sift_sigma", &o->sift_sigma);
+  s.Field("cluster_link_frac", &o->cluster_link_frac);
+  s.Field("min_cluster_keypoints", &o->min_cluster_keypoints);
+  s.Field("hull_margin_px", &o->hull_margin_px);
+  s.Field("canny_low", &o->canny_low);
+  s.Field("canny_high", &o->canny_high);
+  s.Field("close_kernel_px", &o->close_kernel_px);
+  s.Field("min_contour_area_px", &o->min_contour_area_px);
+  s.Field("max_contour_area_frac", &o->max_contour_area_frac);
+  s.Field("min_saturation_for_hue", &o->min_saturation_for_hue);
+  s.Field("sigma_hue_deg", &o->sigma_hue_deg);
+  s.Field("sigma_sat", &o->sigma_sat);
+  s.Field("sigma_val", &o->sigma_val);
+  s.Field("entropy_levels", &o->entropy_levels);
+  s.Field("min_region_px", &o->min_region_px);
+  s.Field("sigma_entropy_frac", &o->sigma_entropy_frac);
+  EnumField<saliency::EntropyMode>(s, "entropy_mode", &o->entropy_mode,
+                                   {{"weighted", saliency::EntropyMode::kWeighted},
+                                    {"normalised_shannon", saliency::EntropyMode::kNormalisedShannon}});
+  s.Field("ring_px", &o->ring_px);
+  s.Field("min_contrast_ratio", &o->min_contrast_ratio);
+  s.Field("min_saliency", &o->min_saliency);
+  s.Field("parallel", &o->parallel);
+}
+
+void BindStereo(YamlSection& s, stereo::StereoOptions* o) {
+  s.Field("max_row_diff_px", &o->max_row_diff_px);
+  s.Field("min_disparity_px", &o->min_disparity_px);
+  s.Field("max_disparity_px", &o->max_disparity_px);
+  s.Field("ratio_test", &o->ratio_test);
+  s.Field("accept_single_candidate", &o->accept_single_candidate);
+  s.Field("max_descriptor_distance", &o->max_descriptor_distance);
+  s.Field("unique_right_matches", &o->unique_right_matches);
+  s.Field("min_stereo_matches", &o->min_stereo_matches);
+  s.Field("diagnose_negative_disparity", &o->diagnose_negative_disparity);
+  s.Field("min_range_m", &o->min_range_m);
+  s.Field("max_range_m", &o->max_range_m);
+  s.Field("disparity_sigma_px", &o->disparity_sigma_px);
+  s.Field("pixel_sigma_px", &o->pixel_sigma_px);
+  EnumField<stereo::PointCovarianceModel>(
+      s, "covariance_model", &o->covariance_model,
+      {{"single_point", stereo::PointCovarianceModel::kSinglePoint},
+       {"median_of_matches", stereo::PointCovarianceModel::kMedianOfMatches}});
+  s.Field("spread_weight", &o->spread_weight);
+  s.Field("covariance_scale", &o->covariance_scale);
+  s.Field("range_sigma_floor_m", &o->range_sigma_floor_m);
+  s.Field("bearing_sigma_floor_rad", &o->bearing_sigma_floor_rad);
+  s.Section("sift", [&](YamlSection& t) {
+    t.Field("max_features", &o->sift.max_features);
+    t.Field("octave_layers", &o->sift.octave_layers);
+    t.Field("contrast_threshold", &o->sift.contrast_threshold);
+    t.Field("edge_threshold", &o->sift.edge_threshold);
+    t.Field("sigma", &o->sift.sigma);
+  });
+}
+
+void BindSlam(YamlSection& s, slam::SlamOptions* o) {
+  s.Section("ekf", [&](YamlSection& e) {
+    e.Field("alpha1", &o->ekf.alpha1);
+    e.Field("alpha2", &o->ekf.alpha2);
+    e.Field("alpha3", &o->ekf.alpha3);
+    e.Field("alpha4", &o->ekf.alpha4);
+    e.Field("min_rot_var_rad2", &o->ekf.min_rot_var_rad2);
+    e.Field("min_trans_var_m2", &o->ekf.min_trans_var_m2);
+  });
+  s.Field("association_gate_chi2", &o->association_gate_chi2);
+  s.Field("new_landmark_gate_chi2", &o->new_landmark_gate_chi2);
+  s.Field("min_descriptor_matches", &o->min_descriptor_matches);
+  s.Field("descriptor_ratio", &o->descriptor_ratio);
+  s.Field("max_descriptors_per_landmark", &o->max_descriptors_per_landmark);
+  s.Field("anchor_descriptors_per_landmark", &o->anchor_descriptors_per_landmark);
+  s.Field("min_new_landmark_descriptors", &o->min_new_landmark_descriptors);
+  s.Field("min_new_landmark_range_m", &o->min_new_landmark_range_m);
+  s.Field("max_new_landmark_range_m", &o->max_new_landmark_range_m);
+  s.Field("loop_min_travel_m", &o->loop_min_travel_m);
+  EnumField<slam::SmootherHistory>(s, "smoother_history", &o->smoother_history,
+                                   {{"none", slam::SmootherHistory::kNone},
+                                    {"pose_marginal", slam::SmootherHistory::kPoseMarginal},
+                                    {"map_conditioned", slam::SmootherHistory::kMapConditioned}});
+}
+
+void BindGrid(YamlSection& s, mapping::GridOptions* o) {
+  s.Field("cell_m", &o->cell_m);
+  s.Field("margin_m", &o->margin_m);
+  s.Field("log_odds_hit", &o->log_odds_hit);
+  s.Field("log_odds_miss", &o->log_odds_miss);
+  s.Field("log_odds_min", &o->log_odds_min);
+  s.Field("log_odds_max", &o->log_odds_max);
+  s.Field("occupied_threshold", &o->occupied_threshold);
+  s.Field("free_threshold", &o->free_threshold);
+  s.Field("update_cell_once_per_scan", &o->update_cell_once_per_scan);
+  s.Field("clear_on_no_return", &o->clear_on_no_return);
+}
+
+}  // namespace salsa::harness

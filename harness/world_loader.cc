@@ -1,0 +1,28 @@
+#include "harness/world_loader.h"
+
+#include <cstdio>
+
+#include "harness/errors.h"
+#include "harness/path_check.h"
+#include "sim/errors.h"
+
+namespace salsa::harness {
+
+sim::World LoadWorld(const Scenario& sc, bool check_path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(sc.scene_path, ec)) {
+    throw InputError(sc.file.string() + ": scene: no such scene file " + sc.scene_path.string());
+  }
+  try {
+    sim::World world = sim::World::Load(sc.scene_path, {sc.camera, sc.laser});
+    for (const auto& w : world.warnings()) std::fprintf(stderr, "salsa: warning: %s\n", w.c_str());
+    if (check_path) ValidatePathInWorld(sc, world);
+    return world;
+  } catch (const sim::InputError& e) {
+    throw InputError(e.what());
+  } catch (const sim::EnvironmentError& e) {
+    throw EnvironmentError(e.what());
+  }
+}
+
+}  // namespace salsa::harness

@@ -1,0 +1,13 @@
+// LoadWorld: the scenario's world with the robot added, its path checked, and
+// the simulator's warnings passed to stderr. Maps the simulator's errors to the
+// harness's (InputError: exit 2, EnvironmentError: exit 3).
+#pragma once
+
+#include "harness/scenario.h"
+#include "sim/world.h"
+
+namespace salsa::harness {
+
+sim::World LoadWorld(const Scenario& scenario, bool check_path = true);
+
+}  // namespace salsa::harness
