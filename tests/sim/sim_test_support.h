@@ -49,7 +49,7 @@ inline std::filesystem::path WriteScene(const std::string& name, const std::stri
 // y = +-2, walls 0.1 m thick and 2.5 m high; a checkered poster on the east
 // wall (feature_east, centre (1.99, 0, 1.2), front face at x = 1.985), a plain
 // one on the north wall (feature_north, centre (0.5, 1.99, 1.0), front face at
-// y = 1.985), and a pillar (cylinder r = 0.2 at (-1, -1)).
+// y = 1.985), a pillar (cylinder r = 0.2 at (-1, -1)) and a ceiling at z = 2.5.
 inline constexpr const char* kBoxRoom = R"(
 <mujoco model="box_room">
   <statistic extent="10" center="0 0 1"/>
@@ -67,6 +67,7 @@ inline constexpr const char* kBoxRoom = R"(
     <geom name="wall_n" type="box" pos="0 2.05 1.25" size="2.1 0.05 1.25" rgba="0.6 0.7 0.7 1"/>
     <geom name="wall_s" type="box" pos="0 -2.05 1.25" size="2.1 0.05 1.25" rgba="0.6 0.7 0.7 1"/>
     <geom name="pillar" type="cylinder" pos="-1 -1 1.25" size="0.2 1.25" rgba="0.3 0.6 0.3 1"/>
+    <geom name="ceiling" type="box" pos="0 0 2.55" size="2.1 2.1 0.05" rgba="0.9 0.9 0.9 1"/>
     <body name="feature_east" pos="1.99 0 1.2" xyaxes="0 -1 0 0 0 1">
       <geom type="box" size="0.3 0.2 0.005" material="poster"/>
     </body>

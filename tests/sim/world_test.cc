@@ -32,14 +32,16 @@ TEST_F(WorldTest, LoadsSceneFindsFeaturesAndReportsRenderer) {
 
 TEST_F(WorldTest, ClassifiesGeomsByNameConvention) {
   World world = World::Load(WriteScene("classes", kBoxRoom), WorldOptions{});
-  // Geom order follows the file: floor, four walls, pillar, two posters, then the robot.
+  // Geom order: worldbody geoms (floor, four walls, pillar, ceiling), the two
+  // posters, then the robot.
   EXPECT_EQ(world.GeomClass(0), kFloor);
   EXPECT_EQ(world.GeomClass(1), kWall);
   EXPECT_EQ(world.GeomClass(5), kOther);
-  EXPECT_EQ(world.GeomClass(6), 0);
-  EXPECT_EQ(world.GeomClass(7), 1);
-  EXPECT_EQ(world.GeomName(8), "robot_base");
-  EXPECT_EQ(world.GeomClass(8), kNone);
+  EXPECT_EQ(world.GeomClass(6), kOther);
+  EXPECT_EQ(world.GeomClass(7), 0);
+  EXPECT_EQ(world.GeomClass(8), 1);
+  EXPECT_EQ(world.GeomName(9), "robot_base");
+  EXPECT_EQ(world.GeomClass(9), kNone);
 }
 
 TEST_F(WorldTest, MissingFileIsAnInputErrorNamingIt) {
