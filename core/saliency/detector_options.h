@@ -1,0 +1,65 @@
+// DetectorOptions: every choice of the salient-feature detector (paper §2–4,
+// PAPER_NOTES.md), with its default and unit. Pixel quantities are in pixels of
+// the input image; HSV values use the scales of hsv.h (H degrees, S and V 0–255).
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace salsa::saliency {
+
+// How E_i is computed from the neighbouring centre points (PAPER_NOTES §3.1).
+enum class EntropyMode {
+  kWeighted,            // E_i = -Σ_j p_j ln p_j, p_j = exp(-d_j² / 2σ_e²) (the paper's form)
+  kNormalisedShannon,   // q_j = p_j / Σ_k p_k over the neighbours and the centre itself; E_i = -Σ_j q_j ln q_j
+};
+
+struct DetectorOptions {
+  // --- SIFT (cv::SIFT::create arguments), on the grey image. ---
+  int sift_nfeatures = 0;                 // count; keep the n best keypoints, 0 = all
+  int sift_octave_layers = 3;             // layers per octave
+  double sift_contrast_threshold = 0.04;  // DoG contrast threshold (OpenCV's scale)
+  double sift_edge_threshold = 10.0;      // principal-curvature ratio to reject edge responses
+  double sift_sigma = 1.6;                // px; Gaussian sigma of octave 0
+
+  // --- Keypoint clusters (§2.1). ---
+  double cluster_link_frac = 0.04;  // × image width = px; keypoints closer than this are linked
+  int min_cluster_keypoints = 6;    // count; smaller linked groups are not clusters
+  double hull_margin_px = 8.0;      // px; the cluster's convex hull is grown by this much
+
+  // --- Contours (§2.1). ---
+  double canny_low = 50.0;             // grey levels; Canny hysteresis low threshold
+  double canny_high = 150.0;           // grey levels; Canny hysteresis high threshold
+  int close_kernel_px = 3;             // px; side of the square closing kernel on the edges, 1 = none
+  double min_contour_area_px = 400.0;  // px²; smaller filled outer contours are dropped
+  double max_contour_area_frac = 0.5;  // of the image area; larger filled outer contours are dropped
+
+  // --- HSV (§2.2). ---
+  int min_saturation_for_hue = 30;  // S (0–255); below it hue is undefined: no hue histogram,
+                                    // hue uniformity 0, no hue entropy region
+
+  // --- Uniformity (Eq. 1–3). ---
+  double sigma_hue_deg = 8.0;  // degrees; error bound σ_u of the hue channel
+  double sigma_sat = 12.0;     // S units (0–255); error bound σ_u of the saturation channel
+  double sigma_val = 12.0;     // V units (0–255); error bound σ_u of the value channel
+
+  // --- Entropy (Eq. 4). ---
+  int entropy_levels = 16;               // count; each channel is quantised into this many levels
+  int min_region_px = 12;                // px; equal-level regions at least this big give a centre point
+  double sigma_entropy_frac = 0.03;      // × image width = σ_e in px; neighbours within 3σ_e
+  EntropyMode entropy_mode = EntropyMode::kWeighted;  // form of E_i
+
+  // --- Selection (§4.2). ---
+  int ring_px = 10;                 // px; the surround is dilate(R, ring_px) \ R (elliptic kernel)
+  double min_contrast_ratio = 2.0;  // keep R when s_in >= this × s_out
+  double min_saliency = 0.05;       // saliency (0–1); and when s_in >= this
+
+  // --- Execution. ---
+  bool parallel = true;  // run the HSV channels of uniformity/entropy with cv::parallel_for_
+                         // (threads as set by cv::setNumThreads); results do not change
+
+  // nullopt when valid; otherwise a message naming the first broken field and its value.
+  std::optional<std::string> Validate() const;
+};
+
+}  // namespace salsa::saliency

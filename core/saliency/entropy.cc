@@ -1,0 +1,159 @@
+#include "core/saliency/entropy.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "core/saliency/level_regions.h"
+
+namespace salsa::saliency {
+namespace {
+
+template <typename T>
+void QuantiseRows(const cv::Mat& channel, int bins, int levels, const cv::Mat& valid, cv::Mat& out) {
+  std::vector<uchar> lut(static_cast<size_t>(bins));
+  for (int g = 0; g < bins; ++g) lut[g] = static_cast<uchar>(g * levels / bins);
+  for (int r = 0; r < channel.rows; ++r) {
+    const T* g = channel.ptr<T>(r);
+    const uchar* m = valid.empty() ? nullptr : valid.ptr<uchar>(r);
+    uchar* o = out.ptr<uchar>(r);
+    for (int c = 0; c < channel.cols; ++c) {
+      o[c] = (m == nullptr || m[c]) ? lut[g[c]] : kExcludedLevel;
+    }
+  }
+}
+
+void DivideByMax(cv::Mat& m) {
+  double mx = 0.0;
+  cv::minMaxLoc(m, nullptr, &mx);
+  if (mx > 0.0) m *= 1.0 / mx;
+}
+
+}  // namespace
+
+cv::Mat QuantiseLevels(const cv::Mat& channel, int bins, int levels, const cv::Mat& valid) {
+  assert(levels >= 1 && levels < kExcludedLevel);
+  cv::Mat out(channel.size(), CV_8U);
+  if (channel.depth() == CV_8U) {
+    QuantiseRows<uchar>(channel, bins, levels, valid, out);
+  } else {
+    assert(channel.depth() == CV_16U);
+    QuantiseRows<uint16_t>(channel, bins, levels, valid, out);
+  }
+  return out;
+}
+
+std::vector<double> CentreEntropies(const std::vector<cv::Point2d>& centres, double sigma_px,
+                                    EntropyMode mode) {
+  assert(sigma_px > 0.0);
+  std::vector<double> entropy(centres.size(), 0.0);
+  if (centres.empty()) return entropy;
+  const double radius = 3.0 * sigma_px;
+  const double radius2 = radius * radius;
+  const double inv_2s2 = 1.0 / (2.0 * sigma_px * sigma_px);
+
+  // Uniform grid with cells of side `radius`: neighbours lie in the 3×3 cells around.
+  double min_x = centres[0].x, min_y = centres[0].y, max_x = min_x, max_y = min_y;
+  for (const auto& p : centres) {
+    min_x = std::min(min_x, p.x);
+    min_y = std::min(min_y, p.y);
+    max_x = std::max(max_x, p.x);
+    max_y = std::max(max_y, p.y);
+  }
+  const int nx = static_cast<int>((max_x - min_x) / radius) + 1;
+  const int ny = static_cast<int>((max_y - min_y) / radius) + 1;
+  auto cell_of = [&](const cv::Point2d& p, int& cx, int& cy) {
+    cx = std::min(nx - 1, static_cast<int>((p.x - min_x) / radius));
+    cy = std::min(ny - 1, static_cast<int>((p.y - min_y) / radius));
+  };
+  // Counting sort of the centres by cell.
+  std::vector<int> start(static_cast<size_t>(nx) * ny + 1, 0);
+  std::vector<int> cell(centres.size());
+  for (size_t i = 0; i < centres.size(); ++i) {
+    int cx, cy;
+    cell_of(centres[i], cx, cy);
+    cell[i] = cy * nx + cx;
+    ++start[cell[i] + 1];
+  }
+  for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  std::vector<int> order(centres.size());
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (size_t i = 0; i < centres.size(); ++i) order[fill[cell[i]]++] = static_cast<int>(i);
+  }
+
+  for (size_t i = 0; i < centres.size(); ++i) {
+    const cv::Point2d& pi = centres[i];
+    const int cx = cell[i] % nx, cy = cell[i] / nx;
+    double sum_p = 0.0, sum_plogp = 0.0;  // Σ p_j and −Σ p_j ln p_j over j ≠ i
+    for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y) {
+      for (int x = std::max(0, cx - 1); x <= std::min(nx - 1, cx + 1); ++x) {
+        const int k = y * nx + x;
+        for (int t = start[k]; t < start[k + 1]; ++t) {
+          const int j = order[t];
+          if (j == static_cast<int>(i)) continue;
+          const double dx = centres[j].x - pi.x, dy = centres[j].y - pi.y;
+          const double d2 = dx * dx + dy * dy;
+          if (d2 > radius2) continue;
+          const double e = d2 * inv_2s2;  // −ln p_j
+          const double p = std::exp(-e);
+          sum_p += p;
+          sum_plogp += p * e;
+        }
+      }
+    }
+    if (mode == EntropyMode::kWeighted) {
+      entropy[i] = sum_plogp;
+    } else {
+      const double z = 1.0 + sum_p;  // the centre itself has p = 1, −1·ln 1 = 0
+      entropy[i] = std::log(z) + sum_plogp / z;
+    }
+  }
+  return entropy;
+}
+
+cv::Mat EntropyMap(const cv::Mat& levels, int min_region_px, double sigma_px, EntropyMode mode) {
+  const LevelRegions regions = LabelLevelRegions(levels);
+  std::vector<cv::Point2d> centres;
+  std::vector<int> centre_of_region(regions.area_px.size(), -1);
+  for (size_t k = 0; k < regions.area_px.size(); ++k) {
+    if (regions.area_px[k] >= min_region_px) {
+      centre_of_region[k] = static_cast<int>(centres.size());
+      centres.push_back(regions.centroid[k]);
+    }
+  }
+  const std::vector<double> e = CentreEntropies(centres, sigma_px, mode);
+  std::vector<float> paint(regions.area_px.size(), 0.0f);
+  for (size_t k = 0; k < paint.size(); ++k) {
+    if (centre_of_region[k] >= 0) paint[k] = static_cast<float>(e[centre_of_region[k]]);
+  }
+  cv::Mat out = PaintRegions(regions, paint, levels.size());
+  DivideByMax(out);
+  return out;
+}
+
+EntropyMaps ComputeEntropy(const HsvImage& hsv, const DetectorOptions& options) {
+  const double sigma_px = options.sigma_entropy_frac * hsv.sat.cols;
+  EntropyMaps maps;
+  auto one = [&](int c) {
+    cv::Mat levels;
+    if (c == 0) {
+      levels = QuantiseLevels(hsv.hue_deg, kHueBins, options.entropy_levels, hsv.hue_defined);
+    } else {
+      levels = QuantiseLevels(c == 1 ? hsv.sat : hsv.val, kByteBins, options.entropy_levels);
+    }
+    maps.channel[c] = EntropyMap(levels, options.min_region_px, sigma_px, options.entropy_mode);
+  };
+  if (options.parallel) {
+    cv::parallel_for_(cv::Range(0, 3), [&](const cv::Range& r) {
+      for (int c = r.start; c < r.end; ++c) one(c);
+    });
+  } else {
+    for (int c = 0; c < 3; ++c) one(c);
+  }
+  maps.combined = maps.channel[0] + maps.channel[1] + maps.channel[2];
+  DivideByMax(maps.combined);
+  return maps;
+}
+
+}  // namespace salsa::saliency

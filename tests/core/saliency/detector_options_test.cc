@@ -1,0 +1,80 @@
+#include "core/saliency/detector_options.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace salsa::saliency {
+namespace {
+
+TEST(DetectorOptions, DefaultsAreValid) {
+  EXPECT_FALSE(DetectorOptions{}.Validate().has_value());
+}
+
+TEST(DetectorOptions, DefaultsMatchThePaperNotes) {
+  const DetectorOptions o;
+  EXPECT_DOUBLE_EQ(o.cluster_link_frac, 0.04);
+  EXPECT_EQ(o.min_cluster_keypoints, 6);
+  EXPECT_DOUBLE_EQ(o.sigma_hue_deg, 8.0);
+  EXPECT_DOUBLE_EQ(o.sigma_sat, 12.0);
+  EXPECT_DOUBLE_EQ(o.sigma_val, 12.0);
+  EXPECT_EQ(o.entropy_levels, 16);
+  EXPECT_DOUBLE_EQ(o.sigma_entropy_frac, 0.03);
+  EXPECT_EQ(o.entropy_mode, EntropyMode::kWeighted);
+  EXPECT_DOUBLE_EQ(o.min_contrast_ratio, 2.0);
+  EXPECT_EQ(o.sift_nfeatures, 0);
+}
+
+struct Broken {
+  std::string field;
+  std::function<void(DetectorOptions&)> breaks;
+};
+
+TEST(DetectorOptions, EachBrokenFieldIsNamedWithItsValue) {
+  const std::vector<Broken> cases = {
+      {"sift_nfeatures", [](DetectorOptions& o) { o.sift_nfeatures = -1; }},
+      {"sift_octave_layers", [](DetectorOptions& o) { o.sift_octave_layers = 0; }},
+      {"sift_contrast_threshold", [](DetectorOptions& o) { o.sift_contrast_threshold = -0.1; }},
+      {"sift_edge_threshold", [](DetectorOptions& o) { o.sift_edge_threshold = 0.0; }},
+      {"sift_sigma", [](DetectorOptions& o) { o.sift_sigma = -1.0; }},
+      {"cluster_link_frac", [](DetectorOptions& o) { o.cluster_link_frac = 0.0; }},
+      {"min_cluster_keypoints", [](DetectorOptions& o) { o.min_cluster_keypoints = 0; }},
+      {"hull_margin_px", [](DetectorOptions& o) { o.hull_margin_px = -2.0; }},
+      {"canny_low", [](DetectorOptions& o) { o.canny_low = -1.0; }},
+      {"canny_high", [](DetectorOptions& o) { o.canny_high = 10.0; }},
+      {"close_kernel_px", [](DetectorOptions& o) { o.close_kernel_px = 0; }},
+      {"min_contour_area_px", [](DetectorOptions& o) { o.min_contour_area_px = -5.0; }},
+      {"max_contour_area_frac", [](DetectorOptions& o) { o.max_contour_area_frac = 1.5; }},
+      {"min_saturation_for_hue", [](DetectorOptions& o) { o.min_saturation_for_hue = 300; }},
+      {"sigma_hue_deg", [](DetectorOptions& o) { o.sigma_hue_deg = 0.0; }},
+      {"sigma_sat", [](DetectorOptions& o) { o.sigma_sat = -3.0; }},
+      {"sigma_val", [](DetectorOptions& o) { o.sigma_val = 0.0; }},
+      {"entropy_levels", [](DetectorOptions& o) { o.entropy_levels = 1; }},
+      {"min_region_px", [](DetectorOptions& o) { o.min_region_px = 0; }},
+      {"sigma_entropy_frac", [](DetectorOptions& o) { o.sigma_entropy_frac = 0.0; }},
+      {"entropy_mode", [](DetectorOptions& o) { o.entropy_mode = static_cast<EntropyMode>(7); }},
+      {"ring_px", [](DetectorOptions& o) { o.ring_px = 0; }},
+      {"min_contrast_ratio", [](DetectorOptions& o) { o.min_contrast_ratio = -1.0; }},
+      {"min_saliency", [](DetectorOptions& o) { o.min_saliency = 2.0; }},
+  };
+  for (const Broken& c : cases) {
+    DetectorOptions o;
+    c.breaks(o);
+    const auto error = o.Validate();
+    ASSERT_TRUE(error.has_value()) << c.field;
+    EXPECT_NE(error->find("DetectorOptions." + c.field + " = "), std::string::npos)
+        << c.field << ": " << *error;
+  }
+}
+
+TEST(DetectorOptions, NonFiniteValuesAreRejected) {
+  DetectorOptions o;
+  o.sigma_hue_deg = std::numeric_limits<double>::quiet_NaN();
+  ASSERT_TRUE(o.Validate().has_value());
+  EXPECT_NE(o.Validate()->find("sigma_hue_deg"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace salsa::saliency

@@ -1,0 +1,117 @@
+#include "core/saliency/entropy.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+namespace salsa::saliency {
+namespace {
+
+// Eq. 4 over all pairs, for comparison with the grid.
+std::vector<double> BruteForce(const std::vector<cv::Point2d>& c, double sigma, EntropyMode mode) {
+  std::vector<double> e(c.size(), 0.0);
+  for (size_t i = 0; i < c.size(); ++i) {
+    double sp = 0.0, splp = 0.0;
+    for (size_t j = 0; j < c.size(); ++j) {
+      if (i == j) continue;
+      const double d = std::hypot(c[i].x - c[j].x, c[i].y - c[j].y);
+      if (d > 3.0 * sigma) continue;
+      const double p = std::exp(-d * d / (2.0 * sigma * sigma));
+      sp += p;
+      splp += -p * std::log(p);
+    }
+    if (mode == EntropyMode::kWeighted) {
+      e[i] = splp;
+    } else {
+      // q over the neighbours and the centre itself (p = 1).
+      const double z = 1.0 + sp;
+      double h = -(1.0 / z) * std::log(1.0 / z);
+      for (size_t j = 0; j < c.size(); ++j) {
+        if (i == j) continue;
+        const double d = std::hypot(c[i].x - c[j].x, c[i].y - c[j].y);
+        if (d > 3.0 * sigma) continue;
+        const double q = std::exp(-d * d / (2.0 * sigma * sigma)) / z;
+        h += -q * std::log(q);
+      }
+      e[i] = h;
+    }
+  }
+  return e;
+}
+
+TEST(CentreEntropies, GridEqualsAllPairsOnRandomCentres) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> x(0.0, 640.0), y(0.0, 480.0);
+  std::vector<cv::Point2d> centres(400);
+  for (auto& p : centres) p = {x(rng), y(rng)};
+  for (EntropyMode mode : {EntropyMode::kWeighted, EntropyMode::kNormalisedShannon}) {
+    const auto grid = CentreEntropies(centres, 19.2, mode);
+    const auto brute = BruteForce(centres, 19.2, mode);
+    for (size_t i = 0; i < centres.size(); ++i) EXPECT_NEAR(grid[i], brute[i], 1e-9) << i;
+  }
+}
+
+TEST(CentreEntropies, TwoCentresOneSigmaApart) {
+  const std::vector<cv::Point2d> c = {{0, 0}, {10, 0}};
+  const auto e = CentreEntropies(c, 10.0, EntropyMode::kWeighted);
+  const double p = std::exp(-0.5);
+  EXPECT_NEAR(e[0], -p * std::log(p), 1e-12);
+  EXPECT_NEAR(e[1], e[0], 1e-12);
+  const auto far = CentreEntropies({{0, 0}, {31, 0}}, 10.0, EntropyMode::kWeighted);
+  EXPECT_EQ(far[0], 0.0);  // beyond 3σ: no neighbour
+}
+
+TEST(CentreEntropies, MoreCloseCentresGiveHigherEntropy) {
+  std::vector<cv::Point2d> sparse = {{100, 100}, {140, 100}};
+  std::vector<cv::Point2d> dense;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) dense.push_back({100.0 + 8 * i, 100.0 + 8 * j});
+  for (EntropyMode mode : {EntropyMode::kWeighted, EntropyMode::kNormalisedShannon}) {
+    EXPECT_GT(CentreEntropies(dense, 19.2, mode)[12], CentreEntropies(sparse, 19.2, mode)[0]);
+  }
+}
+
+TEST(ComputeEntropy, ManyColouredRegionIsHigherThanAFlatOne) {
+  // Left half: a grid of small patches in many colours; right half: one flat colour.
+  cv::Mat bgr(120, 240, CV_8UC3, cv::Scalar(90, 140, 200));
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> byte(0, 255);
+  for (int r = 0; r < 120; r += 8)
+    for (int c = 0; c < 120; c += 8)
+      bgr(cv::Rect(c, r, 8, 8)).setTo(cv::Scalar(byte(rng), byte(rng), byte(rng)));
+  DetectorOptions o;
+  const EntropyMaps e = ComputeEntropy(ToHsv(bgr, o.min_saturation_for_hue), o);
+  const double textured = cv::mean(e.combined(cv::Rect(0, 0, 120, 120)))[0];
+  const double flat = cv::mean(e.combined(cv::Rect(130, 0, 110, 120)))[0];
+  EXPECT_GT(textured, 0.3);
+  EXPECT_GT(textured, 5.0 * flat);
+  double lo, hi;
+  cv::minMaxLoc(e.combined, &lo, &hi);
+  EXPECT_GE(lo, 0.0);
+  EXPECT_FLOAT_EQ(static_cast<float>(hi), 1.0f);
+  for (int c = 0; c < 3; ++c) {
+    cv::minMaxLoc(e.channel[c], &lo, &hi);
+    EXPECT_GE(lo, 0.0);
+    EXPECT_LE(hi, 1.0 + 1e-6);
+  }
+}
+
+TEST(ComputeEntropy, UniformImageHasZeroEntropyEverywhere) {
+  const cv::Mat bgr(50, 70, CV_8UC3, cv::Scalar(30, 60, 90));
+  const EntropyMaps e = ComputeEntropy(ToHsv(bgr, 30), DetectorOptions{});
+  EXPECT_EQ(cv::countNonZero(e.combined), 0);
+}
+
+TEST(EntropyMap, RegionsBelowMinimumSizeGetZero) {
+  cv::Mat levels(40, 40, CV_8U, cv::Scalar(0));
+  for (int r = 0; r < 40; r += 2)
+    for (int c = 0; c < 40; c += 2) levels.at<uchar>(r, c) = 1;  // single-pixel specks
+  const cv::Mat e = EntropyMap(levels, 4, 5.0, EntropyMode::kWeighted);
+  for (int r = 0; r < 40; r += 2)
+    for (int c = 0; c < 40; c += 2) EXPECT_EQ(e.at<float>(r, c), 0.0f);
+}
+
+}  // namespace
+}  // namespace salsa::saliency

@@ -1,0 +1,215 @@
+#include "core/saliency/feature_detector.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "core/saliency/candidates.h"
+#include "tests/core/saliency/synthetic_scene.h"
+
+namespace salsa::saliency {
+namespace {
+
+// Fraction of rect covered by the candidate's mask.
+double Coverage(const cv::Rect& bbox, const cv::Mat& mask, const cv::Rect& rect, cv::Size image) {
+  const cv::Mat full = FullImageMask(mask, bbox, image);
+  return cv::countNonZero(full(rect)) / static_cast<double>(rect.area());
+}
+
+void ExpectNoNan(const DetectionResult& r) {
+  for (const auto& c : r.candidates) {
+    EXPECT_TRUE(std::isfinite(c.s_in) && std::isfinite(c.s_out) && std::isfinite(c.ratio));
+  }
+}
+
+TEST(FeatureDetector, SelectsThePostersAndRejectsAPatchInWallColours) {
+  const testing::SyntheticScene scene = testing::MakeSyntheticRoom();
+  const FeatureDetector detector{DetectorOptions{}};
+  const DetectionResult r = detector.Detect(scene.bgr);
+  ExpectNoNan(r);
+  for (const cv::Rect& poster : scene.posters) {
+    bool found = false;
+    for (const SalientFeature& f : r.features) {
+      found = found || Coverage(f.bbox, f.mask, poster, scene.bgr.size()) > 0.8;
+    }
+    EXPECT_TRUE(found) << "poster " << poster;
+  }
+  // The camouflage patch must be a candidate (it is textured) yet not selected.
+  int patch_candidates = 0;
+  for (const ScoredCandidate& c : r.candidates) {
+    if (Coverage(c.bbox, c.mask, scene.camouflage, scene.bgr.size()) < 0.3) continue;
+    ++patch_candidates;
+    EXPECT_FALSE(c.selected) << "s_in " << c.s_in << " s_out " << c.s_out << " ratio " << c.ratio;
+  }
+  EXPECT_GE(patch_candidates, 1);
+  EXPECT_EQ(r.num_selected, static_cast<int>(r.features.size()));
+  EXPECT_EQ(r.num_candidates, static_cast<int>(r.candidates.size()));
+  for (const SalientFeature& f : r.features) {
+    EXPECT_EQ(f.mask.size(), f.bbox.size());
+    EXPECT_EQ(f.descriptors.rows, static_cast<int>(f.keypoints.size()));
+    EXPECT_GT(f.keypoints.size(), 0u);
+    EXPECT_GE(f.ratio, DetectorOptions{}.min_contrast_ratio);
+  }
+}
+
+TEST(FeatureDetector, ShannonEntropyModeAlsoSelectsThePosters) {
+  const testing::SyntheticScene scene = testing::MakeSyntheticRoom();
+  DetectorOptions o;
+  o.entropy_mode = EntropyMode::kNormalisedShannon;
+  const DetectionResult r = FeatureDetector(o).Detect(scene.bgr);
+  EXPECT_EQ(r.num_selected, static_cast<int>(scene.posters.size()));
+}
+
+TEST(FeatureDetector, DebugMapsAreFilledOnlyWhenAsked) {
+  const testing::SyntheticScene scene = testing::MakeSyntheticRoom({320, 240});
+  const FeatureDetector detector{DetectorOptions{}};
+  DetectionDebug debug;
+  const DetectionResult with = detector.Detect(scene.bgr, &debug);
+  const cv::Size size = scene.bgr.size();
+  for (const cv::Mat* m : {&debug.hue_deg, &debug.sat, &debug.val, &debug.uniformity_combined,
+                           &debug.entropy_combined, &debug.saliency, &debug.candidates.feature_mask,
+                           &debug.candidates.cluster_mask, &debug.candidates.contour_mask}) {
+    EXPECT_EQ(m->size(), size);
+  }
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_EQ(debug.uniformity_feature[c].size(), size);
+    EXPECT_EQ(debug.uniformity_background[c].size(), size);
+    EXPECT_EQ(debug.entropy[c].size(), size);
+  }
+  EXPECT_EQ(debug.candidates.keypoints.size(), static_cast<size_t>(with.num_keypoints));
+  double lo, hi;
+  cv::minMaxLoc(debug.saliency, &lo, &hi);
+  EXPECT_GE(lo, 0.0);
+  EXPECT_LE(hi, 1.0);
+  // Same answer without debug.
+  const DetectionResult without = detector.Detect(scene.bgr);
+  EXPECT_EQ(without.num_selected, with.num_selected);
+  EXPECT_EQ(without.num_candidates, with.num_candidates);
+}
+
+TEST(FeatureDetector, TimingsAreFilled) {
+  const testing::SyntheticScene scene = testing::MakeSyntheticRoom({320, 240});
+  const DetectionResult r = FeatureDetector(DetectorOptions{}).Detect(scene.bgr);
+  EXPECT_GT(r.timings.sift_ms, 0.0);
+  EXPECT_GT(r.timings.total_ms, r.timings.sift_ms);
+}
+
+TEST(FeatureDetector, SerialAndParallelGiveTheSameResult) {
+  const testing::SyntheticScene scene = testing::MakeSyntheticRoom({320, 240});
+  DetectorOptions serial;
+  serial.parallel = false;
+  const DetectionResult a = FeatureDetector(serial).Detect(scene.bgr);
+  const DetectionResult b = FeatureDetector(DetectorOptions{}).Detect(scene.bgr);
+  ASSERT_EQ(a.candidates.size(), b.candidates.size());
+  for (size_t k = 0; k < a.candidates.size(); ++k) {
+    EXPECT_EQ(a.candidates[k].s_in, b.candidates[k].s_in);
+    EXPECT_EQ(a.candidates[k].selected, b.candidates[k].selected);
+  }
+}
+
+TEST(FeatureDetector, InvalidOptionsThrowNamingTheField) {
+  DetectorOptions o;
+  o.ring_px = -3;
+  try {
+    FeatureDetector d(o);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ring_px"), std::string::npos);
+  }
+}
+
+TEST(FeatureDetector, DegenerateImagesGiveNoFeaturesAndNoNan) {
+  const FeatureDetector detector{DetectorOptions{}};
+  const std::vector<cv::Mat> images = {
+      cv::Mat(480, 640, CV_8UC3, cv::Scalar(120, 150, 180)),  // uniform colour
+      cv::Mat::zeros(480, 640, CV_8UC3),                      // all black
+      cv::Mat(480, 640, CV_8UC3, cv::Scalar(255, 255, 255)),  // all white
+      cv::Mat(1, 1, CV_8UC3, cv::Scalar(10, 20, 30)),         // 1×1
+      cv::Mat(8, 8, CV_8UC3, cv::Scalar(10, 20, 30)),         // 8×8
+      cv::Mat(2, 300, CV_8UC3, cv::Scalar(0, 0, 255)),        // a thin strip
+  };
+  for (const cv::Mat& img : images) {
+    DetectionDebug debug;
+    const DetectionResult r = detector.Detect(img, &debug);
+    EXPECT_EQ(r.num_selected, 0) << img.size();
+    EXPECT_EQ(cv::countNonZero(debug.saliency != debug.saliency), 0) << "NaN in saliency";
+    ExpectNoNan(r);
+  }
+}
+
+TEST(FeatureDetector, RandomTinyImagesNeverCrashOrGiveNan) {
+  const FeatureDetector detector{DetectorOptions{}};
+  for (cv::Size s : {cv::Size(1, 1), cv::Size(3, 2), cv::Size(8, 8), cv::Size(17, 15),
+                     cv::Size(40, 30)}) {
+    cv::Mat img(s, CV_8UC3);
+    cv::randu(img, 0, 256);
+    DetectionDebug debug;
+    const DetectionResult r = detector.Detect(img, &debug);
+    ExpectNoNan(r);
+    EXPECT_EQ(cv::countNonZero(debug.saliency != debug.saliency), 0);
+  }
+}
+
+TEST(FeatureDetector, NoKeypointsAndNoContoursGiveNoCandidates) {
+  // A smooth gradient: no SIFT keypoint, no closed contour.
+  cv::Mat img(240, 320, CV_8UC3);
+  for (int c = 0; c < img.cols; ++c) img.col(c).setTo(cv::Scalar(100, 120, 60 + c / 4));
+  const DetectionResult r = FeatureDetector(DetectorOptions{}).Detect(img);
+  EXPECT_EQ(r.num_candidates, 0);
+  EXPECT_EQ(r.num_selected, 0);
+}
+
+TEST(FeatureDetector, GreyInputIsTakenAsColourlessBgr) {
+  const testing::SyntheticScene scene = testing::MakeSyntheticRoom({320, 240});
+  cv::Mat grey;
+  cv::cvtColor(scene.bgr, grey, cv::COLOR_BGR2GRAY);
+  DetectionDebug debug;
+  const DetectionResult r = FeatureDetector(DetectorOptions{}).Detect(grey, &debug);
+  EXPECT_EQ(cv::countNonZero(debug.hue_defined), 0);
+  EXPECT_EQ(cv::countNonZero(debug.sat), 0);
+  EXPECT_GT(r.num_keypoints, 0);
+  ExpectNoNan(r);
+}
+
+TEST(FeatureDetector, BgraInputGivesTheSameAsBgr) {
+  const testing::SyntheticScene scene = testing::MakeSyntheticRoom({320, 240});
+  cv::Mat bgra;
+  cv::cvtColor(scene.bgr, bgra, cv::COLOR_BGR2BGRA);
+  const FeatureDetector detector{DetectorOptions{}};
+  EXPECT_EQ(detector.Detect(bgra).num_selected, detector.Detect(scene.bgr).num_selected);
+}
+
+TEST(FeatureDetector, EmptyOrWrongDepthOrChannelsThrow) {
+  const FeatureDetector detector{DetectorOptions{}};
+  EXPECT_THROW(detector.Detect(cv::Mat()), std::invalid_argument);
+  EXPECT_THROW(detector.Detect(cv::Mat::zeros(20, 20, CV_32FC3)), std::invalid_argument);
+  EXPECT_THROW(detector.Detect(cv::Mat::zeros(20, 20, CV_16UC1)), std::invalid_argument);
+  EXPECT_THROW(detector.Detect(cv::Mat::zeros(20, 20, CV_8UC2)), std::invalid_argument);
+}
+
+TEST(ComputeCandidates, MasksAreBboxLocalAndLabelsMatch) {
+  const testing::SyntheticScene scene = testing::MakeSyntheticRoom();
+  cv::Mat grey;
+  cv::cvtColor(scene.bgr, grey, cv::COLOR_BGR2GRAY);
+  const Candidates c = ComputeCandidates(grey, DetectorOptions{});
+  ASSERT_GE(c.regions.size(), 3u);
+  EXPECT_EQ(c.descriptors.rows, static_cast<int>(c.keypoints.size()));
+  int covered = 0;
+  for (size_t k = 0; k < c.regions.size(); ++k) {
+    const Candidate& r = c.regions[k];
+    EXPECT_EQ(r.mask.size(), r.bbox.size());
+    EXPECT_EQ(cv::countNonZero(r.mask), r.area_px);
+    EXPECT_EQ(cv::countNonZero(c.labels(r.bbox) == static_cast<int>(k + 1)), r.area_px);
+    covered += r.area_px;
+    for (int i : r.keypoint_indices) {
+      const cv::Point p(cvRound(c.keypoints[i].pt.x), cvRound(c.keypoints[i].pt.y));
+      EXPECT_EQ(c.labels.at<int>(p), static_cast<int>(k + 1));
+    }
+  }
+  EXPECT_EQ(covered, cv::countNonZero(c.feature_mask));
+}
+
+}  // namespace
+}  // namespace salsa::saliency
