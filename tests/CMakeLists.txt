@@ -7,8 +7,14 @@ salsa_tests(test_core_mapping tests/core/mapping salsa_core_mapping)
 salsa_tests(test_sim tests/sim salsa_sim)
 salsa_tests(test_harness_metrics tests/harness/metrics salsa_harness_metrics)
 salsa_tests(test_harness_io tests/harness/io salsa_harness_io)
+salsa_tests(test_harness_figures tests/harness/figures salsa_harness_figures)
 salsa_tests(test_harness tests/harness salsa_harness)
 
 if(SALSA_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+# The CLI tests run the real `salsa` binary.
+if(TARGET test_harness)
+  add_dependencies(test_harness salsa)
 endif()
