@@ -22,12 +22,14 @@ class StereoMeasurer {
   // keypoints with |v - v_r| <= max_row_diff_px and min_disparity_px <= d =
   // u - u_r <= max_disparity_px (a row-bucketed search): the best two by L2
   // descriptor distance, the ratio test, max_descriptor_distance, and per
-  // feature a right keypoint used once. Each match is triangulated (see
-  // triangulation.h); the feature's point is the component-wise median of its
-  // matched points (kCameraPoint) or the triangulation of their median (u, v, d)
-  // (kPixelDisparity; for points at one depth the two agree); range, bearing and covariance follow in the robot frame
-  // (measurement_covariance.h). Observation::descriptors are the matched left
-  // rows. Every feature gets a FeatureMeasurement with a status.
+  // feature a right keypoint used once. The feature's point is the
+  // triangulation (triangulation.h) of the median (u, v, d) of its matches
+  // (kPixelDisparity, default) or the component-wise median of the triangulated
+  // matches (kCameraPoint); see MedianSpace. Range, bearing and covariance follow
+  // in the robot frame (measurement_covariance.h). Observation::descriptors are
+  // the matched left rows, in keypoint order. Every input feature gets a
+  // FeatureMeasurement with a status, in input order; kBehindCamera, kTooFar and
+  // kTooClose are checked in that order after the match count.
   // Asserts descriptors are CV_32F with one row per keypoint and equal widths.
   StereoResult Measure(const std::vector<FeatureKeypoints>& features,
                        const std::vector<cv::KeyPoint>& right_keypoints,

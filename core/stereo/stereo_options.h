@@ -26,7 +26,12 @@ enum class PointCovarianceModel {
                       // points at one depth (u and v keep single-point noise)
 };
 
-// Where a feature's median is taken (see StereoMeasurer::Measure).
+// Where a feature's median is taken (see StereoMeasurer::Measure). For points at
+// one depth the two agree exactly. With independent per-keypoint disparity
+// errors, kCameraPoint takes X from one keypoint and Z from another, so the
+// bearing picks up depth noise (≈ tan(bearing)·σ_Z/Z) that no pinhole model of
+// one point has: in the seeded test, mean 2-D NEES ≈ 31 against ≈ 1 for
+// kPixelDisparity. Hence kPixelDisparity is the default.
 enum class MedianSpace {
   kCameraPoint,       // component-wise median of the triangulated (X, Y, Z) points
   kPixelDisparity,    // median u, median v, median d, then one triangulation
@@ -43,7 +48,7 @@ struct StereoOptions {
   bool unique_right_matches = true;  // a right keypoint serves one left keypoint per feature (closest)
   int min_stereo_matches = 3;        // matches a feature needs to be measured
   bool diagnose_negative_disparity = true;  // a failing feature that matches at d <= 0 is kBehindCamera
-  MedianSpace median_space = MedianSpace::kCameraPoint;  // how the feature's point is formed
+  MedianSpace median_space = MedianSpace::kPixelDisparity;  // how the feature's point is formed
 
   // --- accepted ranges (robot frame, x-y plane) ---
   double min_range_m = 0.2;          // closer than this: kTooClose, metres
