@@ -28,8 +28,9 @@ class StereoMeasurer {
   // matches (kCameraPoint); see MedianSpace. Range, bearing and covariance follow
   // in the robot frame (measurement_covariance.h). Observation::descriptors are
   // the matched left rows, in keypoint order. Every input feature gets a
-  // FeatureMeasurement with a status, in input order; kBehindCamera, kTooFar and
-  // kTooClose are checked in that order after the match count.
+  // FeatureMeasurement with a status, in input order: too few matches gives
+  // kTooFewMatches (or kBehindCamera, see StereoStatus); else kTooFar, kTooClose
+  // or kOk by the planar range.
   // Asserts descriptors are CV_32F with one row per keypoint and equal widths.
   StereoResult Measure(const std::vector<FeatureKeypoints>& features,
                        const std::vector<cv::KeyPoint>& right_keypoints,
