@@ -28,7 +28,7 @@
   <visual>
     <global offwidth="640" offheight="480" fovy="60"/>
     <map znear="0.005" zfar="3"/>
-    <quality shadowsize="0"/>
+    <quality shadowsize="0" offsamples="0"/>  <!-- no MSAA: ~3x faster on llvmpipe, edges barely differ -->
     <headlight ambient="0.40 0.40 0.40" diffuse="0.34 0.34 0.34" specular="0 0 0"/>
   </visual>
 
@@ -219,13 +219,14 @@
     <body name="feature_calendar" pos="9.1 5.942 1.2" xyaxes="1 0 0 0 0 1">  <!-- wall y=6, faces -y -->
       <geom name="feature_calendar_print" size="0.35 0.45 0.006" material="mat_calendar"/>
     </body>
-    <!-- Refrigerator against the east wall, door facing -x. Local frame: +z out of the door,
-         +y up, so the door texture shows upright; the frame is the cabinet's centre. -->
-    <body name="feature_fridge" pos="9.63 3.0 0.9" xyaxes="0 -1 0 0 0 1">
-      <geom name="feature_fridge_cabinet" size="0.35 0.9 0.35" material="mat_white_appliance"/>
-      <geom name="feature_fridge_door" pos="0 0 0.354" size="0.345 0.895 0.004" material="mat_fridge_front"/>
-      <geom name="feature_fridge_handle_top" pos="-0.29 0.496 0.383" size="0.012 0.12 0.012" material="mat_steel"/>
-      <geom name="feature_fridge_handle_bottom" pos="-0.29 0.025 0.383" size="0.012 0.21 0.012" material="mat_steel"/>
+    <!-- Refrigerator against the east wall, door facing -x. Local frame: +z out of the door, +y up,
+         so the door texture shows upright. The frame is the centre of the door's front face (what the
+         camera sees and stereo measures), not the cabinet's centroid 0.36 m behind it. -->
+    <body name="feature_fridge" pos="9.272 3.0 0.9" xyaxes="0 -1 0 0 0 1">
+      <geom name="feature_fridge_cabinet" pos="0 0 -0.358" size="0.35 0.9 0.35" material="mat_white_appliance"/>
+      <geom name="feature_fridge_door" pos="0 0 -0.004" size="0.345 0.895 0.004" material="mat_fridge_front"/>
+      <geom name="feature_fridge_handle_top" pos="-0.29 0.496 0.025" size="0.012 0.12 0.012" material="mat_steel"/>
+      <geom name="feature_fridge_handle_bottom" pos="-0.29 0.025 0.025" size="0.012 0.21 0.012" material="mat_steel"/>
     </body>
 
     <body name="kitchen_counter" pos="9.68 4.65 0">
@@ -278,7 +279,8 @@
     </body>
 
     <!-- Books standing on a table against the west wall, spines facing +x; the table is not part
-         of the feature, the body frame is the centre of the books' bounding box. -->
+         of the feature. The body frame is the centre of the books' visible face (the spines, x = 0.56),
+         at the middle of the row in y and z: what the camera sees and stereo measures. -->
     <body name="book_table" pos="0.35 7.8 0">
       <geom name="book_table_top" pos="0 0 0.74" size="0.3 0.7 0.02" material="mat_wood"/>
       <geom name="book_table_leg_1" pos="0.26 0.66 0.36" size="0.025 0.025 0.36" material="mat_wood_dark"/>
@@ -286,46 +288,46 @@
       <geom name="book_table_leg_3" pos="0.26 -0.66 0.36" size="0.025 0.025 0.36" material="mat_wood_dark"/>
       <geom name="book_table_leg_4" pos="-0.26 -0.66 0.36" size="0.025 0.025 0.36" material="mat_wood_dark"/>
     </body>
-    <body name="feature_books" pos="0.441 7.684 0.910">
-      <geom name="books_b00" type="box" pos="0.0238 -0.3620 -0.0150" size="0.0950 0.0225 0.1350" rgba="0.62 0.10 0.10 1" material="mat_book"/>
-      <geom name="books_b00_band_top" type="box" pos="0.1198 -0.3620 0.0714" size="0.0015 0.0191 0.0120" rgba="0.95 0.85 0.45 1" material="mat_book"/>
-      <geom name="books_b00_label" type="box" pos="0.1198 -0.3620 -0.0285" size="0.0015 0.0158 0.0486" rgba="0.95 0.85 0.45 1" material="mat_book"/>
-      <geom name="books_b01" type="box" pos="0.0338 -0.3215 -0.0300" size="0.0850 0.0150 0.1200" rgba="0.10 0.25 0.55 1" material="mat_book"/>
-      <geom name="books_b01_band_top" type="box" pos="0.1198 -0.3215 0.0468" size="0.0015 0.0127 0.0120" rgba="0.95 0.95 0.90 1" material="mat_book"/>
-      <geom name="books_b01_label" type="box" pos="0.1198 -0.3215 -0.0420" size="0.0015 0.0105 0.0432" rgba="0.95 0.95 0.90 1" material="mat_book"/>
-      <geom name="books_b02" type="box" pos="0.0138 -0.2760 -0.0050" size="0.1050 0.0275 0.1450" rgba="0.12 0.42 0.20 1" material="mat_book"/>
-      <geom name="books_b02_band_top" type="box" pos="0.1198 -0.2760 0.0878" size="0.0015 0.0234 0.0120" rgba="0.10 0.10 0.10 1" material="mat_book"/>
-      <geom name="books_b02_label" type="box" pos="0.1198 -0.2760 -0.0195" size="0.0015 0.0192 0.0522" rgba="0.10 0.10 0.10 1" material="mat_book"/>
-      <geom name="books_b03" type="box" pos="0.0388 -0.2280 -0.0400" size="0.0800 0.0175 0.1100" rgba="0.85 0.65 0.10 1" material="mat_book"/>
-      <geom name="books_b03_band_top" type="box" pos="0.1198 -0.2280 0.0304" size="0.0015 0.0149 0.0120" rgba="0.95 0.85 0.45 1" material="mat_book"/>
-      <geom name="books_b03_label" type="box" pos="0.1198 -0.2280 -0.0510" size="0.0015 0.0123 0.0396" rgba="0.95 0.85 0.45 1" material="mat_book"/>
-      <geom name="books_b04" type="box" pos="0.0288 -0.1875 -0.0200" size="0.0900 0.0200 0.1300" rgba="0.15 0.15 0.15 1" material="mat_book"/>
-      <geom name="books_b04_band_top" type="box" pos="0.1198 -0.1875 0.0632" size="0.0015 0.0170 0.0120" rgba="0.95 0.95 0.90 1" material="mat_book"/>
-      <geom name="books_b04_label" type="box" pos="0.1198 -0.1875 -0.0330" size="0.0015 0.0140 0.0468" rgba="0.95 0.95 0.90 1" material="mat_book"/>
-      <geom name="books_b05" type="box" pos="0.0438 -0.1505 -0.0500" size="0.0750 0.0140 0.1000" rgba="0.80 0.35 0.10 1" material="mat_book"/>
-      <geom name="books_b05_band_top" type="box" pos="0.1198 -0.1505 0.0140" size="0.0015 0.0119 0.0120" rgba="0.10 0.10 0.10 1" material="mat_book"/>
-      <geom name="books_b05_label" type="box" pos="0.1198 -0.1505 -0.0600" size="0.0015 0.0098 0.0360" rgba="0.10 0.10 0.10 1" material="mat_book"/>
-      <geom name="books_b06" type="box" pos="0.0188 -0.1085 -0.0100" size="0.1000 0.0250 0.1400" rgba="0.45 0.15 0.45 1" material="mat_book"/>
-      <geom name="books_b06_band_top" type="box" pos="0.1198 -0.1085 0.0796" size="0.0015 0.0213 0.0120" rgba="0.95 0.85 0.45 1" material="mat_book"/>
-      <geom name="books_b06_label" type="box" pos="0.1198 -0.1085 -0.0240" size="0.0015 0.0175 0.0504" rgba="0.95 0.85 0.45 1" material="mat_book"/>
-      <geom name="books_b07" type="box" pos="0.0338 -0.0615 -0.0250" size="0.0850 0.0190 0.1250" rgba="0.05 0.50 0.55 1" material="mat_book"/>
-      <geom name="books_b07_band_top" type="box" pos="0.1198 -0.0615 0.0550" size="0.0015 0.0161 0.0120" rgba="0.95 0.95 0.90 1" material="mat_book"/>
-      <geom name="books_b07_label" type="box" pos="0.1198 -0.0615 -0.0375" size="0.0015 0.0133 0.0450" rgba="0.95 0.95 0.90 1" material="mat_book"/>
-      <geom name="books_b08" type="box" pos="0.0388 -0.0235 -0.0350" size="0.0800 0.0160 0.1150" rgba="0.90 0.88 0.80 1" material="mat_book"/>
-      <geom name="books_b08_band_top" type="box" pos="0.1198 -0.0235 0.0386" size="0.0015 0.0136 0.0120" rgba="0.6 0.1 0.1 1" material="mat_book"/>
-      <geom name="books_b08_label" type="box" pos="0.1198 -0.0235 -0.0465" size="0.0015 0.0112 0.0414" rgba="0.6 0.1 0.1 1" material="mat_book"/>
-      <geom name="books_b09" type="box" pos="0.0088 0.0255 0.0000" size="0.1100 0.0300 0.1500" rgba="0.35 0.20 0.10 1" material="mat_book"/>
-      <geom name="books_b09_band_top" type="box" pos="0.1198 0.0255 0.0960" size="0.0015 0.0255 0.0120" rgba="0.95 0.85 0.45 1" material="mat_book"/>
-      <geom name="books_b09_label" type="box" pos="0.1198 0.0255 -0.0150" size="0.0015 0.0210 0.0540" rgba="0.95 0.85 0.45 1" material="mat_book"/>
-      <geom name="books_b10" type="box" pos="0.0338 0.0765 -0.0300" size="0.0850 0.0180 0.1200" rgba="0.75 0.15 0.35 1" material="mat_book"/>
-      <geom name="books_b10_band_top" type="box" pos="0.1198 0.0765 0.0468" size="0.0015 0.0153 0.0120" rgba="0.95 0.95 0.90 1" material="mat_book"/>
-      <geom name="books_b10_label" type="box" pos="0.1198 0.0765 -0.0420" size="0.0015 0.0126 0.0432" rgba="0.95 0.95 0.90 1" material="mat_book"/>
-      <geom name="books_b11" type="box" pos="0.0238 0.1195 -0.0150" size="0.0950 0.0220 0.1350" rgba="0.20 0.35 0.25 1" material="mat_book"/>
-      <geom name="books_b11_band_top" type="box" pos="0.1198 0.1195 0.0714" size="0.0015 0.0187 0.0120" rgba="0.10 0.10 0.10 1" material="mat_book"/>
-      <geom name="books_b11_label" type="box" pos="0.1198 0.1195 -0.0285" size="0.0015 0.0154 0.0486" rgba="0.10 0.10 0.10 1" material="mat_book"/>
-      <geom name="books_s0" type="box" pos="0.0188 0.2945 -0.1300" size="0.1000 0.0700 0.0200" rgba="0.30 0.30 0.60 1" material="mat_book"/>
-      <geom name="books_s1" type="box" pos="0.0188 0.2945 -0.0950" size="0.0900 0.0650 0.0150" rgba="0.70 0.55 0.20 1" material="mat_book"/>
-      <geom name="books_s2" type="box" pos="-0.0112 0.3095 -0.0550" size="0.1100 0.0750 0.0250" rgba="0.55 0.10 0.15 1" material="mat_book"/>
+    <body name="feature_books" pos="0.560 7.684 0.910">
+      <geom name="books_b00" type="box" pos="-0.0952 -0.3620 -0.0150" size="0.0950 0.0225 0.1350" rgba="0.62 0.10 0.10 1" material="mat_book"/>
+      <geom name="books_b00_band_top" type="box" pos="0.0008 -0.3620 0.0714" size="0.0015 0.0191 0.0120" rgba="0.95 0.85 0.45 1" material="mat_book"/>
+      <geom name="books_b00_label" type="box" pos="0.0008 -0.3620 -0.0285" size="0.0015 0.0158 0.0486" rgba="0.95 0.85 0.45 1" material="mat_book"/>
+      <geom name="books_b01" type="box" pos="-0.0852 -0.3215 -0.0300" size="0.0850 0.0150 0.1200" rgba="0.10 0.25 0.55 1" material="mat_book"/>
+      <geom name="books_b01_band_top" type="box" pos="0.0008 -0.3215 0.0468" size="0.0015 0.0127 0.0120" rgba="0.95 0.95 0.90 1" material="mat_book"/>
+      <geom name="books_b01_label" type="box" pos="0.0008 -0.3215 -0.0420" size="0.0015 0.0105 0.0432" rgba="0.95 0.95 0.90 1" material="mat_book"/>
+      <geom name="books_b02" type="box" pos="-0.1052 -0.2760 -0.0050" size="0.1050 0.0275 0.1450" rgba="0.12 0.42 0.20 1" material="mat_book"/>
+      <geom name="books_b02_band_top" type="box" pos="0.0008 -0.2760 0.0878" size="0.0015 0.0234 0.0120" rgba="0.10 0.10 0.10 1" material="mat_book"/>
+      <geom name="books_b02_label" type="box" pos="0.0008 -0.2760 -0.0195" size="0.0015 0.0192 0.0522" rgba="0.10 0.10 0.10 1" material="mat_book"/>
+      <geom name="books_b03" type="box" pos="-0.0802 -0.2280 -0.0400" size="0.0800 0.0175 0.1100" rgba="0.85 0.65 0.10 1" material="mat_book"/>
+      <geom name="books_b03_band_top" type="box" pos="0.0008 -0.2280 0.0304" size="0.0015 0.0149 0.0120" rgba="0.95 0.85 0.45 1" material="mat_book"/>
+      <geom name="books_b03_label" type="box" pos="0.0008 -0.2280 -0.0510" size="0.0015 0.0123 0.0396" rgba="0.95 0.85 0.45 1" material="mat_book"/>
+      <geom name="books_b04" type="box" pos="-0.0902 -0.1875 -0.0200" size="0.0900 0.0200 0.1300" rgba="0.15 0.15 0.15 1" material="mat_book"/>
+      <geom name="books_b04_band_top" type="box" pos="0.0008 -0.1875 0.0632" size="0.0015 0.0170 0.0120" rgba="0.95 0.95 0.90 1" material="mat_book"/>
+      <geom name="books_b04_label" type="box" pos="0.0008 -0.1875 -0.0330" size="0.0015 0.0140 0.0468" rgba="0.95 0.95 0.90 1" material="mat_book"/>
+      <geom name="books_b05" type="box" pos="-0.0752 -0.1505 -0.0500" size="0.0750 0.0140 0.1000" rgba="0.80 0.35 0.10 1" material="mat_book"/>
+      <geom name="books_b05_band_top" type="box" pos="0.0008 -0.1505 0.0140" size="0.0015 0.0119 0.0120" rgba="0.10 0.10 0.10 1" material="mat_book"/>
+      <geom name="books_b05_label" type="box" pos="0.0008 -0.1505 -0.0600" size="0.0015 0.0098 0.0360" rgba="0.10 0.10 0.10 1" material="mat_book"/>
+      <geom name="books_b06" type="box" pos="-0.1002 -0.1085 -0.0100" size="0.1000 0.0250 0.1400" rgba="0.45 0.15 0.45 1" material="mat_book"/>
+      <geom name="books_b06_band_top" type="box" pos="0.0008 -0.1085 0.0796" size="0.0015 0.0213 0.0120" rgba="0.95 0.85 0.45 1" material="mat_book"/>
+      <geom name="books_b06_label" type="box" pos="0.0008 -0.1085 -0.0240" size="0.0015 0.0175 0.0504" rgba="0.95 0.85 0.45 1" material="mat_book"/>
+      <geom name="books_b07" type="box" pos="-0.0852 -0.0615 -0.0250" size="0.0850 0.0190 0.1250" rgba="0.05 0.50 0.55 1" material="mat_book"/>
+      <geom name="books_b07_band_top" type="box" pos="0.0008 -0.0615 0.0550" size="0.0015 0.0161 0.0120" rgba="0.95 0.95 0.90 1" material="mat_book"/>
+      <geom name="books_b07_label" type="box" pos="0.0008 -0.0615 -0.0375" size="0.0015 0.0133 0.0450" rgba="0.95 0.95 0.90 1" material="mat_book"/>
+      <geom name="books_b08" type="box" pos="-0.0802 -0.0235 -0.0350" size="0.0800 0.0160 0.1150" rgba="0.90 0.88 0.80 1" material="mat_book"/>
+      <geom name="books_b08_band_top" type="box" pos="0.0008 -0.0235 0.0386" size="0.0015 0.0136 0.0120" rgba="0.6 0.1 0.1 1" material="mat_book"/>
+      <geom name="books_b08_label" type="box" pos="0.0008 -0.0235 -0.0465" size="0.0015 0.0112 0.0414" rgba="0.6 0.1 0.1 1" material="mat_book"/>
+      <geom name="books_b09" type="box" pos="-0.1102 0.0255 0.0000" size="0.1100 0.0300 0.1500" rgba="0.35 0.20 0.10 1" material="mat_book"/>
+      <geom name="books_b09_band_top" type="box" pos="0.0008 0.0255 0.0960" size="0.0015 0.0255 0.0120" rgba="0.95 0.85 0.45 1" material="mat_book"/>
+      <geom name="books_b09_label" type="box" pos="0.0008 0.0255 -0.0150" size="0.0015 0.0210 0.0540" rgba="0.95 0.85 0.45 1" material="mat_book"/>
+      <geom name="books_b10" type="box" pos="-0.0852 0.0765 -0.0300" size="0.0850 0.0180 0.1200" rgba="0.75 0.15 0.35 1" material="mat_book"/>
+      <geom name="books_b10_band_top" type="box" pos="0.0008 0.0765 0.0468" size="0.0015 0.0153 0.0120" rgba="0.95 0.95 0.90 1" material="mat_book"/>
+      <geom name="books_b10_label" type="box" pos="0.0008 0.0765 -0.0420" size="0.0015 0.0126 0.0432" rgba="0.95 0.95 0.90 1" material="mat_book"/>
+      <geom name="books_b11" type="box" pos="-0.0952 0.1195 -0.0150" size="0.0950 0.0220 0.1350" rgba="0.20 0.35 0.25 1" material="mat_book"/>
+      <geom name="books_b11_band_top" type="box" pos="0.0008 0.1195 0.0714" size="0.0015 0.0187 0.0120" rgba="0.10 0.10 0.10 1" material="mat_book"/>
+      <geom name="books_b11_label" type="box" pos="0.0008 0.1195 -0.0285" size="0.0015 0.0154 0.0486" rgba="0.10 0.10 0.10 1" material="mat_book"/>
+      <geom name="books_s0" type="box" pos="-0.1002 0.2945 -0.1300" size="0.1000 0.0700 0.0200" rgba="0.30 0.30 0.60 1" material="mat_book"/>
+      <geom name="books_s1" type="box" pos="-0.1002 0.2945 -0.0950" size="0.0900 0.0650 0.0150" rgba="0.70 0.55 0.20 1" material="mat_book"/>
+      <geom name="books_s2" type="box" pos="-0.1302 0.3095 -0.0550" size="0.1100 0.0750 0.0250" rgba="0.55 0.10 0.15 1" material="mat_book"/>
     </body>
 
     <body name="wardrobe" pos="4.0 9.69 0">
