@@ -15,7 +15,7 @@ namespace salsa::sim {
 inline constexpr int kNone = -1;   // background: no geometry behind the pixel
 inline constexpr int kWall = -2;   // a geom whose own name, or an ancestor body's, starts with "wall"
 inline constexpr int kOther = -3;  // any other geom (furniture, door frames, ...)
-inline constexpr int kFloor = -4;  // a plane geom, or a geom / ancestor body named "floor..."
+inline constexpr int kFloor = -4;  // a plane geom, or a geom / ancestor body named exactly "floor"
 
 // A body named feature_<name>: a salient object (DESIGN.md, scene contract 3).
 struct FeatureObject {

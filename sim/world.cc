@@ -37,6 +37,9 @@ bool StartsWith(const char* s, const char* prefix) {
   return s && std::string_view(s).starts_with(prefix);
 }
 
+// "floor" itself (not "floor_lamp"); planes count as floor whatever their name.
+bool IsFloorName(const char* s) { return s && std::string_view(s) == "floor"; }
+
 std::string XmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -167,6 +170,12 @@ World World::Load(const std::filesystem::path& scene_xml, const WorldOptions& op
     }
   }
 
+  // mjrContext's texture arrays hold 100 (although mjMAXTEXTURE says 1000); more overruns memory.
+  constexpr int kMaxTextures = sizeof(mjrContext::texture) / sizeof(mjrContext::texture[0]);
+  if (m->ntex > kMaxTextures) {
+    throw InputError(scene.string() + ": " + std::to_string(m->ntex) + " textures, MuJoCo 2.2.2 renders at most " +
+                     std::to_string(kMaxTextures));
+  }
   // Rendering: exact resolution, no multisampling (speed, determinism).
   m->vis.global.offwidth = options.camera.width_px;
   m->vis.global.offheight = options.camera.height_px;
@@ -221,12 +230,12 @@ World World::Load(const std::filesystem::path& scene_xml, const WorldOptions& op
       continue;
     }
     bool wall = StartsWith(mj_id2name(m, mjOBJ_GEOM, g), "wall");
-    bool floor = m->geom_type[g] == mjGEOM_PLANE || StartsWith(mj_id2name(m, mjOBJ_GEOM, g), "floor");
+    bool floor = m->geom_type[g] == mjGEOM_PLANE || IsFloorName(mj_id2name(m, mjOBJ_GEOM, g));
     int feature = -1;
     for (int b = m->geom_bodyid[g]; b > 0; b = m->body_parentid[b]) {
       if (body_feature[b] >= 0 && feature < 0) feature = body_feature[b];
       wall = wall || StartsWith(mj_id2name(m, mjOBJ_BODY, b), "wall");
-      floor = floor || StartsWith(mj_id2name(m, mjOBJ_BODY, b), "floor");
+      floor = floor || IsFloorName(mj_id2name(m, mjOBJ_BODY, b));
     }
     if (feature >= 0) {
       cls = feature;
