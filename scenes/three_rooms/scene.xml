@@ -18,7 +18,18 @@
      Contract (DESIGN.md, "Scene files"): every visual feature is a body named feature_<name> with its
      frame at the object's visual centre; everything is a box or other solid, never a plane; names
      starting with "robot" are left to the simulator. Posters are thin boxes whose local +z is the
-     outward normal and local +y is up (so the image shows once, upright and unmirrored). -->
+     outward normal and local +y is up (so the image shows once, upright and unmirrored).
+
+     Features (world x, y, z of the frame; the wall each faces):
+       room A: feature_travel (1.4, 0.008, 1.2) +y, feature_abstract (3.6, 0.008, 1.2) +y,
+               feature_chart (4.942, 1.2, 1.2) -x
+       room B: feature_movie (5.058, 1.2, 1.2) +x, feature_map (7.4, 0.008, 1.2) +y,
+               feature_calendar (9.1, 5.942, 1.2) -y, feature_fridge (9.272, 3.0, 0.9) -x (door face)
+       room C: feature_landscape (7.5, 9.992, 1.2) -y, feature_concert (9.992, 8.8, 1.2) -x,
+               feature_chess (0.008, 9.2, 1.2) +x, feature_botanical (1.0, 6.058, 1.2) +y,
+               feature_books (0.56, 7.684, 0.91) +x (spine face)
+     Geom types used: box, cylinder, ellipsoid, sphere. Nothing but the rug (9 mm high) sits below
+     the laser plane at 0.3 m without crossing it. -->
 <mujoco model="three_rooms">
   <compiler angle="radian"/>
 
@@ -204,7 +215,7 @@
     </body>
     <body name="plant_a" pos="4.62 5.58 0">
       <geom name="plant_a_pot" type="cylinder" pos="0 0 0.2" size="0.17 0.2" material="mat_pot"/>
-      <geom name="plant_a_leaves_1" type="ellipsoid" pos="0 0 0.65" size="0.25 0.25 0.35" material="mat_leaf"/>
+      <geom name="plant_a_leaves_1" type="ellipsoid" pos="0 0 0.72" size="0.25 0.25 0.32" material="mat_leaf"/>
       <geom name="plant_a_leaves_2" type="ellipsoid" pos="0.06 -0.05 0.98" size="0.16 0.16 0.22" material="mat_leaf_light"/>
       <geom name="plant_a_leaves_3" type="ellipsoid" pos="-0.08 0.05 0.85" size="0.18 0.14 0.2" material="mat_leaf_light"/>
     </body>
@@ -362,7 +373,7 @@
     </body>
     <body name="plant_c" pos="9.6 9.6 0">
       <geom name="plant_c_pot" type="cylinder" pos="0 0 0.2" size="0.17 0.2" material="mat_pot"/>
-      <geom name="plant_c_leaves_1" type="ellipsoid" pos="0 0 0.65" size="0.25 0.25 0.35" material="mat_leaf"/>
+      <geom name="plant_c_leaves_1" type="ellipsoid" pos="0 0 0.72" size="0.25 0.25 0.32" material="mat_leaf"/>
       <geom name="plant_c_leaves_2" type="ellipsoid" pos="-0.06 -0.05 0.98" size="0.16 0.16 0.22" material="mat_leaf_light"/>
       <geom name="plant_c_leaves_3" type="ellipsoid" pos="0.07 0.06 0.85" size="0.18 0.14 0.2" material="mat_leaf_light"/>
     </body>
