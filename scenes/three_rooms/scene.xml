@@ -28,8 +28,8 @@
        room C: feature_landscape (7.5, 9.992, 1.2) -y, feature_concert (9.992, 8.8, 1.2) -x,
                feature_chess (0.008, 9.2, 1.2) +x, feature_botanical (1.0, 6.058, 1.2) +y,
                feature_books (0.56, 7.684, 0.91) +x (spine face)
-     Geom types used: box, cylinder, ellipsoid, sphere. Nothing but the rug (9 mm high) sits below
-     the laser plane at 0.3 m without crossing it. -->
+     Geom types used: box, cylinder, ellipsoid, sphere. Every piece of furniture crosses the laser
+     plane (z = 0.3 m) except the 9 mm rug; no geom face lies exactly at z = 0.3 m. -->
 <mujoco model="three_rooms">
   <compiler angle="radian"/>
 
