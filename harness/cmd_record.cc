@@ -9,6 +9,7 @@
 #include "core/geometry/angles.h"
 #include "harness/commands.h"
 #include "harness/errors.h"
+#include "harness/io/ros_map_writer.h"
 #include "harness/interrupt.h"
 #include "harness/output_dir.h"
 #include "harness/progress.h"
@@ -16,7 +17,7 @@
 #include "harness/scenario.h"
 #include "harness/sensor_loop.h"
 #include "harness/truth_images.h"
-#include "harness/tum.h"
+#include "harness/io/tum_writer.h"
 #include "harness/world_loader.h"
 
 namespace salsa::harness {
@@ -58,7 +59,7 @@ int RunRecord(const CommonArgs& args) {
   std::string scans = beams_header, scans_truth = beams_header;
   std::string odometry = "t_s,drot1_rad,dtrans_m,drot2_rad\n";
   std::string odometry_truth = odometry;
-  std::vector<TumPose> truth_track;
+  std::vector<TimedPose> truth_track;
 
   Progress progress("record: frame", loop.total_camera_frames());
   int n_scans = 0;
@@ -66,7 +67,7 @@ int RunRecord(const CommonArgs& args) {
   while (loop.Next(&t)) {
     ThrowIfInterrupted();
     world.SetRobotPose(t.truth_pose);
-    truth_track.push_back({t.t_s, t.truth_pose.x_m, t.truth_pose.y_m, t.truth_pose.theta_rad});
+    truth_track.push_back({t.t_s, {t.truth_pose.x_m, t.truth_pose.y_m, t.truth_pose.theta_rad}});
     if (t.index > 0) {
       odometry += OdometryRow(t, t.odometry);
       odometry_truth += OdometryRow(t, t.truth_increment);
@@ -98,12 +99,10 @@ int RunRecord(const CommonArgs& args) {
   out.WriteText("scans_truth.csv", scans_truth);
   out.WriteText("odometry.csv", odometry);
   out.WriteText("odometry_truth.csv", odometry_truth);
-  out.WriteText("truth_poses.tum", FormatTum(truth_track));
-  out.WriteImage("truth_grid.pgm", TruthGridImage(grid));
+  out.WriteText("truth_poses.tum", FormatTumTrajectory(truth_track));
+  out.WriteText("truth_grid.pgm", FormatRosPgm(TruthGridImage(grid)));
   out.WriteText("truth_grid.yaml",
-                fmt::format("image: truth_grid.pgm\nresolution: {}\norigin: [{}, {}, 0.0]\nnegate: 0\n"
-                            "occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n",
-                            grid.cell_m, grid.origin_x_m, grid.origin_y_m));
+                FormatRosMapYaml("truth_grid.pgm", {grid.cell_m, grid.origin_x_m, grid.origin_y_m}));
   std::string objects = "index,name,x_m,y_m,z_m\n";
   for (std::size_t i = 0; i < world.features().size(); ++i) {
     const auto& f = world.features()[i];

@@ -8,6 +8,7 @@
 #include "core/geometry/angles.h"
 #include "harness/commands.h"
 #include "harness/errors.h"
+#include "harness/io/ros_map_writer.h"
 #include "harness/output_dir.h"
 #include "harness/provenance.h"
 #include "harness/scenario.h"
@@ -56,11 +57,9 @@ int RunRender(const RenderArgs& args) {
   out.WriteImage("mask.png", ColourMask(frame.object_ids));
   out.WriteJson("mask_ids.json", MaskLegend(frame.object_ids, world.features()));
   out.WriteImage("scan.png", DrawScanOverGrid(grid, scan));
-  out.WriteImage("truth_grid.pgm", TruthGridImage(grid));
+  out.WriteText("truth_grid.pgm", FormatRosPgm(TruthGridImage(grid)));
   out.WriteText("truth_grid.yaml",
-                fmt::format("image: truth_grid.pgm\nresolution: {}\norigin: [{}, {}, 0.0]\nnegate: 0\n"
-                            "occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n",
-                            grid.cell_m, grid.origin_x_m, grid.origin_y_m));
+                FormatRosMapYaml("truth_grid.pgm", {grid.cell_m, grid.origin_x_m, grid.origin_y_m}));
 
   nlohmann::ordered_json visible = nlohmann::ordered_json::array();
   for (const auto& v : frame.visible) {

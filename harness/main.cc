@@ -24,6 +24,13 @@ std::vector<h::Override> ParseSets(const std::vector<std::string>& sets) {
   return out;
 }
 
+// Error messages are one line: MuJoCo's own span several.
+std::string OneLine(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  for (std::size_t i; (i = s.find('\n')) != std::string::npos;) s.replace(i, 1, "; ");
+  return s;
+}
+
 std::string MetricList() {
   std::string s = "Metric names for thresholds:";
   int col = 0;
@@ -112,10 +119,10 @@ int main(int argc, char** argv) {
       return h::RunDetectEval(eval_args);
     }
   } catch (const h::InputError& e) {
-    std::fprintf(stderr, "salsa: %s\n", e.what());
+    std::fprintf(stderr, "salsa: %s\n", OneLine(e.what()).c_str());
     return h::kExitBadInput;
   } catch (const h::EnvironmentError& e) {
-    std::fprintf(stderr, "salsa: environment: %s\n", e.what());
+    std::fprintf(stderr, "salsa: environment: %s\n", OneLine(e.what()).c_str());
     return h::kExitEnvironment;
   } catch (const h::InterruptedError&) {
     std::fprintf(stderr, "\nsalsa: interrupted; files already written are complete, nothing is half-written\n");

@@ -52,7 +52,7 @@ void BindPath(YamlSection& s, std::vector<sim::Waypoint>* path) {
   if (path->empty()) s.Fail("path", "must list at least one waypoint");
 }
 
-void BindThresholds(YamlSection& s, std::vector<ThresholdSpec>* out) {
+void BindThresholds(YamlSection& s, std::vector<Threshold>* out) {
   s.Custom("thresholds", [&](const YAML::Node& n, const std::string& key) {
     if (!n.IsMap()) s.Fail(key, "must map metric names to {max: v} or {min: v}, got " + Describe(n));
     const auto& known = KnownMetricNames();
@@ -62,7 +62,7 @@ void BindThresholds(YamlSection& s, std::vector<ThresholdSpec>* out) {
       if (std::find(known.begin(), known.end(), metric) == known.end()) {
         s.Fail(mk, "unknown metric (see `salsa run --help` for the metric names)");
       }
-      ThresholdSpec t{metric, std::nullopt, std::nullopt};
+      Threshold t{metric, std::nullopt, std::nullopt};
       YamlSection b(kv.second, mk, s.file());
       if (!kv.second.IsMap()) s.Fail(mk, "must be {max: v} or {min: v}, got " + Describe(kv.second));
       double v = 0;
@@ -107,6 +107,10 @@ Scenario Bind(const YAML::Node& root, const std::filesystem::path& file) {
   top.Section("stereo", [&](YamlSection& s) { BindStereo(s, &sc.stereo); });
   top.Section("slam", [&](YamlSection& s) { BindSlam(s, &sc.slam); });
   top.Section("grid", [&](YamlSection& s) { BindGrid(s, &sc.grid); });
+  top.Section("oracle", [&](YamlSection& s) {
+    s.Field("known_association", &sc.oracle.known_association);
+    s.Field("perfect_odometry", &sc.oracle.perfect_odometry);
+  });
   BindThresholds(top, &sc.thresholds);
   top.Finish();
 

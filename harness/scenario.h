@@ -13,6 +13,7 @@
 #include "core/saliency/detector_options.h"
 #include "core/slam/slam_options.h"
 #include "core/stereo/stereo_options.h"
+#include "harness/io/thresholds.h"
 #include "harness/overrides.h"
 #include "sim/camera_options.h"
 #include "sim/drive.h"
@@ -23,15 +24,16 @@
 
 namespace salsa::harness {
 
-struct ThresholdSpec {
-  std::string metric;          // a metric name from report.json
-  std::optional<double> min;   // passes when value >= min
-  std::optional<double> max;   // passes when value <= max
-};
-
 struct RobotSpec {
   sim::Pose2D start;       // YAML robot.start: {x_m, y_m, heading_deg}
   double radius_m = 0.2;   // the robot's footprint radius: waypoints and segments keep this clear
+};
+
+// Ablation inputs taken from the simulator's ground truth, under names that
+// say so (DESIGN.md: the core never sees ground truth otherwise).
+struct OracleSpec {
+  bool known_association = false;  // the filter is told which object each observation is
+  bool perfect_odometry = false;   // the filter and dead reckoning get the exact increments
 };
 
 struct Scenario {
@@ -53,7 +55,9 @@ struct Scenario {
   slam::SlamOptions slam;
   mapping::GridOptions grid;
 
-  std::vector<ThresholdSpec> thresholds;  // in file order
+  OracleSpec oracle;
+
+  std::vector<Threshold> thresholds;  // in file order; metrics are known names
 };
 
 // Reads, overrides, binds and validates a scenario file. Throws InputError with

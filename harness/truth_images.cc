@@ -81,15 +81,16 @@ cv::Mat DepthMillimetres(const cv::Mat& depth_m) {
 cv::Mat TruthGridImage(const sim::TruthGrid& g) {
   cv::Mat img(g.height, g.width, CV_8U);
   for (int iy = 0; iy < g.height; ++iy) {
-    std::uint8_t* row = img.ptr<std::uint8_t>(g.height - 1 - iy);
+    std::uint8_t* row = img.ptr<std::uint8_t>(iy);
     for (int ix = 0; ix < g.width; ++ix) row[ix] = g.Occupied(ix, iy) ? 0 : 254;
   }
   return img;
 }
 
 cv::Mat DrawScanOverGrid(const sim::TruthGrid& g, const sim::LaserScan& scan, int s) {
-  cv::Mat grey;
-  cv::resize(TruthGridImage(g), grey, cv::Size(g.width * s, g.height * s), 0, 0, cv::INTER_NEAREST);
+  cv::Mat grey, north_up;
+  cv::flip(TruthGridImage(g), north_up, 0);
+  cv::resize(north_up, grey, cv::Size(g.width * s, g.height * s), 0, 0, cv::INTER_NEAREST);
   cv::Mat img;
   cv::cvtColor(grey, img, cv::COLOR_GRAY2BGR);
   auto px = [&](double x, double y) {

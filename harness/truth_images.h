@@ -27,12 +27,12 @@ nlohmann::ordered_json MaskLegend(const cv::Mat& object_ids,
 // depth (inf / NaN).
 cv::Mat DepthMillimetres(const cv::Mat& depth_m);
 
-// The truth grid in ROS map_server convention (CV_8U, occupied 0, free 254),
-// row 0 the grid's highest y.
+// The truth grid as a CV_8U image in map_server values (occupied 0, free 254),
+// laid out as the grid (row 0 is the lowest y; io/ros_map_writer.h flips it).
 cv::Mat TruthGridImage(const sim::TruthGrid& grid);
 
-// The truth grid scaled by `px_per_cell`, with the robot and the scan's returns
-// (red: noisy; green: exact) drawn over it.
+// The truth grid scaled by `px_per_cell`, north up, with the robot and the
+// scan's returns (red: noisy; green: exact) drawn over it.
 cv::Mat DrawScanOverGrid(const sim::TruthGrid& grid, const sim::LaserScan& scan,
                          int px_per_cell = 4);
 

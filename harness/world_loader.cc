@@ -19,7 +19,7 @@ sim::World LoadWorld(const Scenario& sc, bool check_path) {
     if (check_path) ValidatePathInWorld(sc, world);
     return world;
   } catch (const sim::InputError& e) {
-    throw InputError(e.what());
+    throw InputError(sc.file.string() + ": " + e.what());
   } catch (const sim::EnvironmentError& e) {
     throw EnvironmentError(e.what());
   }

@@ -1,0 +1,78 @@
+// `salsa run SCENARIO`: the whole loop in the simulator, scored against ground
+// truth; writes the reports and exits 0 only when every threshold holds.
+#include <fmt/format.h>
+
+#include <cstdio>
+
+#include "harness/commands.h"
+#include "harness/errors.h"
+#include "harness/io/junit_writer.h"
+#include "harness/io/report_json.h"
+#include "harness/io/summary_table.h"
+#include "harness/metrics/metric_names.h"
+#include "harness/output_dir.h"
+#include "harness/pose_convert.h"
+#include "harness/provenance.h"
+#include "harness/run_metrics.h"
+#include "harness/run_outputs.h"
+#include "harness/run_pipeline.h"
+#include "harness/world_loader.h"
+
+namespace salsa::harness {
+
+Report BuildReport(const Scenario& sc, const RunData& data, const RunScores& scores) {
+  Report r;
+  r.scenario = sc.name;
+  r.seed = sc.seed;
+  r.metrics = scores.metrics;
+  r.failures = CheckThresholds(r.metrics, sc.thresholds);
+  r.passed = r.failures.empty();
+  r.timing.wall_s = data.wall_s;
+  r.timing.simulated_s = data.t_s.empty() ? 0.0 : data.t_s.back();
+  r.timing.real_time_factor = r.metrics["real_time_factor"];
+  r.timing.stage_ms = {{"render", data.times.render_ms},
+                       {"detect", data.times.detect_ms},
+                       {"stereo", data.times.stereo_ms},
+                       {"ekf", data.times.ekf_ms},
+                       {"grid", data.times.grid_ms}};
+  return r;
+}
+
+nlohmann::ordered_json ReportJson(const Report& r, const Scenario& sc, const sim::World& world, bool timing) {
+  ReportJsonOptions o;
+  o.include_timing = timing;
+  o.metric_order = KnownMetricNames();
+  nlohmann::ordered_json j = ReportToJson(r, o);
+  j["provenance"] = ProvenanceJson(sc, world.renderer());
+  return j;
+}
+
+int RunScenario(const CommonArgs& args) {
+  const Scenario sc = LoadScenario(args.scenario, args.overrides);
+  sim::World world = LoadWorld(sc);
+  const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "run") : args.out_dir);
+
+  slam::EkfSlam ekf(sc.slam, ToCore(sc.robot.start));
+  const RunData data = RunPipeline(sc, world, ekf, {.detection_panels = 3, .panel_dir = out.path() / "detection"});
+  const RunScores scores = ScoreRun(world, ekf, data);
+  const Report report = BuildReport(sc, data, scores);
+
+  WriteRunOutputs(out, sc, world, data, scores);
+  out.WriteText("junit.xml", FormatJunitXml(sc.name, report.metrics, sc.thresholds, report.failures));
+  out.WriteJson("report.json", ReportJson(report, sc, world, true));
+
+  std::printf("%s", FormatSummaryTable(report.metrics, sc.thresholds, KnownMetricNames()).c_str());
+  const auto& t = data.times;
+  std::printf("\n%d frames, %d scans, %.1f s simulated in %.1f s (real-time factor %.2f)\n", t.frames, t.scans,
+              report.timing.simulated_s, data.wall_s, report.timing.real_time_factor);
+  std::printf("stage ms per frame: render %.1f  detect %.1f  stereo %.1f  ekf %.1f  grid %.1f (per scan)\n",
+              t.render_ms / std::max(1, t.frames), t.detect_ms / std::max(1, t.frames),
+              t.stereo_ms / std::max(1, t.frames), t.ekf_ms / std::max(1, t.frames),
+              t.grid_ms / std::max(1, t.scans));
+  std::printf("%s: %s; wrote %s\n", sc.name.c_str(),
+              report.passed ? "PASSED" : fmt::format("FAILED {} threshold(s)", report.failures.size()).c_str(),
+              out.path().c_str());
+  return report.passed ? kExitPassed : kExitThresholdMissed;
+}
+
+}  // namespace salsa::harness

@@ -1,0 +1,134 @@
+#include "harness/figures/figure_style.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+
+namespace salsa::harness::figure {
+namespace {
+
+bool Finite(const cv::Point2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+void Segment(cv::Mat& img, const cv::Point2d& a, const cv::Point2d& b, const cv::Scalar& colour,
+             int thickness) {
+  cv::line(img, Fixed(a), Fixed(b), colour, thickness, cv::LINE_AA, kShift);
+}
+
+}  // namespace
+
+cv::Point Fixed(const cv::Point2d& p) {
+  // Clamped far outside any image so a wild value cannot overflow an int.
+  constexpr double kScale = 1 << kShift, kLimit = 1 << 28;
+  const auto fix = [&](double v) { return static_cast<int>(std::lround(std::clamp(v * kScale, -kLimit, kLimit))); };
+  return {fix(p.x), fix(p.y)};
+}
+
+void DrawPolyline(cv::Mat& img, const std::vector<cv::Point2d>& points, const cv::Scalar& colour,
+                  int thickness, bool dashed) {
+  double phase = 0.0;  // distance into the current on+off period, px
+  const double period = kDashOnPx + kDashOffPx;
+  for (size_t i = 1; i < points.size(); ++i) {
+    const cv::Point2d& a = points[i - 1];
+    const cv::Point2d& b = points[i];
+    if (!Finite(a) || !Finite(b)) {
+      phase = 0.0;
+      continue;
+    }
+    if (!dashed) {
+      Segment(img, a, b, colour, thickness);
+      continue;
+    }
+    const double length = std::hypot(b.x - a.x, b.y - a.y);
+    double s = 0.0;  // distance along this segment, px
+    while (s < length) {
+      const bool on = phase < kDashOnPx;
+      const double to_switch = on ? kDashOnPx - phase : period - phase;
+      const double step = std::min(to_switch, length - s);
+      if (on && step > 0.0) {
+        const cv::Point2d p0 = a + (b - a) * (s / length);
+        const cv::Point2d p1 = a + (b - a) * ((s + step) / length);
+        Segment(img, p0, p1, colour, thickness);
+      }
+      s += step;
+      phase = std::fmod(phase + step, period);
+    }
+  }
+  if (points.size() == 1 && Finite(points[0])) {
+    cv::circle(img, Fixed(points[0]), (thickness + 1) << (kShift - 1), colour, cv::FILLED, cv::LINE_AA,
+               kShift);
+  }
+}
+
+Ticks NiceTicks(double lo, double hi, int target_count) {
+  assert(std::isfinite(lo) && std::isfinite(hi) && lo < hi && target_count > 0);
+  const double raw = (hi - lo) / target_count;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  const double norm = raw / magnitude;
+  const double unit = norm < 1.5 ? 1.0 : norm < 3.5 ? 2.0 : norm < 7.5 ? 5.0 : 10.0;
+  Ticks ticks;
+  ticks.step = unit * magnitude;
+  const long first = static_cast<long>(std::ceil(lo / ticks.step - 1e-9));
+  const long last = static_cast<long>(std::floor(hi / ticks.step + 1e-9));
+  for (long k = first; k <= last; ++k) ticks.values.push_back(k * ticks.step);
+  return ticks;
+}
+
+std::string FormatTick(double value, double step) {
+  const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  if (std::abs(value) < step * 1e-6) value = 0.0;  // never "-0"
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  return buf;
+}
+
+void PutText(cv::Mat& img, const std::string& text, cv::Point origin, double scale, int thickness) {
+  cv::putText(img, text, origin, kFont, scale, kText, thickness, cv::LINE_AA);
+}
+
+namespace {
+constexpr int kLegendRowPx = 20;
+constexpr int kLegendPadPx = 8;
+constexpr int kSwatchHalfPx = 12;
+}  // namespace
+
+int LegendHeight(int entries) { return entries * kLegendRowPx + 2 * kLegendPadPx; }
+
+void DrawSwatch(cv::Mat& img, cv::Point c, const LegendEntry& e) {
+  using S = LegendEntry::Swatch;
+  const cv::Point2d l(c.x - kSwatchHalfPx, c.y), r(c.x + kSwatchHalfPx, c.y);
+  switch (e.swatch) {
+    case S::kLine: DrawPolyline(img, {l, r}, e.colour, 2, false); break;
+    case S::kThickLine: DrawPolyline(img, {l, r}, e.colour, 3, false); break;
+    case S::kDashedLine: DrawPolyline(img, {l, r}, e.colour, 2, true); break;
+    case S::kDot:
+      cv::ellipse(img, c, {kSwatchHalfPx - 2, 6}, 0, 0, 360, e.colour, 1, cv::LINE_AA);
+      cv::circle(img, c, 3, e.colour, cv::FILLED, cv::LINE_AA);
+      break;
+    case S::kBand:
+      cv::rectangle(img, {c.x - kSwatchHalfPx, c.y - 6}, {c.x + kSwatchHalfPx, c.y + 6}, e.colour, cv::FILLED);
+      break;
+    case S::kSquare: cv::rectangle(img, {c.x - 4, c.y - 4}, {c.x + 4, c.y + 4}, e.colour, 1, cv::LINE_AA); break;
+    case S::kStar: cv::drawMarker(img, c, e.colour, cv::MARKER_STAR, 14, 2, cv::LINE_AA); break;
+    case S::kCircle: cv::circle(img, c, 6, e.colour, 2, cv::LINE_AA); break;
+    case S::kPatch:
+      cv::rectangle(img, {c.x - kSwatchHalfPx, c.y - 6}, {c.x + kSwatchHalfPx, c.y + 6}, e.colour, cv::FILLED);
+      cv::rectangle(img, {c.x - kSwatchHalfPx, c.y - 6}, {c.x + kSwatchHalfPx, c.y + 6}, {150, 150, 150}, 1);
+      break;
+  }
+}
+
+void DrawLegend(cv::Mat& img, cv::Point origin, int width, const std::vector<LegendEntry>& entries) {
+  if (entries.empty()) return;
+  const cv::Rect box(origin.x, origin.y, width, LegendHeight(static_cast<int>(entries.size())));
+  cv::rectangle(img, box, kWhite, cv::FILLED);
+  cv::rectangle(img, box, {160, 160, 160}, 1);
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const int y = origin.y + kLegendPadPx + static_cast<int>(i) * kLegendRowPx + kLegendRowPx / 2;
+    DrawSwatch(img, {origin.x + kLegendPadPx + kSwatchHalfPx, y}, entries[i]);
+    PutText(img, entries[i].label, {origin.x + 2 * kLegendPadPx + 2 * kSwatchHalfPx, y + 5}, 0.45);
+  }
+}
+
+}  // namespace salsa::harness::figure

@@ -1,0 +1,227 @@
+#include "harness/io/detect_outputs.h"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace salsa::harness {
+namespace {
+
+namespace fs = std::filesystem;
+using saliency::DetectionDebug;
+using saliency::DetectionResult;
+
+const cv::Scalar kGreen(60, 220, 60), kRed(40, 40, 230), kYellow(0, 220, 255), kCyan(255, 220, 0);
+
+// NAME.tmp in the same folder, then rename over NAME.
+void WriteBytes(const fs::path& path, const char* data, size_t size) {
+  fs::path tmp = path;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(data, static_cast<std::streamsize>(size));
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw std::runtime_error("cannot write " + tmp.string());
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string());
+  }
+}
+
+void WritePng(const fs::path& dir, const std::string& name, const cv::Mat& image) {
+  std::vector<uchar> bytes;
+  if (!cv::imencode(".png", image, bytes)) throw std::runtime_error("cannot encode " + name);
+  WriteBytes(dir / name, reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
+// A [0, 1] CV_32F map as grey 0–255.
+cv::Mat Grey(const cv::Mat& map01) {
+  cv::Mat out;
+  map01.convertTo(out, CV_8U, 255.0);
+  return out;
+}
+
+cv::Mat Bgr(const cv::Mat& grey) {
+  cv::Mat out;
+  cv::cvtColor(grey, out, cv::COLOR_GRAY2BGR);
+  return out;
+}
+
+void Label(cv::Mat& img, const std::string& text) {
+  cv::putText(img, text, {8, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 3);
+  cv::putText(img, text, {8, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1);
+}
+
+void Outline(cv::Mat& img, const cv::Mat& mask, const cv::Scalar& colour, int thickness = 2) {
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  cv::drawContours(img, contours, -1, colour, thickness);
+}
+
+cv::Mat Masked(const cv::Mat& bgr, const cv::Mat& mask) {
+  cv::Mat out = cv::Mat::zeros(bgr.size(), bgr.type());
+  bgr.copyTo(out, mask);
+  return out;
+}
+
+// Fig. 2: (a) keypoints and clusters, (b) contours, (c) feature and (d) background candidates.
+cv::Mat CandidatesPanel(const cv::Mat& bgr, const saliency::Candidates& c) {
+  cv::Mat a;
+  cv::drawKeypoints(bgr, c.keypoints, a, kYellow);
+  Outline(a, c.cluster_mask, kGreen);
+  Label(a, "(a) SIFT keypoints, clusters: " + std::to_string(c.num_clusters));
+  cv::Mat b = bgr.clone();
+  Outline(b, c.contour_mask, kCyan);
+  Label(b, "(b) contours: " + std::to_string(c.num_contours));
+  cv::Mat cc = Masked(bgr, c.feature_mask);
+  Label(cc, "(c) visual feature candidates: " + std::to_string(c.regions.size()));
+  cv::Mat d = Masked(bgr, c.feature_mask == 0);
+  Label(d, "(d) background candidates");
+  cv::Mat top, bottom, out;
+  cv::hconcat(a, b, top);
+  cv::hconcat(cc, d, bottom);
+  cv::vconcat(top, bottom, out);
+  return out;
+}
+
+cv::Mat HueImage(const DetectionDebug& d) {
+  cv::Mat out;
+  d.hue_deg.convertTo(out, CV_8U, 255.0 / 360.0);
+  out.setTo(0, d.hue_defined == 0);
+  return out;
+}
+
+// Fig. 15: candidates on the saliency map, kept in green, dropped in red.
+cv::Mat SelectionImage(const DetectionResult& r, const cv::Mat& saliency) {
+  cv::Mat out = Bgr(Grey(saliency));
+  for (const auto& c : r.candidates) {
+    const cv::Mat full = saliency::FullImageMask(c.mask, c.bbox, saliency.size());
+    const cv::Scalar colour = c.selected ? kGreen : kRed;
+    Outline(out, full, colour);
+    char text[64];
+    std::snprintf(text, sizeof text, "%.2f/%.2f", c.s_in, c.s_out);
+    cv::putText(out, text, {c.bbox.x, std::max(12, c.bbox.y - 4)}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                colour, 1);
+  }
+  return out;
+}
+
+cv::Mat FeaturesImage(const cv::Mat& bgr, const DetectionResult& r) {
+  cv::Mat out = bgr.clone();
+  for (const auto& f : r.features) {
+    cv::polylines(out, f.contour, true, kGreen, 2);
+    cv::rectangle(out, f.bbox, kYellow, 1);
+    for (const auto& k : f.keypoints) cv::circle(out, k.pt, 2, kYellow, cv::FILLED);
+  }
+  return out;
+}
+
+nlohmann::json Box(const cv::Rect& b) {
+  return {{"x", b.x}, {"y", b.y}, {"width", b.width}, {"height", b.height}};
+}
+
+std::string FeaturesJson(const cv::Mat& bgr, const DetectionResult& r) {
+  nlohmann::json j;
+  j["image"] = {{"width", bgr.cols}, {"height", bgr.rows}};
+  j["funnel"] = {{"num_keypoints", r.num_keypoints},
+                 {"num_candidates", r.num_candidates},
+                 {"num_selected", r.num_selected}};
+  const auto& t = r.timings;
+  j["timings_ms"] = {{"sift", t.sift_ms},           {"clusters", t.clusters_ms},
+                     {"contours", t.contours_ms},   {"components", t.components_ms},
+                     {"hsv", t.hsv_ms},             {"uniformity", t.uniformity_ms},
+                     {"entropy", t.entropy_ms},     {"saliency", t.saliency_ms},
+                     {"selection", t.selection_ms}, {"total", t.total_ms}};
+  j["features"] = nlohmann::json::array();
+  for (const auto& f : r.features) {
+    nlohmann::json contour = nlohmann::json::array();
+    for (const auto& p : f.contour) contour.push_back({p.x, p.y});
+    j["features"].push_back({{"bbox", Box(f.bbox)},
+                             {"contour", contour},
+                             {"num_keypoints", f.keypoints.size()},
+                             {"s_in", f.s_in},
+                             {"s_out", f.s_out},
+                             {"ratio", f.ratio},
+                             {"candidate_index", f.candidate_index}});
+  }
+  j["candidates"] = nlohmann::json::array();
+  for (const auto& c : r.candidates) {
+    j["candidates"].push_back({{"bbox", Box(c.bbox)},
+                               {"area_px", c.area_px},
+                               {"s_in", c.s_in},
+                               {"s_out", c.s_out},
+                               {"ratio", c.ratio},
+                               {"selected", c.selected}});
+  }
+  return j.dump(2) + "\n";
+}
+
+cv::Mat AsBgr(const cv::Mat& image) {
+  if (image.type() == CV_8UC3) return image;
+  cv::Mat out;
+  if (image.type() == CV_8UC1) {
+    cv::cvtColor(image, out, cv::COLOR_GRAY2BGR);
+  } else if (image.type() == CV_8UC4) {
+    cv::cvtColor(image, out, cv::COLOR_BGRA2BGR);
+  } else {
+    throw std::invalid_argument("WriteDetectOutputs: the image must be CV_8UC1, CV_8UC3 or CV_8UC4");
+  }
+  return out;
+}
+
+}  // namespace
+
+void WriteDetectOutputs(const cv::Mat& image, const DetectionResult& result,
+                        const DetectionDebug& debug, const fs::path& out_dir) {
+  if (debug.saliency.empty() || debug.candidates.feature_mask.empty()) {
+    throw std::invalid_argument(
+        "WriteDetectOutputs: the DetectionDebug is empty; pass it to FeatureDetector::Detect");
+  }
+  const cv::Mat bgr = AsBgr(image);
+  if (debug.saliency.size() != bgr.size()) {
+    throw std::invalid_argument("WriteDetectOutputs: the DetectionDebug is for another image size");
+  }
+  fs::create_directories(out_dir);
+  WritePng(out_dir, "fig02_candidates.png", CandidatesPanel(bgr, debug.candidates));
+  WritePng(out_dir, "fig03_hsv_h.png", HueImage(debug));
+  WritePng(out_dir, "fig03_hsv_s.png", debug.sat);
+  WritePng(out_dir, "fig03_hsv_v.png", debug.val);
+  WritePng(out_dir, "fig05_uniformity_feature_hue.png", Grey(debug.uniformity_feature[0]));
+  WritePng(out_dir, "fig06a_uniformity_feature_sat.png", Grey(debug.uniformity_feature[1]));
+  WritePng(out_dir, "fig06b_uniformity_feature_val.png", Grey(debug.uniformity_feature[2]));
+  WritePng(out_dir, "fig08_uniformity_background_hue.png", Grey(debug.uniformity_background[0]));
+  WritePng(out_dir, "fig09a_uniformity_background_sat.png", Grey(debug.uniformity_background[1]));
+  WritePng(out_dir, "fig09b_uniformity_background_val.png", Grey(debug.uniformity_background[2]));
+  WritePng(out_dir, "fig10_uniformity_combined.png", Grey(debug.uniformity_combined));
+  WritePng(out_dir, "fig12_entropy_h.png", Grey(debug.entropy[0]));
+  WritePng(out_dir, "fig12_entropy_s.png", Grey(debug.entropy[1]));
+  WritePng(out_dir, "fig12_entropy_v.png", Grey(debug.entropy[2]));
+  WritePng(out_dir, "fig13_entropy_combined.png", Grey(debug.entropy_combined));
+  WritePng(out_dir, "fig14_saliency.png", Grey(debug.saliency));
+  WritePng(out_dir, "fig15_selected.png", SelectionImage(result, debug.saliency));
+  cv::Mat camera = bgr.clone(), sal = Bgr(Grey(debug.saliency)), found = FeaturesImage(bgr, result);
+  Label(camera, "camera");
+  Label(sal, "saliency");
+  Label(found, "detected: " + std::to_string(result.num_selected));
+  cv::Mat panel;
+  cv::hconcat(std::vector<cv::Mat>{camera, sal, found}, panel);
+  WritePng(out_dir, "fig16_panel.png", panel);
+  const std::string json = FeaturesJson(bgr, result);
+  WriteBytes(out_dir / "features.json", json.data(), json.size());
+}
+
+}  // namespace salsa::harness

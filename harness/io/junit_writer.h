@@ -1,0 +1,36 @@
+// A run's thresholds as a JUnit XML report, for CI systems that show tests:
+//   <testsuites name=S tests=N failures=F>
+//     <testsuite name=S tests=N failures=F errors="0">
+//       <properties> <property name=METRIC value=V/> (every metric) </properties>
+//       <testcase classname=S name=METRIC> [<failure message=M type="threshold">M</failure>]
+//     ...
+// one testcase per threshold (named by its metric), with a <failure> per
+// missed bound. Metrics sorted by name, numbers "%.9g", text XML-escaped; no
+// timestamps, so the same run gives the same bytes.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "harness/io/thresholds.h"
+
+namespace salsa::harness {
+
+// & < > " ' replaced by their entities; other control characters than tab,
+// newline and carriage return (not allowed in XML 1.0) replaced by '?'.
+std::string XmlEscape(std::string_view text);
+
+// `failures` is CheckThresholds(metrics, thresholds).
+std::string FormatJunitXml(const std::string& scenario, const std::map<std::string, double>& metrics,
+                           const std::vector<Threshold>& thresholds,
+                           const std::vector<Failure>& failures);
+
+// Writes FormatJunitXml atomically; throws std::runtime_error naming `path`.
+void WriteJunitXml(const std::filesystem::path& path, const std::string& scenario,
+                   const std::map<std::string, double>& metrics,
+                   const std::vector<Threshold>& thresholds, const std::vector<Failure>& failures);
+
+}  // namespace salsa::harness

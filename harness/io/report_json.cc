@@ -1,0 +1,91 @@
+#include "harness/io/report_json.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <set>
+
+#include "harness/io/atomic_file.h"
+#include "harness/io/number_format.h"
+
+namespace salsa::harness {
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json Number(double v, int digits) {
+  if (!std::isfinite(v)) return nullptr;
+  const double r = RoundToSignificant(v, digits);
+  if (r == std::trunc(r) && std::abs(r) < 1e15) return static_cast<std::int64_t>(r);
+  return r;
+}
+
+bool Contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+}  // namespace
+
+ordered_json ReportToJson(const Report& report, const ReportJsonOptions& o) {
+  assert(o.significant_digits >= 1 && o.significant_digits <= 17);
+  const int d = o.significant_digits;
+  const auto keep = [&](const std::string& metric) {
+    return o.include_timing || !Contains(o.timing_metrics, metric);
+  };
+
+  ordered_json j;
+  j["scenario"] = report.scenario;
+  j["seed"] = report.seed;
+  j["passed"] = report.passed;
+  j["failures"] = ordered_json::array();
+  for (const Failure& f : report.failures) {
+    if (!keep(f.metric)) continue;
+    ordered_json fj;
+    fj["metric"] = f.metric;
+    fj["value"] = Number(f.value, d);
+    fj["bound"] = Number(f.bound, d);
+    j["failures"].push_back(std::move(fj));
+  }
+
+  ordered_json metrics = ordered_json::object();
+  std::set<std::string> written;
+  for (const std::string& name : o.metric_order) {
+    const auto it = report.metrics.find(name);
+    if (it == report.metrics.end() || !keep(name) || !written.insert(name).second) continue;
+    metrics[name] = Number(it->second, d);
+  }
+  for (const auto& [name, value] : report.metrics) {
+    if (!keep(name) || written.count(name)) continue;
+    metrics[name] = Number(value, d);
+  }
+  j["metrics"] = std::move(metrics);
+
+  if (o.include_timing) {
+    ordered_json t;
+    t["wall_s"] = Number(report.timing.wall_s, d);
+    t["simulated_s"] = Number(report.timing.simulated_s, d);
+    t["real_time_factor"] = Number(report.timing.real_time_factor, d);
+    t["stage_ms"] = ordered_json::object();
+    for (const auto& [stage, ms] : report.timing.stage_ms) t["stage_ms"][stage] = Number(ms, d);
+    j["timing"] = std::move(t);
+  }
+
+  ordered_json p;
+  p["version"] = report.provenance.version;
+  p["renderer"] = report.provenance.renderer;
+  p["seed_streams"] = ordered_json::object();
+  for (const auto& [stream, seed] : report.provenance.seed_streams) p["seed_streams"][stream] = seed;
+  j["provenance"] = std::move(p);
+  return j;
+}
+
+std::string FormatReportJson(const Report& report, const ReportJsonOptions& options) {
+  return ReportToJson(report, options).dump(2) + "\n";
+}
+
+void WriteReportJson(const std::filesystem::path& path, const Report& report,
+                     const ReportJsonOptions& options) {
+  WriteFileAtomically(path, FormatReportJson(report, options));
+}
+
+}  // namespace salsa::harness

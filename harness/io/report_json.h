@@ -1,0 +1,66 @@
+// report.json, the result of `salsa run` (DESIGN.md, "report.json"):
+//   { scenario, seed, passed, failures: [ {metric, value, bound} ],
+//     metrics: {...}, timing: {wall_s, simulated_s, real_time_factor, stage_ms: {...}},
+//     provenance: {version, renderer, seed_streams: {...}} }
+// Keys in that fixed order (nlohmann::ordered_json); metrics in the caller's
+// order, then any others by name; stage_ms and seed_streams by name. Every
+// number rounded to `significant_digits` (RoundToSignificant), integral values
+// written as integers, NaN and infinities as null. Two runs of one scenario
+// and seed therefore give the same bytes except under `timing`, and
+// ReportJsonOptions::include_timing = false drops that part for comparing.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "harness/io/thresholds.h"
+
+namespace salsa::harness {
+
+struct ReportTiming {
+  double wall_s = 0.0;                     // wall-clock time of the run
+  double simulated_s = 0.0;                // simulated time covered
+  double real_time_factor = 0.0;           // simulated_s / wall_s
+  std::map<std::string, double> stage_ms;  // per stage: render, detect, stereo, ekf, grid
+};
+
+struct ReportProvenance {
+  std::string version;                                // salsa version (git describe)
+  std::string renderer;                               // EGL vendor / device
+  std::map<std::string, std::uint64_t> seed_streams;  // noise source -> its seed
+};
+
+struct Report {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  bool passed = false;
+  std::vector<Failure> failures;          // CheckThresholds
+  std::map<std::string, double> metrics;  // name -> value; NaN for undefined
+  ReportTiming timing;
+  ReportProvenance provenance;
+};
+
+struct ReportJsonOptions {
+  bool include_timing = true;  // false: no `timing`, nor metrics/failures named in timing_metrics
+  int significant_digits = 6;  // for every number, [1, 17]
+  // Metrics that come from the wall clock, dropped with timing.
+  std::vector<std::string> timing_metrics = {"real_time_factor"};
+  // Metric order in the file (typically KnownMetricNames()); unlisted metrics
+  // follow by name.
+  std::vector<std::string> metric_order;
+};
+
+nlohmann::ordered_json ReportToJson(const Report& report, const ReportJsonOptions& options = {});
+
+// ReportToJson(...).dump(2) and a final newline.
+std::string FormatReportJson(const Report& report, const ReportJsonOptions& options = {});
+
+// Writes FormatReportJson atomically; throws std::runtime_error naming `path`.
+void WriteReportJson(const std::filesystem::path& path, const Report& report,
+                     const ReportJsonOptions& options = {});
+
+}  // namespace salsa::harness
