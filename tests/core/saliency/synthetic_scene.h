@@ -30,8 +30,9 @@ inline void DrawPoster(cv::Mat& img, const cv::Rect& r, std::mt19937& rng) {
   cv::rectangle(img, r, cv::Scalar(30, 30, 30), 3);
   for (int k = 0; k < 14; ++k) {
     const cv::Scalar colour(byte(rng), byte(rng), byte(rng));
-    std::uniform_int_distribution<int> ux(r.x + 8, r.x + r.width - 20);
-    std::uniform_int_distribution<int> uy(r.y + 8, r.y + r.height - 20);
+    // Ranges stay valid (lo <= hi) however small the poster is scaled.
+    std::uniform_int_distribution<int> ux(r.x + 2, r.x + std::max(2, r.width - 20));
+    std::uniform_int_distribution<int> uy(r.y + 2, r.y + std::max(2, r.height - 20));
     std::uniform_int_distribution<int> us(6, std::max(7, r.width / 5));
     const cv::Point p(ux(rng), uy(rng));
     const int s = us(rng);
@@ -49,8 +50,8 @@ inline void DrawPoster(cv::Mat& img, const cv::Rect& r, std::mt19937& rng) {
 inline void DrawCamouflage(cv::Mat& img, const cv::Rect& r, int wall_bottom, std::mt19937& rng) {
   const cv::Vec3b dark = WallColour(0, wall_bottom), light = WallColour(wall_bottom - 1, wall_bottom);
   img(r).setTo(cv::Scalar(light[0], light[1], light[2]));
-  std::uniform_int_distribution<int> ux(r.x, r.x + r.width - 12);
-  std::uniform_int_distribution<int> uy(r.y, r.y + r.height - 12);
+  std::uniform_int_distribution<int> ux(r.x, r.x + std::max(0, r.width - 12));
+  std::uniform_int_distribution<int> uy(r.y, r.y + std::max(0, r.height - 12));
   std::uniform_int_distribution<int> us(6, 22);
   for (int k = 0; k < 40; ++k) {
     const cv::Rect b(ux(rng), uy(rng), us(rng), us(rng));
