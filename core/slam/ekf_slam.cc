@@ -131,15 +131,18 @@ UpdateSummary EkfSlam::Apply(std::span<const stereo::Observation> observations,
   return summary;
 }
 
-SmoothedTrajectory EkfSlam::Smooth() const { return SmoothTrajectory(history_, state_); }
+PoseTrack EkfSlam::Smooth() const { return SmoothTrajectory(history_, state_); }
 
-std::vector<geometry::Pose2> EkfSlam::FilteredTrajectory() const {
-  std::vector<geometry::Pose2> out;
-  out.reserve(history_.size() + 1);
+PoseTrack EkfSlam::FilteredTrack() const {
+  PoseTrack out;
+  out.poses.reserve(history_.size() + 1);
+  out.covariances.reserve(history_.size() + 1);
   for (const PoseHistoryNode& h : history_) {
-    out.push_back({h.filtered_pose(0), h.filtered_pose(1), h.filtered_pose(2)});
+    out.poses.push_back({h.filtered_pose(0), h.filtered_pose(1), h.filtered_pose(2)});
+    out.covariances.push_back(h.filtered_cov);
   }
-  out.push_back(state_.pose());
+  out.poses.push_back(state_.pose());
+  out.covariances.push_back(state_.pose_covariance());
   return out;
 }
 

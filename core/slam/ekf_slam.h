@@ -56,10 +56,10 @@ class EkfSlam {
 
   // RTS-smoothed poses, node 0 (initial) to node predict_count() (current); see
   // rts_smoother.h. With SmootherHistory::kNone only the current node.
-  SmoothedTrajectory Smooth() const;
-  // Filtered poses with the same indexing as Smooth() (node k: after Predict k and
-  // the updates that followed it).
-  std::vector<geometry::Pose2> FilteredTrajectory() const;
+  PoseTrack Smooth() const;
+  // Filtered poses and pose covariances with the same indexing as Smooth() (node k:
+  // after Predict k and the updates that followed it); with kNone only the current node.
+  PoseTrack FilteredTrack() const;
 
   geometry::Pose2 pose() const { return state_.pose(); }
   Eigen::Matrix3d pose_covariance() const { return state_.pose_covariance(); }

@@ -37,7 +37,7 @@ PoseHistoryNode MakeHistoryNode(const EkfState& state, bool condition_on_map) {
   return node;
 }
 
-SmoothedTrajectory SmoothTrajectory(const std::vector<PoseHistoryNode>& history,
+PoseTrack SmoothTrajectory(const std::vector<PoseHistoryNode>& history,
                                     const EkfState& final_state) {
   const Eigen::Index K = static_cast<Eigen::Index>(history.size());
   const Eigen::VectorXd& X = final_state.mean();
@@ -83,7 +83,7 @@ SmoothedTrajectory SmoothTrajectory(const std::vector<PoseHistoryNode>& history,
     cross = std::move(next_cross);
   }
 
-  SmoothedTrajectory out;
+  PoseTrack out;
   out.poses.reserve(K + 1);
   out.covariances = std::move(cov);
   for (const Eigen::Vector3d& v : mean) out.poses.push_back({v(0), v(1), v(2)});

@@ -49,7 +49,8 @@ struct PoseHistoryNode {
 // Fills a node from the state just before a prediction.
 PoseHistoryNode MakeHistoryNode(const EkfState& state, bool condition_on_map);
 
-struct SmoothedTrajectory {
+// A pose per node with its 3x3 covariance (x, y, theta): filtered or smoothed.
+struct PoseTrack {
   std::vector<geometry::Pose2> poses;         // node 0 (initial) .. node K (current)
   std::vector<Eigen::Matrix3d> covariances;   // same indexing
 };
@@ -57,7 +58,7 @@ struct SmoothedTrajectory {
 // Smooths the chain. `history` holds one node per Predict whose predicted_pose,
 // J_f_pose and process_noise are those of that Predict; `final_state` is the current
 // filter. Returns history.size() + 1 poses.
-SmoothedTrajectory SmoothTrajectory(const std::vector<PoseHistoryNode>& history,
+PoseTrack SmoothTrajectory(const std::vector<PoseHistoryNode>& history,
                                     const EkfState& final_state);
 
 }  // namespace salsa::slam

@@ -1,0 +1,167 @@
+// Data association through EkfSlam::Update: descriptors and gates decide together.
+#include "core/slam/data_association.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/slam/ekf_slam.h"
+#include "core/slam/observation_model.h"
+#include "synthetic_world.h"
+
+namespace salsa::slam {
+namespace {
+
+using AD = AssociationDecision;
+using geometry::Pose2;
+using testing::MakeObservation;
+using testing::NoisyCopy;
+using testing::RandomDescriptors;
+
+const Eigen::Matrix2d kR = Eigen::Vector2d(0.05 * 0.05, std::pow(geometry::DegToRad(1.0), 2)).asDiagonal();
+
+// z of a world point seen from the filter's current pose.
+stereo::Observation See(const EkfSlam& slam, const Eigen::Vector2d& p, const cv::Mat& d) {
+  const Eigen::Vector2d z = PredictObservation(slam.pose(), p);
+  return MakeObservation(z.x(), z.y(), kR, d);
+}
+
+class Association : public ::testing::Test {
+ protected:
+  Association() : rng_(11), slam_(SlamOptions{}, Pose2{}) {
+    desc_a_ = RandomDescriptors(12, rng_);
+    desc_b_ = RandomDescriptors(12, rng_);
+  }
+  sim::GaussianStream rng_;
+  EkfSlam slam_;
+  cv::Mat desc_a_, desc_b_;
+  const Eigen::Vector2d a_{3.0, 0.0}, b_{3.0, 0.1};  // 10 cm apart, inside each other's gate
+};
+
+TEST_F(Association, FirstSightingsStartLandmarks) {
+  const UpdateSummary s = slam_.Update(std::vector{See(slam_, a_, desc_a_), See(slam_, b_, desc_b_)});
+  ASSERT_EQ(s.outcomes.size(), 2u);
+  EXPECT_EQ(s.outcomes[0].decision, AD::kNewLandmark);
+  EXPECT_EQ(s.outcomes[0].landmark_id, 0);
+  EXPECT_EQ(s.outcomes[1].decision, AD::kNewLandmark);
+  EXPECT_EQ(s.outcomes[1].landmark_id, 1);
+  EXPECT_EQ(s.new_landmarks, 2);
+  EXPECT_EQ(slam_.landmark_count(), 2);
+}
+
+TEST_F(Association, CloseLandmarksWithDifferentDescriptorsStayApart) {
+  slam_.Update(std::vector{See(slam_, a_, desc_a_), See(slam_, b_, desc_b_)});
+  ASSERT_LT(slam_.state().Innovate(0, PredictObservation(slam_.pose(), b_), kR).mahalanobis_sq,
+            SlamOptions{}.association_gate_chi2);  // B is inside A's gate
+  for (int frame = 0; frame < 10; ++frame) {
+    // B measured 3 cm towards A: A is the nearer landmark in position, B in appearance.
+    const Eigen::Vector2d b_seen = b_ + Eigen::Vector2d(0.0, -0.03);
+    const UpdateSummary s = slam_.Update(
+        std::vector{See(slam_, b_seen, NoisyCopy(desc_b_, 0.02, rng_)),
+                    See(slam_, a_, NoisyCopy(desc_a_, 0.02, rng_))});
+    EXPECT_EQ(s.outcomes[0].decision, AD::kAssociated);
+    EXPECT_EQ(s.outcomes[0].landmark_id, 1);
+    EXPECT_EQ(s.outcomes[1].decision, AD::kAssociated);
+    EXPECT_EQ(s.outcomes[1].landmark_id, 0);
+    EXPECT_GE(s.outcomes[0].descriptor_matches, SlamOptions{}.min_descriptor_matches);
+    EXPECT_GT(s.outcomes[0].nis, 0.0);
+  }
+  EXPECT_EQ(slam_.landmark_count(), 2);
+  EXPECT_GT((slam_.state().landmark(0) - slam_.state().landmark(1)).norm(), 0.05);
+}
+
+TEST_F(Association, IdenticalDescriptorsFarOutsideTheGateDoNotAssociate) {
+  slam_.Update(std::vector{See(slam_, a_, desc_a_)});
+  // The same poster elsewhere (perceptual aliasing): 3 m to the side.
+  const UpdateSummary s = slam_.Update(std::vector{See(slam_, {3.0, 3.0}, NoisyCopy(desc_a_, 0.02, rng_))});
+  EXPECT_EQ(s.outcomes[0].decision, AD::kNewLandmark);
+  EXPECT_EQ(s.outcomes[0].landmark_id, 1);
+  EXPECT_GT(s.outcomes[0].mahalanobis_sq, SlamOptions{}.new_landmark_gate_chi2);
+  EXPECT_EQ(slam_.landmark_count(), 2);
+}
+
+TEST_F(Association, ObservationBetweenTheGatesDoesNeither) {
+  slam_.Update(std::vector{See(slam_, a_, desc_a_)});
+  // Walk sideways from A until d2 lies between the two gates.
+  const SlamOptions o;
+  Eigen::Vector2d p = a_;
+  double d2 = 0.0;
+  while (d2 < 0.5 * (o.association_gate_chi2 + o.new_landmark_gate_chi2)) {
+    p.y() += 0.005;
+    d2 = slam_.state().Innovate(0, PredictObservation(slam_.pose(), p), kR).mahalanobis_sq;
+  }
+  ASSERT_GT(d2, o.association_gate_chi2);
+  ASSERT_LT(d2, o.new_landmark_gate_chi2);
+  const Eigen::VectorXd X0 = slam_.state().mean();
+  const Eigen::MatrixXd P0 = slam_.state().covariance();
+  for (const cv::Mat& d : {NoisyCopy(desc_a_, 0.02, rng_), RandomDescriptors(12, rng_)}) {
+    const UpdateSummary s = slam_.Update(std::vector{See(slam_, p, d)});
+    EXPECT_EQ(s.outcomes[0].decision, AD::kAmbiguous);
+    EXPECT_EQ(s.outcomes[0].landmark_id, -1);
+    EXPECT_EQ(slam_.landmark_count(), 1);
+    EXPECT_EQ(slam_.state().mean(), X0);
+    EXPECT_EQ(slam_.state().covariance(), P0);
+  }
+}
+
+TEST_F(Association, GatedLandmarkWithUnrelatedDescriptorsIsNoDescriptorMatch) {
+  slam_.Update(std::vector{See(slam_, a_, desc_a_)});
+  const UpdateSummary s = slam_.Update(std::vector{See(slam_, a_, RandomDescriptors(12, rng_))});
+  EXPECT_EQ(s.outcomes[0].decision, AD::kNoDescriptorMatch);
+  EXPECT_EQ(s.outcomes[0].landmark_id, -1);
+  EXPECT_EQ(slam_.landmark_count(), 1);
+}
+
+TEST_F(Association, OneObservationPerLandmarkPerFrame) {
+  slam_.Update(std::vector{See(slam_, a_, desc_a_)});
+  const UpdateSummary s = slam_.Update(std::vector{
+      See(slam_, a_ + Eigen::Vector2d(0, 0.02), desc_a_.rowRange(0, 4).clone()),
+      See(slam_, a_, NoisyCopy(desc_a_, 0.02, rng_))});
+  EXPECT_EQ(s.outcomes[1].decision, AD::kAssociated);  // more descriptor matches wins
+  EXPECT_EQ(s.outcomes[0].decision, AD::kLostConflict);
+  EXPECT_EQ(s.associated, 1);
+  EXPECT_EQ(slam_.database()[0].times_observed, 2);
+}
+
+TEST_F(Association, NewLandmarkNeedsRangeBoundsAndDescriptors) {
+  const SlamOptions o;
+  const UpdateSummary s = slam_.Update(std::vector{
+      MakeObservation(o.max_new_landmark_range_m + 1.0, 0.0, kR, desc_a_),
+      MakeObservation(o.min_new_landmark_range_m / 2, 0.0, kR, desc_a_),
+      MakeObservation(2.0, 1.0, kR, desc_a_.rowRange(0, o.min_new_landmark_descriptors - 1).clone()),
+      MakeObservation(std::nan(""), 0.0, kR, desc_a_),
+      MakeObservation(2.0, 0.0, -kR, desc_a_)});
+  EXPECT_EQ(s.outcomes[0].decision, AD::kRangeOutOfBounds);
+  EXPECT_EQ(s.outcomes[1].decision, AD::kRangeOutOfBounds);
+  EXPECT_EQ(s.outcomes[2].decision, AD::kTooFewDescriptors);
+  EXPECT_EQ(s.outcomes[3].decision, AD::kInvalidMeasurement);
+  EXPECT_EQ(s.outcomes[4].decision, AD::kInvalidMeasurement);
+  EXPECT_EQ(slam_.landmark_count(), 0);
+}
+
+TEST_F(Association, OracleKeysAssociateWhateverTheGatesSay) {
+  const std::vector<std::string> keys{"feature_a", "", "feature_a"};
+  const UpdateSummary s0 = slam_.UpdateWithKnownAssociation(
+      std::vector{See(slam_, a_, desc_a_), See(slam_, b_, desc_b_), See(slam_, a_, desc_a_)}, keys);
+  EXPECT_EQ(s0.outcomes[0].decision, AD::kNewLandmark);
+  EXPECT_EQ(s0.outcomes[1].decision, AD::kNoOracleKey);
+  EXPECT_EQ(s0.outcomes[2].decision, AD::kLostConflict);
+  // Far from the landmark and with unrelated descriptors, the key still decides.
+  const std::vector<std::string> key1{"feature_a"};
+  const UpdateSummary s1 = slam_.UpdateWithKnownAssociation(
+      std::vector{See(slam_, {3.0, 1.0}, RandomDescriptors(5, rng_))}, key1);
+  EXPECT_EQ(s1.outcomes[0].decision, AD::kAssociated);
+  EXPECT_EQ(s1.outcomes[0].landmark_id, 0);
+  EXPECT_GT(s1.outcomes[0].mahalanobis_sq, SlamOptions{}.new_landmark_gate_chi2);
+  EXPECT_EQ(s1.outcomes[0].descriptor_matches, 0);
+  EXPECT_EQ(slam_.landmark_count(), 1);
+}
+
+TEST(DecisionName, NamesEveryDecision) {
+  EXPECT_EQ(DecisionName(AD::kAssociated), "associated");
+  EXPECT_EQ(DecisionName(AD::kAmbiguous), "ambiguous");
+  EXPECT_EQ(DecisionName(AD::kNoOracleKey), "no_oracle_key");
+}
+
+}  // namespace
+}  // namespace salsa::slam
