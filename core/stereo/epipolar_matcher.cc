@@ -8,9 +8,19 @@
 namespace salsa::stereo {
 namespace {
 
+// Eight independent partial sums, so the compiler can vectorise the loop
+// without reassociating a single float sum (the result is still deterministic).
 double SquaredDistance(const float* a, const float* b, int n) {
-  float s = 0.0f;
-  for (int i = 0; i < n; ++i) {
+  float acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    for (int k = 0; k < 8; ++k) {
+      const float d = a[i + k] - b[i + k];
+      acc[k] += d * d;
+    }
+  }
+  float s = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+  for (; i < n; ++i) {
     const float d = a[i] - b[i];
     s += d * d;
   }

@@ -11,29 +11,32 @@ RowIndex::RowIndex(const std::vector<cv::KeyPoint>& keypoints, double bucket_px)
     : bucket_px_(bucket_px) {
   assert(bucket_px > 0.0);
   if (keypoints.empty()) return;
-  auto bucket_of = [&](float y) { return static_cast<int>(std::floor(y / bucket_px_)); };
-  int lo = bucket_of(keypoints[0].pt.y), hi = lo;
-  for (const cv::KeyPoint& k : keypoints) {
-    lo = std::min(lo, bucket_of(k.pt.y));
-    hi = std::max(hi, bucket_of(k.pt.y));
+  struct Entry {
+    int bucket;
+    float x;
+    int index;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(keypoints.size());
+  for (int i = 0; i < static_cast<int>(keypoints.size()); ++i) {
+    const cv::Point2f& p = keypoints[i].pt;
+    entries.push_back({static_cast<int>(std::floor(p.y / bucket_px_)), p.x, i});
   }
-  first_bucket_ = lo;
-  std::vector<int> order(keypoints.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const int ba = bucket_of(keypoints[a].pt.y), bb = bucket_of(keypoints[b].pt.y);
-    return ba != bb ? ba < bb : keypoints[a].pt.x < keypoints[b].pt.x;
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    return a.bucket != b.bucket ? a.bucket < b.bucket : a.x < b.x;
   });
-  offsets_.assign(static_cast<size_t>(hi - lo) + 2, 0);
-  for (const cv::KeyPoint& k : keypoints) ++offsets_[bucket_of(k.pt.y) - lo + 1];
-  std::partial_sum(offsets_.begin(), offsets_.end(), offsets_.begin());
-  x_.reserve(order.size());
-  y_.reserve(order.size());
-  index_ = order;
-  for (int i : order) {
-    x_.push_back(keypoints[i].pt.x);
-    y_.push_back(keypoints[i].pt.y);
+  first_bucket_ = entries.front().bucket;
+  offsets_.assign(static_cast<size_t>(entries.back().bucket - first_bucket_) + 2, 0);
+  x_.reserve(entries.size());
+  y_.reserve(entries.size());
+  index_.reserve(entries.size());
+  for (const Entry& e : entries) {
+    ++offsets_[e.bucket - first_bucket_ + 1];
+    x_.push_back(e.x);
+    y_.push_back(keypoints[e.index].pt.y);
+    index_.push_back(e.index);
   }
+  std::partial_sum(offsets_.begin(), offsets_.end(), offsets_.begin());
 }
 
 void RowIndex::Query(double v, double row_tol, double u_min, double u_max,
