@@ -23,7 +23,7 @@ constexpr double kMaxRange = 8.0;
 std::vector<double> BoxScan(double x, double y, double no_return_fraction) {
   std::vector<double> r(kBeams);
   for (int b = 0; b < kBeams; ++b) {
-    const double a = -kPi + b * (2.0 * kPi / (kBeams - 1));
+    const double a = -kPi + b * (2.0 * kPi / kBeams);
     const double c = std::cos(a), s = std::sin(a);
     double t = std::numeric_limits<double>::infinity();
     if (c > 1e-12) t = std::min(t, (10.0 - x) / c);
@@ -44,7 +44,7 @@ void Run(benchmark::State& state, bool once_per_scan, double no_return_fraction)
   ScanView scan;
   scan.ranges_m = ranges;
   scan.angle_min_rad = -kPi;
-  scan.angle_increment_rad = 2.0 * kPi / (kBeams - 1);
+  scan.angle_increment_rad = 2.0 * kPi / kBeams;
   scan.max_range_m = kMaxRange;
   for (auto _ : state) {
     grid.Integrate(Pose2{3.0, 4.0, 0.3}, scan);

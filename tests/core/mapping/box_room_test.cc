@@ -69,7 +69,7 @@ TEST(OccupancyGrid, RebuildFromTheTrueTrajectoryReproducesTheWalls) {
   const std::vector<Pose2> poses = LoopTrajectory();
   constexpr int kBeams = 361;
   constexpr double kMaxRange = 8.0;
-  const double increment = 2.0 * kPi / (kBeams - 1);
+  const double increment = 2.0 * kPi / kBeams;  // full circle, no beam twice (as sim)
   std::vector<std::vector<double>> ranges(poses.size(), std::vector<double>(kBeams));
   std::vector<ScanView> scans(poses.size());
   for (size_t i = 0; i < poses.size(); ++i) {
