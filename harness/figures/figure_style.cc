@@ -87,6 +87,11 @@ void PutText(cv::Mat& img, const std::string& text, cv::Point origin, double sca
   cv::putText(img, text, origin, kFont, scale, kText, thickness, cv::LINE_AA);
 }
 
+void PutHaloText(cv::Mat& img, const std::string& text, cv::Point origin, double scale) {
+  cv::putText(img, text, origin, kFont, scale, kWhite, 3, cv::LINE_AA);
+  PutText(img, text, origin, scale);
+}
+
 namespace {
 constexpr int kLegendRowPx = 20;
 constexpr int kLegendPadPx = 8;

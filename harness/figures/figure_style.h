@@ -14,7 +14,7 @@ namespace salsa::harness::figure {
 inline const cv::Scalar kWhite{255, 255, 255};
 inline const cv::Scalar kBlack{0, 0, 0};
 inline const cv::Scalar kText{30, 30, 30};
-inline const cv::Scalar kGridLine{225, 225, 225};
+inline const cv::Scalar kGridLine{205, 205, 205};  // plot grid, visible over the 2σ band too
 inline const cv::Scalar kTruth{0, 160, 0};              // truth path (green)
 inline const cv::Scalar kEstimate{0, 0, 220};           // SLAM estimate (red)
 inline const cv::Scalar kSmoothed{200, 0, 200};         // smoothed path (magenta)
@@ -69,5 +69,7 @@ void DrawSwatch(cv::Mat& img, cv::Point centre, const LegendEntry& entry);
 
 // Text in kText with the given scale; `origin` is the baseline's left end.
 void PutText(cv::Mat& img, const std::string& text, cv::Point origin, double scale, int thickness = 1);
+// The same with a white halo, legible over walls and lines.
+void PutHaloText(cv::Mat& img, const std::string& text, cv::Point origin, double scale);
 
 }  // namespace salsa::harness::figure

@@ -217,7 +217,7 @@ cv::Mat DrawMapFigure(const MapFigureInput& in) {
     cv::circle(img, figure::Fixed(c), 4 << figure::kShift, figure::kLandmark, cv::FILLED, cv::LINE_AA,
                figure::kShift);
     const std::string label = l.label.empty() ? "L" + std::to_string(l.id) : l.label;
-    figure::PutText(img, label, {static_cast<int>(c.x) + 7, static_cast<int>(c.y) - 7}, 0.4);
+    figure::PutHaloText(img, label, {static_cast<int>(c.x) + 7, static_cast<int>(c.y) + 16}, 0.45);
   }
   for (const auto& p : in.loop_closures) {
     const cv::Point2d c = L.ToPixel(p);
