@@ -1,0 +1,67 @@
+// The EGL context: which platform it chose, and the strings it reports.
+#include "sim/egl_context.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+namespace salsa::sim {
+namespace {
+
+// Sets an environment variable for the scope of a test.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    setenv(name, value, 1);
+  }
+  ~ScopedEnv() {
+    if (old_) setenv(name_, old_->c_str(), 1);
+    else unsetenv(name_);
+  }
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+TEST(EglContext, ReportsPlatformVendorAndRenderer) {
+  EglContext ctx;
+  const RendererInfo& info = ctx.info();
+  EXPECT_TRUE(info.egl_platform.starts_with("device:") || info.egl_platform == "surfaceless_mesa" ||
+              info.egl_platform == "default_display")
+      << info.egl_platform;
+  EXPECT_FALSE(info.egl_vendor.empty());
+  EXPECT_FALSE(info.egl_version.empty());
+  EXPECT_FALSE(info.gl_vendor.empty());
+  EXPECT_FALSE(info.gl_renderer.empty());
+  EXPECT_FALSE(info.gl_version.empty());
+  ctx.MakeCurrent();
+}
+
+TEST(EglContext, HonoursTheDeviceIdAndFallsBackWhenItIsInvalid) {
+  {
+    ScopedEnv env("MUJOCO_EGL_DEVICE_ID", "0");
+    EglContext ctx;
+    // Device 0 exists wherever the device platform exists.
+    if (ctx.info().egl_platform.starts_with("device:")) EXPECT_EQ(ctx.info().egl_platform, "device:0");
+  }
+  {
+    ScopedEnv env("MUJOCO_EGL_DEVICE_ID", "99");
+    EglContext ctx;  // no such device: the next platform serves
+    EXPECT_FALSE(ctx.info().egl_platform.starts_with("device:")) << ctx.info().egl_platform;
+  }
+}
+
+TEST(EglContext, SeveralContextsCoexistAndSwitch) {
+  EglContext a, b;
+  a.MakeCurrent();
+  b.MakeCurrent();
+  a.MakeCurrent();
+  EglContext c = std::move(b);
+  c.MakeCurrent();
+  SUCCEED();
+}
+
+}  // namespace
+}  // namespace salsa::sim
