@@ -112,8 +112,12 @@ std::vector<double> CentreEntropies(const std::vector<cv::Point2d>& centres, dou
   return entropy;
 }
 
-cv::Mat EntropyMap(const cv::Mat& levels, int min_region_px, double sigma_px, EntropyMode mode) {
-  const LevelRegions regions = LabelLevelRegions(levels);
+namespace {
+
+// E_i / max E per region (0 for regions below min_region_px): a channel map is
+// these values painted on their regions, so the normalisation can be done here.
+std::vector<float> NormalisedRegionEntropy(const LevelRegions& regions, int min_region_px,
+                                           double sigma_px, EntropyMode mode) {
   std::vector<cv::Point2d> centres;
   std::vector<int> centre_of_region(regions.area_px.size(), -1);
   for (size_t k = 0; k < regions.area_px.size(); ++k) {
@@ -123,26 +127,43 @@ cv::Mat EntropyMap(const cv::Mat& levels, int min_region_px, double sigma_px, En
     }
   }
   const std::vector<double> e = CentreEntropies(centres, sigma_px, mode);
-  std::vector<float> paint(regions.area_px.size(), 0.0f);
-  for (size_t k = 0; k < paint.size(); ++k) {
-    if (centre_of_region[k] >= 0) paint[k] = static_cast<float>(e[centre_of_region[k]]);
+  const double mx = e.empty() ? 0.0 : *std::max_element(e.begin(), e.end());
+  std::vector<float> value(regions.area_px.size(), 0.0f);
+  if (mx <= 0.0) return value;
+  for (size_t k = 0; k < value.size(); ++k) {
+    if (centre_of_region[k] >= 0) value[k] = static_cast<float>(e[centre_of_region[k]] / mx);
   }
-  cv::Mat out = PaintRegions(regions, paint, levels.size());
-  DivideByMax(out);
-  return out;
+  return value;
 }
 
-EntropyMaps ComputeEntropy(const HsvImage& hsv, const DetectorOptions& options) {
+std::vector<uchar> LevelTable(int bins, int levels) {
+  std::vector<uchar> lut(static_cast<size_t>(bins));
+  for (int g = 0; g < bins; ++g) lut[g] = static_cast<uchar>(g * levels / bins);
+  return lut;
+}
+
+}  // namespace
+
+cv::Mat EntropyMap(const cv::Mat& levels, int min_region_px, double sigma_px, EntropyMode mode) {
+  const LevelRegions regions = LabelLevelRegions(levels);
+  return PaintRegions(regions, NormalisedRegionEntropy(regions, min_region_px, sigma_px, mode),
+                      levels.size());
+}
+
+EntropyMaps ComputeEntropy(const HsvImage& hsv, const DetectorOptions& options, bool channel_maps) {
   const double sigma_px = options.sigma_entropy_frac * hsv.sat.cols;
-  EntropyMaps maps;
+  std::array<LevelRegions, 3> regions;
+  std::array<std::vector<float>, 3> value;
   auto one = [&](int c) {
-    cv::Mat levels;
     if (c == 0) {
-      levels = QuantiseLevels(hsv.hue_deg, kHueBins, options.entropy_levels, hsv.hue_defined);
+      regions[c] = LabelLevelRegions(hsv.hue_deg, LevelTable(kHueBins, options.entropy_levels),
+                                     hsv.hue_defined);
     } else {
-      levels = QuantiseLevels(c == 1 ? hsv.sat : hsv.val, kByteBins, options.entropy_levels);
+      regions[c] = LabelLevelRegions(c == 1 ? hsv.sat : hsv.val,
+                                     LevelTable(kByteBins, options.entropy_levels), cv::Mat());
     }
-    maps.channel[c] = EntropyMap(levels, options.min_region_px, sigma_px, options.entropy_mode);
+    value[c] = NormalisedRegionEntropy(regions[c], options.min_region_px, sigma_px,
+                                       options.entropy_mode);
   };
   if (options.parallel) {
     cv::parallel_for_(cv::Range(0, 3), [&](const cv::Range& r) {
@@ -151,7 +172,18 @@ EntropyMaps ComputeEntropy(const HsvImage& hsv, const DetectorOptions& options) 
   } else {
     for (int c = 0; c < 3; ++c) one(c);
   }
-  maps.combined = maps.channel[0] + maps.channel[1] + maps.channel[2];
+  // E_H + E_S + E_V painted run by run into one map (no per-channel map unless asked).
+  EntropyMaps maps;
+  maps.combined = cv::Mat::zeros(hsv.sat.size(), CV_32F);
+  for (int c = 0; c < 3; ++c) {
+    for (const LevelRun& run : regions[c].runs) {
+      const float v = value[c][run.region];
+      if (v == 0.0f) continue;
+      float* row = maps.combined.ptr<float>(run.row);
+      for (int x = run.begin; x < run.end; ++x) row[x] += v;
+    }
+    if (channel_maps) maps.channel[c] = PaintRegions(regions[c], value[c], hsv.sat.size());
+  }
   DivideByMax(maps.combined);
   return maps;
 }

@@ -33,11 +33,14 @@ cv::Mat EntropyMap(const cv::Mat& levels, int min_region_px, double sigma_px, En
 
 struct EntropyMaps {
   cv::Mat combined;                // CV_32F in [0, 1]
-  std::array<cv::Mat, 3> channel;  // CV_32F in [0, 1], H/S/V (needed for combined anyway)
+  std::array<cv::Mat, 3> channel;  // CV_32F in [0, 1], H/S/V; only when asked
 };
 
 // σ_e = sigma_entropy_frac × image width. Hue is quantised on the circle's bins
-// 0..359 and hue-undefined pixels are excluded.
-EntropyMaps ComputeEntropy(const HsvImage& hsv, const DetectorOptions& options);
+// 0..359 and hue-undefined pixels are excluded. The levels are read through a
+// table during labelling and the channels are added run by run, so only the
+// combined map is allocated unless channel_maps (debug) asks for the three others.
+EntropyMaps ComputeEntropy(const HsvImage& hsv, const DetectorOptions& options,
+                           bool channel_maps = false);
 
 }  // namespace salsa::saliency

@@ -1,6 +1,7 @@
 #include "core/saliency/level_regions.h"
 
 #include <cassert>
+#include <functional>
 
 namespace salsa::saliency {
 namespace {
@@ -24,26 +25,40 @@ void Union(std::vector<int>& parent, int a, int b) {
   }
 }
 
-}  // namespace
+// Level of pixel c of a row: Quantised reads channel values through a table.
+struct Identity {
+  const uchar* row;
+  uchar operator()(int c) const { return row[c]; }
+};
 
-LevelRegions LabelLevelRegions(const cv::Mat& levels) {
-  assert(levels.type() == CV_8U);
+template <typename T>
+struct Quantised {
+  const T* row;
+  const uchar* valid;  // may be null
+  const uchar* level;
+  uchar operator()(int c) const {
+    return (valid != nullptr && !valid[c]) ? kExcludedLevel : level[row[c]];
+  }
+};
+
+template <typename RowLevels>
+LevelRegions Label(cv::Size size, const std::function<RowLevels(int)>& row_levels) {
   LevelRegions out;
   std::vector<LevelRun>& runs = out.runs;
   std::vector<uchar> run_level;
-  runs.reserve(static_cast<size_t>(levels.rows) * 8);
+  runs.reserve(static_cast<size_t>(size.height) * 16);
   run_level.reserve(runs.capacity());
   // Provisional region per run = its index; parent is the union-find forest.
   std::vector<int> parent;
   parent.reserve(runs.capacity());
   size_t prev_begin = 0, prev_end = 0;  // runs of the previous row
-  for (int r = 0; r < levels.rows; ++r) {
-    const uchar* lv = levels.ptr<uchar>(r);
+  for (int r = 0; r < size.height; ++r) {
+    const RowLevels lv = row_levels(r);
     const size_t row_begin = runs.size();
-    for (int c = 0; c < levels.cols;) {
-      const uchar v = lv[c];
+    for (int c = 0; c < size.width;) {
+      const uchar v = lv(c);
       int e = c + 1;
-      while (e < levels.cols && lv[e] == v) ++e;
+      while (e < size.width && lv(e) == v) ++e;
       if (v != kExcludedLevel) {
         const int id = static_cast<int>(runs.size());
         runs.push_back({r, c, e, id});
@@ -83,6 +98,29 @@ LevelRegions LabelLevelRegions(const cv::Mat& levels) {
   out.centroid.resize(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) out.centroid[i] = {sx[i] / out.area_px[i], sy[i] / out.area_px[i]};
   return out;
+}
+
+}  // namespace
+
+LevelRegions LabelLevelRegions(const cv::Mat& levels) {
+  assert(levels.type() == CV_8U);
+  return Label<Identity>(levels.size(), [&](int r) { return Identity{levels.ptr<uchar>(r)}; });
+}
+
+LevelRegions LabelLevelRegions(const cv::Mat& channel, const std::vector<uchar>& level_of_value,
+                               const cv::Mat& valid) {
+  assert(valid.empty() || (valid.size() == channel.size() && valid.type() == CV_8U));
+  auto valid_row = [&](int r) { return valid.empty() ? nullptr : valid.ptr<uchar>(r); };
+  if (channel.depth() == CV_8U) {
+    assert(level_of_value.size() >= 256);
+    return Label<Quantised<uchar>>(channel.size(), [&](int r) {
+      return Quantised<uchar>{channel.ptr<uchar>(r), valid_row(r), level_of_value.data()};
+    });
+  }
+  assert(channel.depth() == CV_16U);
+  return Label<Quantised<uint16_t>>(channel.size(), [&](int r) {
+    return Quantised<uint16_t>{channel.ptr<uint16_t>(r), valid_row(r), level_of_value.data()};
+  });
 }
 
 cv::Mat RegionLabelImage(const LevelRegions& regions, cv::Size size) {

@@ -24,6 +24,12 @@ struct LevelRegions {
 // Regions of levels (CV_8U); pixels equal to kExcludedLevel belong to none. O(pixels).
 LevelRegions LabelLevelRegions(const cv::Mat& levels);
 
+// The same on a channel quantised on the fly: the level of a pixel is
+// level_of_value[channel(u,v)], or kExcludedLevel where valid (if not empty) is 0.
+// channel: CV_8U or CV_16U with values < level_of_value.size(). Saves the levels image.
+LevelRegions LabelLevelRegions(const cv::Mat& channel, const std::vector<uchar>& level_of_value,
+                               const cv::Mat& valid);
+
 // CV_32S image of region indices, -1 on excluded pixels (for tests and figures).
 cv::Mat RegionLabelImage(const LevelRegions& regions, cv::Size size);
 

@@ -35,11 +35,14 @@ cv::Mat ComputeSaliencyMap(const cv::Mat& bgr, const cv::Mat& feature_mask,
   t.uniformity_ms = MsSince(t0);
 
   t0 = Clock::now();
-  EntropyMaps entropy = ComputeEntropy(hsv, options);
+  EntropyMaps entropy = ComputeEntropy(hsv, options, debug != nullptr);
   t.entropy_ms = MsSince(t0);
 
   t0 = Clock::now();
-  cv::Mat saliency = uniformity.combined.mul(entropy.combined);
+  // In place unless the debug maps need U_combined kept (fewer fresh buffers: page
+  // faults on new large buffers cost more than the arithmetic).
+  cv::Mat saliency = debug != nullptr ? uniformity.combined.clone() : uniformity.combined;
+  cv::multiply(saliency, entropy.combined, saliency);
   double mx = 0.0;
   cv::minMaxLoc(saliency, nullptr, &mx);
   if (mx > 0.0) saliency *= 1.0 / mx;

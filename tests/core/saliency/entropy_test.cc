@@ -82,7 +82,7 @@ TEST(ComputeEntropy, ManyColouredRegionIsHigherThanAFlatOne) {
     for (int c = 0; c < 120; c += 8)
       bgr(cv::Rect(c, r, 8, 8)).setTo(cv::Scalar(byte(rng), byte(rng), byte(rng)));
   DetectorOptions o;
-  const EntropyMaps e = ComputeEntropy(ToHsv(bgr, o.min_saturation_for_hue), o);
+  const EntropyMaps e = ComputeEntropy(ToHsv(bgr, o.min_saturation_for_hue), o, true);
   const double textured = cv::mean(e.combined(cv::Rect(0, 0, 120, 120)))[0];
   const double flat = cv::mean(e.combined(cv::Rect(130, 0, 110, 120)))[0];
   EXPECT_GT(textured, 0.3);
@@ -111,6 +111,30 @@ TEST(EntropyMap, RegionsBelowMinimumSizeGetZero) {
   const cv::Mat e = EntropyMap(levels, 4, 5.0, EntropyMode::kWeighted);
   for (int r = 0; r < 40; r += 2)
     for (int c = 0; c < 40; c += 2) EXPECT_EQ(e.at<float>(r, c), 0.0f);
+}
+
+}  // namespace
+}  // namespace salsa::saliency
+
+namespace salsa::saliency {
+namespace {
+
+TEST(ComputeEntropy, CombinedIsTheNormalisedSumOfTheChannelMaps) {
+  cv::Mat small(30, 40, CV_8UC3), bgr;
+  cv::randu(small, 0, 256);
+  cv::resize(small, bgr, {320, 240}, 0, 0, cv::INTER_NEAREST);
+  DetectorOptions o;
+  const EntropyMaps e = ComputeEntropy(ToHsv(bgr, o.min_saturation_for_hue), o, true);
+  cv::Mat sum = e.channel[0] + e.channel[1] + e.channel[2];
+  double mx;
+  cv::minMaxLoc(sum, nullptr, &mx);
+  ASSERT_GT(mx, 0.0);
+  sum /= mx;
+  EXPECT_LT(cv::norm(sum, e.combined, cv::NORM_INF), 1e-5);
+  // Without channel maps: the same combined map, no channel maps.
+  const EntropyMaps lean = ComputeEntropy(ToHsv(bgr, o.min_saturation_for_hue), o, false);
+  EXPECT_EQ(cv::norm(lean.combined, e.combined, cv::NORM_INF), 0.0);
+  EXPECT_TRUE(lean.channel[0].empty());
 }
 
 }  // namespace

@@ -81,3 +81,26 @@ TEST(PaintRegions, WritesEachRegionsValueAndZeroElsewhere) {
 
 }  // namespace
 }  // namespace salsa::saliency
+
+namespace salsa::saliency {
+namespace {
+
+TEST(LabelLevelRegions, QuantisingOnTheFlyEqualsLabellingTheLevelsImage) {
+  cv::Mat hue(40, 50, CV_16U), valid(40, 50, CV_8U);
+  cv::randu(hue, 0, 360);
+  cv::randu(valid, 0, 4);
+  valid = valid > 0;
+  std::vector<uchar> table(360);
+  for (int g = 0; g < 360; ++g) table[g] = static_cast<uchar>(g * 4 / 360);
+  cv::Mat levels(hue.size(), CV_8U);
+  for (int r = 0; r < hue.rows; ++r)
+    for (int c = 0; c < hue.cols; ++c)
+      levels.at<uchar>(r, c) = valid.at<uchar>(r, c) ? table[hue.at<uint16_t>(r, c)] : kExcludedLevel;
+  const LevelRegions a = LabelLevelRegions(levels);
+  const LevelRegions b = LabelLevelRegions(hue, table, valid);
+  EXPECT_EQ(a.area_px, b.area_px);
+  EXPECT_EQ(cv::countNonZero(RegionLabelImage(a, hue.size()) != RegionLabelImage(b, hue.size())), 0);
+}
+
+}  // namespace
+}  // namespace salsa::saliency
