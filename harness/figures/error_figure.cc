@@ -198,6 +198,10 @@ cv::Mat DrawErrorFigure(const ErrorFigureInput& in) {
   DrawPlot(img, head, d, in.slam_heading_error_deg, in.dr_heading_error_deg, in.sigma2_heading_deg,
            heading_signed, "heading error (deg)");
 
+  if (xr.Empty()) {
+    for (const cv::Rect& r : {L.position_plot, L.heading_plot})
+      figure::PutText(img, "no samples", {r.x + r.width / 2 - 50, r.y + r.height / 2}, 0.6);
+  }
   figure::PutText(img, in.title, {8, 24}, 0.6);
   int baseline = 0;
   const std::string xlabel = "distance travelled (m)";

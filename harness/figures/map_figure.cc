@@ -217,7 +217,13 @@ cv::Mat DrawMapFigure(const MapFigureInput& in) {
     cv::circle(img, figure::Fixed(c), 4 << figure::kShift, figure::kLandmark, cv::FILLED, cv::LINE_AA,
                figure::kShift);
     const std::string label = l.label.empty() ? "L" + std::to_string(l.id) : l.label;
-    figure::PutHaloText(img, label, {static_cast<int>(c.x) + 7, static_cast<int>(c.y) + 16}, 0.45);
+    // Right of and below the dot; left of it where it would leave the map.
+    int baseline = 0;
+    const int text_w = cv::getTextSize(label, figure::kFont, 0.45, 1, &baseline).width;
+    const bool fits_right = c.x + 7 + text_w < L.map_rect.x + L.map_rect.width - 2;
+    const int text_x = static_cast<int>(c.x) + (fits_right ? 7 : -7 - text_w);
+    const int text_y = static_cast<int>(c.y) + (c.y + 20 < L.map_rect.y + L.map_rect.height ? 16 : -8);
+    figure::PutHaloText(img, label, {text_x, text_y}, 0.45);
   }
   for (const auto& p : in.loop_closures) {
     const cv::Point2d c = L.ToPixel(p);

@@ -75,11 +75,12 @@ cv::Mat DrawMatchPair(const cv::Mat& first_bgr, const std::vector<cv::KeyPoint>&
   for (const auto& k : second_kp)
     cv::circle(images, figure::Fixed(cv::Point2d(k.pt) + offset), 3 << figure::kShift, figure::kKeypoint, 1,
                cv::LINE_AA, figure::kShift);
+  const int thickness = matches.size() > kThinLinesAboveMatches ? 1 : 2;
   for (const auto& [i, j] : matches) {
     if (i < 0 || j < 0 || i >= static_cast<int>(first_kp.size()) || j >= static_cast<int>(second_kp.size()))
       continue;
     const cv::Point2d p(first_kp[i].pt), q = cv::Point2d(second_kp[j].pt) + offset;
-    figure::DrawPolyline(images, {p, q}, figure::kMatchLine, 2, false);
+    figure::DrawPolyline(images, {p, q}, figure::kMatchLine, thickness, false);
     cv::circle(images, figure::Fixed(p), 5 << figure::kShift, figure::kMatchLine, 1, cv::LINE_AA, figure::kShift);
     cv::circle(images, figure::Fixed(q), 5 << figure::kShift, figure::kMatchLine, 1, cv::LINE_AA, figure::kShift);
   }

@@ -3,6 +3,7 @@
 // deterministic descriptor matcher the caller uses to find those matches.
 #pragma once
 
+#include <cstddef>
 #include <opencv2/core.hpp>
 #include <string>
 #include <utility>
@@ -24,10 +25,12 @@ std::vector<std::pair<int, int>> MatchDescriptors(const cv::Mat& a, const cv::Ma
 // Width = first.cols + second.cols (at least kMinMatchFigureWidthPx when both
 // are empty), height = max(rows) + kCaptionStripPx. Every keypoint is a small
 // yellow circle; each match (first_kp index, second_kp index) a bright-green
-// line between the two keypoints, with its end points ringed. Matches with an
+// line between the two keypoints (2 px, 1 px when there are more than
+// kThinLinesAboveMatches), with its end points ringed. Matches with an
 // index out of range are skipped. The caption shrinks to fit the width.
 inline constexpr int kCaptionStripPx = 32;
 inline constexpr int kMinMatchFigureWidthPx = 320;
+inline constexpr size_t kThinLinesAboveMatches = 20;
 cv::Mat DrawMatchPair(const cv::Mat& first_bgr, const std::vector<cv::KeyPoint>& first_kp,
                       const cv::Mat& second_bgr, const std::vector<cv::KeyPoint>& second_kp,
                       const std::vector<std::pair<int, int>>& matches, const std::string& caption);
