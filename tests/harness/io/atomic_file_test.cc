@@ -1,0 +1,81 @@
+#include "harness/io/atomic_file.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+
+namespace salsa::harness {
+namespace {
+
+// A fresh folder per test, removed afterwards.
+class AtomicFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = std::filesystem::temp_directory_path() /
+           ("salsa_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  static std::string ReadAll(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+  int Entries() const {
+    return static_cast<int>(std::distance(std::filesystem::directory_iterator(dir_),
+                                          std::filesystem::directory_iterator()));
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(AtomicFile, WritesAndReplacesWithoutLeavingATemporaryFile) {
+  const auto path = dir_ / "a.txt";
+  WriteFileAtomically(path, "first");
+  WriteFileAtomically(path, std::string("sec\0nd", 6));
+  EXPECT_EQ(ReadAll(path), std::string("sec\0nd", 6));
+  EXPECT_EQ(Entries(), 1);
+}
+
+TEST_F(AtomicFile, AMissingFolderIsAnErrorNamingThePath) {
+  const auto path = dir_ / "no_such_dir" / "a.txt";
+  try {
+    WriteFileAtomically(path, "x");
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(Entries(), 0);
+}
+
+TEST_F(AtomicFile, AFailedRenameRemovesTheTemporaryFile) {
+  const auto path = dir_ / "target";
+  std::filesystem::create_directories(path / "occupied");  // a non-empty folder cannot be replaced
+  EXPECT_THROW(WriteFileAtomically(path, "x"), std::runtime_error);
+  EXPECT_EQ(Entries(), 1);
+}
+
+TEST_F(AtomicFile, ImagesRoundTripThroughTheirFormat) {
+  cv::Mat img(4, 5, CV_8UC3);
+  cv::randu(img, 0, 255);
+  const auto path = dir_ / "img.png";
+  WriteImageAtomically(path, img);
+  const cv::Mat back = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(back.size(), img.size());
+  EXPECT_EQ(cv::norm(back, img, cv::NORM_INF), 0.0);
+}
+
+TEST_F(AtomicFile, AnImageWithoutAKnownExtensionIsAnError) {
+  const cv::Mat img = cv::Mat::zeros(2, 2, CV_8U);
+  EXPECT_THROW(WriteImageAtomically(dir_ / "img", img), std::runtime_error);
+  EXPECT_THROW(WriteImageAtomically(dir_ / "img.nosuchformat", img), std::runtime_error);
+  EXPECT_EQ(Entries(), 0);
+}
+
+}  // namespace
+}  // namespace salsa::harness

@@ -1,0 +1,67 @@
+#include "harness/io/tum_writer.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "core/geometry/angles.h"
+
+namespace salsa::harness {
+namespace {
+
+using geometry::kPi;
+
+// A fresh folder per test, removed afterwards.
+class TumWriter : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = std::filesystem::temp_directory_path() /
+           ("salsa_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  static std::string ReadAll(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+  int Entries() const {
+    return static_cast<int>(std::distance(std::filesystem::directory_iterator(dir_),
+                                          std::filesystem::directory_iterator()));
+  }
+  std::filesystem::path dir_;
+};
+
+TEST(FormatTumTrajectory, WritesYawAsAQuaternionAboutZ) {
+  const std::string text = FormatTumTrajectory({{0.5, {1.0, -2.0, kPi / 2}}});
+  EXPECT_EQ(text,
+            "# timestamp tx ty tz qx qy qz qw\n"
+            "0.500000 1.000000000 -2.000000000 0.000000000 0.000000000 0.000000000 0.707106781 "
+            "0.707106781\n");
+}
+
+TEST(FormatTumTrajectory, WrapsHeadingSoQwIsNonNegative) {
+  std::istringstream in(FormatTumTrajectory({{1.0, {0.0, 0.0, 3 * kPi / 2}}}));
+  std::string header;
+  std::getline(in, header);
+  double t, x, y, z, qx, qy, qz, qw;
+  in >> t >> x >> y >> z >> qx >> qy >> qz >> qw;
+  EXPECT_GE(qw, 0.0);
+  EXPECT_NEAR(2.0 * std::atan2(qz, qw), -kPi / 2, 1e-8);
+  EXPECT_NEAR(qz * qz + qw * qw, 1.0, 1e-8);
+}
+
+TEST_F(TumWriter, TheFileHoldsTheFormattedText) {
+  const std::vector<TimedPose> poses = {{0.0, {0, 0, 0}}, {0.1, {0.05, 0.0, 0.01}}};
+  WriteTumTrajectory(dir_ / "traj.tum", poses);
+  EXPECT_EQ(ReadAll(dir_ / "traj.tum"), FormatTumTrajectory(poses));
+}
+
+}  // namespace
+}  // namespace salsa::harness
