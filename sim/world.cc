@@ -54,6 +54,13 @@ std::string XmlEscape(const std::string& s) {
   return out;
 }
 
+// MuJoCo's messages span lines; the CLI prints one.
+std::string OneLine(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  for (std::size_t i; (i = s.find('\n')) != std::string::npos;) s.replace(i, 1, "; ");
+  return s;
+}
+
 std::string Num(double v) {
   std::ostringstream s;
   s.precision(17);
@@ -104,11 +111,11 @@ mjModel* LoadWithRobot(const std::filesystem::path& scene, const WorldOptions& o
     m = mj_loadXML(wrapper_path.c_str(), vfs.get(), error, sizeof error);
   } catch (const MujocoFatal& e) {
     mj_deleteVFS(vfs.get());
-    throw InputError(scene.string() + ": MuJoCo: " + e.what());
+    throw InputError(scene.string() + ": MuJoCo: " + OneLine(e.what()));
   }
   mj_deleteVFS(vfs.get());
-  if (!m) throw InputError(scene.string() + ": MuJoCo could not load the scene: " + error);
-  if (error[0] != '\0') warnings->push_back(scene.string() + ": MuJoCo warning: " + error);
+  if (!m) throw InputError(scene.string() + ": MuJoCo could not load the scene: " + OneLine(error));
+  if (error[0] != '\0') warnings->push_back(scene.string() + ": MuJoCo warning: " + OneLine(error));
   return m;
 }
 

@@ -62,6 +62,20 @@ TEST_F(WorldTest, CompileErrorPassesMujocoMessageOn) {
     const std::string what = e.what();
     EXPECT_NE(what.find(path.string()), std::string::npos) << what;
     EXPECT_NE(what.find("size"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << "one line for the CLI: " << what;
+  }
+}
+
+TEST_F(WorldTest, MissingTextureIsAnInputErrorOnOneLine) {
+  const auto path = WriteScene("notexture", R"(<mujoco><asset><texture name="t" type="2d" file="nope.png"/></asset>
+      <worldbody><geom type="box" size="1 1 1"/></worldbody></mujoco>)");
+  try {
+    World::Load(path, WorldOptions{});
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("PNG"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
   }
 }
 
