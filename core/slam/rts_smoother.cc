@@ -28,8 +28,14 @@ PoseHistoryNode MakeHistoryNode(const EkfState& state, bool condition_on_map) {
   node.conditional_cov = node.filtered_cov;
   const Eigen::Index m = X.size() - 3;
   if (condition_on_map && m > 0) {
-    const Eigen::LDLT<Eigen::MatrixXd> Pmm(P.bottomRightCorner(m, m));
-    node.map_regression = Pmm.solve(P.bottomLeftCorner(m, 3)).transpose();
+    // P_mm is positive definite (every landmark was initialised with R > 0); LDLT
+    // only if rounding says otherwise.
+    const Eigen::LLT<Eigen::MatrixXd> llt(P.bottomRightCorner(m, m));
+    node.map_regression =
+        (llt.info() == Eigen::Success
+             ? Eigen::MatrixXd(llt.solve(P.bottomLeftCorner(m, 3)))
+             : Eigen::MatrixXd(P.bottomRightCorner(m, m).ldlt().solve(P.bottomLeftCorner(m, 3))))
+            .transpose();
     node.map_mean = X.tail(m);
     node.conditional_cov =
         Sym(node.filtered_cov - node.map_regression * P.bottomLeftCorner(m, 3));
