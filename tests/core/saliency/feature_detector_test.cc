@@ -24,8 +24,10 @@ void ExpectNoNan(const DetectionResult& r) {
   }
 }
 
-TEST(FeatureDetector, SelectsThePostersAndRejectsAPatchInWallColours) {
-  const testing::SyntheticScene scene = testing::MakeSyntheticRoom();
+class PostersAndCamouflage : public ::testing::TestWithParam<testing::Camouflage> {};
+
+TEST_P(PostersAndCamouflage, SelectsThePostersAndRejectsAPatchInWallColours) {
+  const testing::SyntheticScene scene = testing::MakeSyntheticRoom({640, 480}, 7, GetParam());
   const FeatureDetector detector{DetectorOptions{}};
   const DetectionResult r = detector.Detect(scene.bgr);
   ExpectNoNan(r);
@@ -53,6 +55,10 @@ TEST(FeatureDetector, SelectsThePostersAndRejectsAPatchInWallColours) {
     EXPECT_GE(f.ratio, DetectorOptions{}.min_contrast_ratio);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(FeatureDetector, PostersAndCamouflage,
+                         ::testing::Values(testing::Camouflage::kWallShades,
+                                           testing::Camouflage::kDarkerWall));
 
 TEST(FeatureDetector, ShannonEntropyModeAlsoSelectsThePosters) {
   const testing::SyntheticScene scene = testing::MakeSyntheticRoom();

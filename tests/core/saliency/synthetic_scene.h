@@ -46,20 +46,41 @@ inline void DrawPoster(cv::Mat& img, const cv::Rect& r, std::mt19937& rng) {
               0.5 * r.width / 160.0, cv::Scalar(20, 20, 160), 2);
 }
 
-// Blocks and bars in exactly two wall shades (the wall's top and bottom colours).
-inline void DrawCamouflage(cv::Mat& img, const cv::Rect& r, int wall_bottom, std::mt19937& rng) {
+enum class Camouflage {
+  kWallShades,  // blocks in exactly two shades the wall has (its top and bottom colours)
+  kDarkerWall,  // the wall's colour at each row, blocks at 0.7 × it: hue and saturation of
+                // the wall, a value the wall never has
+};
+
+inline void DrawCamouflage(cv::Mat& img, const cv::Rect& r, int wall_bottom, std::mt19937& rng,
+                           Camouflage kind) {
   const cv::Vec3b dark = WallColour(0, wall_bottom), light = WallColour(wall_bottom - 1, wall_bottom);
-  img(r).setTo(cv::Scalar(light[0], light[1], light[2]));
+  if (kind == Camouflage::kWallShades) {
+    img(r).setTo(cv::Scalar(light[0], light[1], light[2]));
+  } else {
+    for (int y = r.y; y < r.y + r.height; ++y) {
+      const cv::Vec3b c = WallColour(y, wall_bottom);
+      img(cv::Rect(r.x, y, r.width, 1)).setTo(cv::Scalar(c[0], c[1], c[2]));
+    }
+  }
   std::uniform_int_distribution<int> ux(r.x, r.x + std::max(0, r.width - 12));
   std::uniform_int_distribution<int> uy(r.y, r.y + std::max(0, r.height - 12));
   std::uniform_int_distribution<int> us(6, 22);
   for (int k = 0; k < 40; ++k) {
-    const cv::Rect b(ux(rng), uy(rng), us(rng), us(rng));
-    img(b & r).setTo(cv::Scalar(dark[0], dark[1], dark[2]));
+    const cv::Rect b = cv::Rect(ux(rng), uy(rng), us(rng), us(rng)) & r;
+    if (kind == Camouflage::kWallShades) {
+      img(b).setTo(cv::Scalar(dark[0], dark[1], dark[2]));
+    } else {
+      for (int y = b.y; y < b.y + b.height; ++y) {
+        const cv::Vec3b c = WallColour(y, wall_bottom);
+        img(cv::Rect(b.x, y, b.width, 1)).setTo(cv::Scalar(0.7 * c[0], 0.7 * c[1], 0.7 * c[2]));
+      }
+    }
   }
 }
 
-inline SyntheticScene MakeSyntheticRoom(cv::Size size = {640, 480}, uint32_t seed = 7) {
+inline SyntheticScene MakeSyntheticRoom(cv::Size size = {640, 480}, uint32_t seed = 7,
+                                        Camouflage camouflage = Camouflage::kWallShades) {
   std::mt19937 rng(seed);
   SyntheticScene scene;
   scene.bgr.create(size, CV_8UC3);
@@ -75,7 +96,7 @@ inline SyntheticScene MakeSyntheticRoom(cv::Size size = {640, 480}, uint32_t see
   scene.posters = {scaled(70, 90, 170, 130), scaled(280, 60, 90, 120)};
   scene.camouflage = scaled(430, 110, 150, 120);
   for (const auto& p : scene.posters) DrawPoster(scene.bgr, p, rng);
-  DrawCamouflage(scene.bgr, scene.camouflage, wall_bottom, rng);
+  DrawCamouflage(scene.bgr, scene.camouflage, wall_bottom, rng, camouflage);
   return scene;
 }
 
