@@ -2,8 +2,9 @@
 // whole detector against SIFT detectAndCompute on the same 640×480 frame in the
 // same run. Argument: cv::setNumThreads (1 or 2); with 2, DetectorOptions::parallel.
 //
-// Input: assets/bench/frame_640x480.png when it exists, else the synthetic room
-// of tests/core/saliency/synthetic_scene.h.
+// Input: the image named by $SALSA_BENCH_FRAME if set, else
+// assets/bench/frame_640x480.png when it exists, else the synthetic room of
+// tests/core/saliency/synthetic_scene.h. The frame used is printed in the context.
 //
 // BM_DetectorVsSift alternates SIFT and the detector in each iteration and reports
 //   overhead_ratio = (detector − SIFT) / SIFT       (everything the paper adds)
@@ -14,6 +15,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <opencv2/features2d.hpp>
@@ -45,9 +47,13 @@ double CpuMs() {
 
 const cv::Mat& Frame() {
   static const cv::Mat frame = [] {
-    const std::filesystem::path p = SALSA_SOURCE_DIR "/assets/bench/frame_640x480.png";
+    const char* env = std::getenv("SALSA_BENCH_FRAME");
+    const std::filesystem::path p =
+        env != nullptr ? std::filesystem::path(env)
+                       : std::filesystem::path(SALSA_SOURCE_DIR "/assets/bench/frame_640x480.png");
     cv::Mat img;
     if (std::filesystem::exists(p)) img = cv::imread(p.string(), cv::IMREAD_COLOR);
+    benchmark::AddCustomContext("frame", img.empty() ? "synthetic room 640x480" : p.string());
     if (img.empty()) img = testing::MakeSyntheticRoom({640, 480}).bgr;
     return img;
   }();
@@ -218,4 +224,11 @@ SALSA_BENCH(BM_DetectorVsSift)->MinTime(3.0);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  Frame();  // load first, so the context names the frame
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

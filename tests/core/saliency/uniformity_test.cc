@@ -131,3 +131,41 @@ TEST(ComputeUniformity, FeaturesCamouflagedInBackgroundColoursCancelOut) {
 
 }  // namespace
 }  // namespace salsa::saliency
+
+namespace salsa::saliency {
+namespace {
+
+TEST(ComputeUniformity, ChannelMapsEqualEquationOneOverTheirMaximumOnRandomData) {
+  cv::Mat bgr(36, 48, CV_8UC3), fmask(36, 48, CV_8U);
+  cv::randu(bgr, 0, 256);
+  cv::randu(fmask, 0, 2);
+  fmask *= 255;
+  const DetectorOptions o;
+  const HsvImage hsv = ToHsv(bgr, o.min_saturation_for_hue);
+  const UniformityMaps u = ComputeUniformity(hsv, fmask, o, true);
+  const cv::Mat bmask = fmask == 0;
+  const cv::Mat fhue = fmask & hsv.hue_defined, bhue = bmask & hsv.hue_defined;
+  auto check = [&](const cv::Mat& map, const cv::Mat& channel, const cv::Mat& mask, double sigma,
+                   bool circular, int bins, const cv::Mat& valid) {
+    auto lut = UniformityLut(HistogramWeights(channel, mask, bins), sigma, circular);
+    NormaliseByMax(lut);
+    EXPECT_LT(cv::norm(map, ApplyLut(channel, lut, valid), cv::NORM_INF), 1e-6);
+  };
+  check(u.feature[kHue], hsv.hue_deg, fhue, o.sigma_hue_deg, true, kHueBins, hsv.hue_defined);
+  check(u.background[kHue], hsv.hue_deg, bhue, o.sigma_hue_deg, true, kHueBins, hsv.hue_defined);
+  check(u.feature[kSat], hsv.sat, fmask, o.sigma_sat, false, kByteBins, cv::Mat());
+  check(u.background[kSat], hsv.sat, bmask, o.sigma_sat, false, kByteBins, cv::Mat());
+  check(u.feature[kVal], hsv.val, fmask, o.sigma_val, false, kByteBins, cv::Mat());
+  check(u.background[kVal], hsv.val, bmask, o.sigma_val, false, kByteBins, cv::Mat());
+  // Eq. 3 from the six maps.
+  cv::Mat sum = (u.feature[kHue] - u.background[kHue]) + (u.feature[kSat] - u.background[kSat]) +
+                (u.feature[kVal] - u.background[kVal]);
+  sum = cv::max(sum, 0.0);
+  double mx;
+  cv::minMaxLoc(sum, nullptr, &mx);
+  ASSERT_GT(mx, 0.0);
+  EXPECT_LT(cv::norm(sum / mx, u.combined, cv::NORM_INF), 1e-5);
+}
+
+}  // namespace
+}  // namespace salsa::saliency
