@@ -19,9 +19,12 @@ EkfSlam::EkfSlam(const SlamOptions& options, const geometry::Pose2& initial_pose
 
 void EkfSlam::Predict(const geometry::OdometryIncrement& u) {
   const bool record = options_.smoother_history != SmootherHistory::kNone;
+  const bool on_map = options_.smoother_history == SmootherHistory::kMapConditioned;
   PoseHistoryNode node;
   if (record) {
-    node = MakeHistoryNode(state_, options_.smoother_history == SmootherHistory::kMapConditioned);
+    node = on_map && !map_changed_ && !history_.empty()
+               ? PropagateHistoryNode(history_.back(), state_)
+               : MakeHistoryNode(state_, on_map);
   }
   const EkfState::PredictTerms t = state_.Predict(u, options_.ekf);
   if (record) {
@@ -32,6 +35,7 @@ void EkfSlam::Predict(const geometry::OdometryIncrement& u) {
   }
   travel_m_ += std::abs(u.dtrans_m);
   ++predicts_;
+  map_changed_ = false;
 }
 
 UpdateSummary EkfSlam::Update(std::span<const stereo::Observation> observations) {
@@ -125,6 +129,7 @@ UpdateSummary EkfSlam::Apply(std::span<const stereo::Observation> observations,
     oc.landmark_id = id;
     ++summary.new_landmarks;
   }
+  if (summary.associated > 0 || summary.new_landmarks > 0) map_changed_ = true;
   summary.outcomes.reserve(proposals.size());
   for (AssociationProposal& p : proposals) summary.outcomes.push_back(p.outcome);
   ++frame_;

@@ -38,7 +38,8 @@ class EkfSlam {
           const Eigen::Matrix3d& initial_pose_cov = Eigen::Matrix3d::Zero());
 
   // Motion update with one odometry increment. O(n) for the filter; with
-  // SmootherHistory::kMapConditioned also an O(n^3) solve for the smoother history.
+  // SmootherHistory::kMapConditioned also an O(n^3) solve for the smoother history
+  // when the previous Update changed the state (O(n) after predictions alone).
   void Predict(const geometry::OdometryIncrement& u);
 
   // Associates (data_association.h), then updates sequentially with every associated
@@ -87,6 +88,7 @@ class EkfSlam {
   std::vector<PoseHistoryNode> history_;
   std::vector<LoopClosureEvent> loop_closures_;
   std::unordered_map<std::string, int> oracle_landmarks_;
+  bool map_changed_ = true;  // an update or new landmark since the last Predict
   double travel_m_ = 0.0;
   int frame_ = 0;
   int predicts_ = 0;

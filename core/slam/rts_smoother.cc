@@ -43,6 +43,19 @@ PoseHistoryNode MakeHistoryNode(const EkfState& state, bool condition_on_map) {
   return node;
 }
 
+PoseHistoryNode PropagateHistoryNode(const PoseHistoryNode& previous, const EkfState& state) {
+  PoseHistoryNode node;
+  node.filtered_pose = state.mean().head<3>();
+  node.filtered_cov = state.pose_covariance();
+  const Eigen::Matrix3d& F = previous.J_f_pose;
+  node.map_regression = F * previous.map_regression;
+  node.map_mean = previous.map_mean;
+  node.conditional_cov = previous.map_regression.cols() > 0
+                             ? Sym(F * previous.conditional_cov * F.transpose() + previous.process_noise)
+                             : node.filtered_cov;
+  return node;
+}
+
 PoseTrack SmoothTrajectory(const std::vector<PoseHistoryNode>& history,
                                     const EkfState& final_state) {
   const Eigen::Index K = static_cast<Eigen::Index>(history.size());

@@ -46,8 +46,15 @@ struct PoseHistoryNode {
   Eigen::Matrix3d conditional_cov;        // Sc (= filtered_cov for pose-marginal)
 };
 
-// Fills a node from the state just before a prediction.
+// Fills a node from the state just before a prediction. condition_on_map: O(n^3)
+// (a Cholesky solve with P_mm).
 PoseHistoryNode MakeHistoryNode(const EkfState& state, bool condition_on_map);
+
+// The same node in O(n) when nothing but `previous`'s prediction happened since it
+// was made (no update, no new landmark): P_mm is unchanged and P_xm became Fx P_xm,
+// so B' = Fx B and Sc' = Fx Sc Fx^T + Qs. Its predicted_pose, J_f_pose and
+// process_noise are left for the caller, as with MakeHistoryNode.
+PoseHistoryNode PropagateHistoryNode(const PoseHistoryNode& previous, const EkfState& state);
 
 // A pose per node with its 3x3 covariance (x, y, theta): filtered or smoothed.
 struct PoseTrack {

@@ -1,6 +1,7 @@
 // EKF-SLAM cost against the number of landmarks: an update is O(n^2) (the Joseph
 // covariance update touches all of P), a prediction O(n) (only the pose rows and
-// columns), the map-conditioned smoother history O(n^3) per prediction.
+// columns); the map-conditioned smoother history costs O(n^3) at the first
+// prediction after an update and O(n) otherwise.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -78,11 +79,9 @@ void BM_SlamUpdateOneObservation(benchmark::State& st) {
 }
 BENCHMARK(BM_SlamUpdateOneObservation)->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Complexity(benchmark::oNSquared);
 
-template <SmootherHistory kMode>
-void BM_SlamPredict(benchmark::State& st) {
-  const int n = static_cast<int>(st.range(0));
+EkfSlam MakeSlam(int n, SmootherHistory mode) {
   SlamOptions options;
-  options.smoother_history = kMode;
+  options.smoother_history = mode;
   EkfSlam slam(options, Pose2{});
   std::vector<salsa::stereo::Observation> obs;
   std::vector<std::string> keys;
@@ -95,6 +94,14 @@ void BM_SlamPredict(benchmark::State& st) {
     keys.push_back(std::to_string(i));
   }
   slam.UpdateWithKnownAssociation(obs, keys);
+  return slam;
+}
+
+// Predictions with no update in between (odometry ticks between camera frames).
+template <SmootherHistory kMode>
+void BM_SlamPredict(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  EkfSlam slam = MakeSlam(n, kMode);
   slam.Predict({0.0, 0.1, 0.0});
   for (auto _ : st) slam.Predict({0.001, 0.01, -0.001});
   st.SetComplexityN(n);
@@ -103,6 +110,29 @@ void BM_SlamPredict(benchmark::State& st) {
 BENCHMARK(BM_SlamPredict<SmootherHistory::kPoseMarginal>)
     ->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Iterations(20000)->Complexity(benchmark::oN);
 BENCHMARK(BM_SlamPredict<SmootherHistory::kMapConditioned>)
+    ->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Iterations(2000)->Complexity(benchmark::oN);
+
+// The first Predict after an update: the map-conditioned history solves with P_mm.
+// Timed: one Update with one known observation plus one Predict.
+template <SmootherHistory kMode>
+void BM_SlamUpdateThenPredict(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  EkfSlam slam = MakeSlam(n, kMode);
+  salsa::stereo::Observation o;
+  o.range_m = 3.0;
+  o.bearing_rad = -3.1;
+  o.covariance = kR;
+  const std::vector<salsa::stereo::Observation> one{o};
+  const std::vector<std::string> key{"0"};
+  for (auto _ : st) {
+    slam.UpdateWithKnownAssociation(one, key);
+    slam.Predict({0.0, 0.0, 0.0});
+  }
+  st.SetComplexityN(n);
+}
+BENCHMARK(BM_SlamUpdateThenPredict<SmootherHistory::kPoseMarginal>)
+    ->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Iterations(500)->Complexity(benchmark::oNSquared);
+BENCHMARK(BM_SlamUpdateThenPredict<SmootherHistory::kMapConditioned>)
     ->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Iterations(500)->Complexity(benchmark::oNCubed);
 
 }  // namespace

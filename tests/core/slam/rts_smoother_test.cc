@@ -87,7 +87,9 @@ class DenseReference {
   std::vector<Eigen::Index> landmark_offset_;
 };
 
-TEST(RtsSmoother, MapConditionedMatchesStochasticCloning) {
+// Drives a 2 m circle observing a ring of landmarks every `update_every` steps and
+// compares smoothed nodes with the clones' final estimates.
+void ExpectSmootherMatchesCloning(int update_every) {
   sim::GaussianStream world_rng(7), odo_rng(8), sensor_rng(9);
   testing::SyntheticWorld world = testing::RingWorld(10, 4.0, world_rng);
   world.half_fov_rad = geometry::DegToRad(50.0);
@@ -99,17 +101,8 @@ TEST(RtsSmoother, MapConditionedMatchesStochasticCloning) {
   DenseReference ref(start);
   const std::vector<int> clone_nodes{3, 20, 45};
   std::vector<Eigen::Index> clone_offsets;
-  std::vector<std::string> seen;
 
-  Pose2 truth = start;
-  const auto increments = testing::CircleIncrements(2.0, 50);
-  for (size_t k = 0; k <= increments.size(); ++k) {
-    if (k > 0) {
-      truth = geometry::ApplyIncrement(truth, increments[k - 1]);
-      const auto u = testing::NoisyOdometry(increments[k - 1], options.ekf, odo_rng);
-      slam.Predict(u);
-      ref.Predict(u, options.ekf);
-    }
+  auto observe = [&](const Pose2& truth) {
     std::vector<int> ids;
     const auto obs = world.Observe(truth, sensor_rng, &ids);
     std::vector<std::string> keys;
@@ -125,6 +118,18 @@ TEST(RtsSmoother, MapConditionedMatchesStochasticCloning) {
         ref.AddLandmark(MeasurementOf(obs[i]), obs[i].covariance);
       }
     }
+  };
+
+  Pose2 truth = start;
+  const auto increments = testing::CircleIncrements(2.0, 50);
+  for (size_t k = 0; k <= increments.size(); ++k) {
+    if (k > 0) {
+      truth = geometry::ApplyIncrement(truth, increments[k - 1]);
+      const auto u = testing::NoisyOdometry(increments[k - 1], options.ekf, odo_rng);
+      slam.Predict(u);
+      ref.Predict(u, options.ekf);
+    }
+    if (k % update_every == 0) observe(truth);
     if (std::find(clone_nodes.begin(), clone_nodes.end(), static_cast<int>(k)) != clone_nodes.end()) {
       clone_offsets.push_back(ref.ClonePose());
     }
@@ -145,6 +150,13 @@ TEST(RtsSmoother, MapConditionedMatchesStochasticCloning) {
               1e-10)
         << "node " << clone_nodes[c];
   }
+}
+
+TEST(RtsSmoother, MapConditionedMatchesStochasticCloning) { ExpectSmootherMatchesCloning(1); }
+
+// Nodes after predictions alone take the O(n) propagation path.
+TEST(RtsSmoother, MapConditionedMatchesCloningWithUpdatesEveryThirdStep) {
+  ExpectSmootherMatchesCloning(3);
 }
 
 }  // namespace
