@@ -101,6 +101,9 @@ void BindStereo(YamlSection& s, stereo::StereoOptions* o) {
   s.Field("unique_right_matches", &o->unique_right_matches);
   s.Field("min_stereo_matches", &o->min_stereo_matches);
   s.Field("diagnose_negative_disparity", &o->diagnose_negative_disparity);
+  EnumField<stereo::MedianSpace>(s, "median_space", &o->median_space,
+                                 {{"pixel_disparity", stereo::MedianSpace::kPixelDisparity},
+                                  {"camera_point", stereo::MedianSpace::kCameraPoint}});
   s.Field("min_range_m", &o->min_range_m);
   s.Field("max_range_m", &o->max_range_m);
   s.Field("disparity_sigma_px", &o->disparity_sigma_px);

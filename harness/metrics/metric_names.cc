@@ -20,6 +20,13 @@ const std::vector<std::string>& KnownMetricNames() {
       "odometry_final_position_error_m",
       "odometry_final_heading_error_deg",
       "odometry_max_position_error_m",
+      // The RTS-smoothed trajectory (the one the smoothed map is built from).
+      "smoothed_ate_rmse_m",
+      "smoothed_ate_aligned_rmse_m",
+      "smoothed_rpe_trans_per_m",
+      "smoothed_final_position_error_m",
+      "smoothed_final_heading_error_deg",
+      "smoothed_max_position_error_m",
       // Landmarks (landmark_metrics.h).
       "landmarks_mapped",
       "objects_mapped",

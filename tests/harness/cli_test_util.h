@@ -1,0 +1,34 @@
+// Helpers for tests that run the real `salsa` binary in a temporary folder.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace salsa::harness::testing {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  // stdout and stderr together
+};
+
+// Runs `salsa <args>` (args already shell-quoted) with CI=1, in `cwd`.
+CommandResult RunSalsa(const std::string& args, const std::filesystem::path& cwd);
+
+// A fresh empty folder under the system temp dir, removed by the destructor.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+  void Write(const std::string& name, const std::string& contents) const;
+
+ private:
+  std::filesystem::path path_;
+};
+
+// A 4 m x 4 m walled box room with one poster (feature_poster) and a pillar,
+// as MJCF text.
+std::string BoxRoomScene(bool with_feature = true);
+
+}  // namespace salsa::harness::testing

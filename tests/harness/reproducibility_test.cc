@@ -1,0 +1,72 @@
+// Same scenario, same seed, same numbers: two runs give byte-identical outputs,
+// timing excluded.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "tests/harness/cli_test_util.h"
+
+namespace salsa::harness {
+namespace {
+
+using testing::RunSalsa;
+using testing::TempDir;
+
+std::string Slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// report.json without the parts that come from the wall clock.
+std::string ReportWithoutTiming(const std::filesystem::path& p) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(Slurp(p));
+  j.erase("timing");
+  j["metrics"].erase("real_time_factor");
+  return j.dump(2);
+}
+
+// Small and short, so the test is quick: the living-room loop at 320x240.
+const std::string kSmall =
+    "--set camera.width_px=320 --set camera.height_px=240 --set 'path=[[2.5, 1.6], [3.6, 1.6]]'";
+
+TEST(Reproducibility, TwoRunsWithOneSeedGiveTheSameReport) {
+  TempDir dir;
+  const std::string scenario = SALSA_SOURCE_DIR "/scenes/three_rooms/quick.yaml";
+  const auto a = RunSalsa("run " + scenario + " --out a " + kSmall, dir.path());
+  const auto b = RunSalsa("run " + scenario + " --out b " + kSmall, dir.path());
+  ASSERT_LE(a.exit_code, 1) << a.out;
+  ASSERT_LE(b.exit_code, 1) << b.out;
+  EXPECT_EQ(ReportWithoutTiming(dir / "a/report.json"), ReportWithoutTiming(dir / "b/report.json"));
+  for (const char* f : {"odometry.csv", "observations.csv", "landmarks.csv", "estimate.tum", "smoothed.tum",
+                        "map_online.pgm", "map_smoothed.pgm"}) {
+    EXPECT_EQ(Slurp(dir / "a" / f), Slurp(dir / "b" / f)) << f;
+  }
+  // Another seed gives other odometry.
+  const auto c = RunSalsa("run " + scenario + " --out c --set seed=99 " + kSmall, dir.path());
+  ASSERT_LE(c.exit_code, 1) << c.out;
+  EXPECT_NE(Slurp(dir / "a/odometry.csv"), Slurp(dir / "c/odometry.csv"));
+}
+
+TEST(Reproducibility, TwoRecordsWithOneSeedAreIdentical) {
+  TempDir dir;
+  const std::string scenario = SALSA_SOURCE_DIR "/scenes/three_rooms/quick.yaml";
+  ASSERT_EQ(RunSalsa("record " + scenario + " --out a " + kSmall, dir.path()).exit_code, 0);
+  ASSERT_EQ(RunSalsa("record " + scenario + " --out b " + kSmall, dir.path()).exit_code, 0);
+  int files = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir / "a")) {
+    if (!e.is_regular_file()) continue;
+    const auto rel = std::filesystem::relative(e.path(), dir / "a");
+    EXPECT_EQ(Slurp(e.path()), Slurp(dir / "b" / rel)) << rel;
+    ++files;
+  }
+  EXPECT_GT(files, 10);
+  EXPECT_TRUE(std::filesystem::exists(dir / "a/index.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "a/left/000000.png"));
+}
+
+}  // namespace
+}  // namespace salsa::harness

@@ -1,0 +1,149 @@
+#include "harness/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "harness/errors.h"
+
+namespace salsa::harness {
+namespace {
+
+const char* kMinimal = R"(
+scene: scene.xml
+seed: 7
+robot:
+  start: {x_m: 1.0, y_m: 2.0, heading_deg: 90}
+path:
+  - [2.0, 2.0]
+  - [1.0, 2.0]
+)";
+
+// The message of the InputError that parsing `yaml` raises ("" when none).
+std::string ErrorOf(const std::string& yaml, const std::vector<Override>& o = {}) {
+  try {
+    ParseScenario(yaml, "dir/s.yaml", o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, MinimalFileFillsDefaults) {
+  const Scenario s = ParseScenario(kMinimal, "dir/s.yaml");
+  EXPECT_EQ(s.name, "s");
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.scene_path, std::filesystem::path("dir/scene.xml"));
+  EXPECT_DOUBLE_EQ(s.robot.start.x_m, 1.0);
+  EXPECT_NEAR(s.robot.start.theta_rad, M_PI / 2, 1e-12);
+  ASSERT_EQ(s.path.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.path[0].x_m, 2.0);
+  EXPECT_EQ(s.camera.width_px, 640);
+  EXPECT_EQ(s.laser.beams, 361);
+  EXPECT_TRUE(s.thresholds.empty());
+}
+
+TEST(Scenario, UnknownKeyIsAnErrorNamingIt) {
+  const std::string e = ErrorOf(std::string(kMinimal) + "camera: {widht_px: 320}\n");
+  EXPECT_NE(e.find("dir/s.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("camera.widht_px"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "colour: red\n").find("colour: unknown key"), std::string::npos);
+}
+
+TEST(Scenario, WrongTypeNamesKeyAndValue) {
+  const std::string e = ErrorOf(std::string(kMinimal) + "camera: {width_px: wide}\n");
+  EXPECT_NE(e.find("camera.width_px"), std::string::npos) << e;
+  EXPECT_NE(e.find("'wide'"), std::string::npos) << e;
+}
+
+TEST(Scenario, MalformedYamlNamesTheLine) {
+  const std::string e = ErrorOf("scene: [unclosed\nseed: 1\n");
+  EXPECT_NE(e.find("malformed YAML"), std::string::npos) << e;
+  EXPECT_NE(e.find("line"), std::string::npos) << e;
+}
+
+TEST(Scenario, RangesAreValidated) {
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {width_px: 0}\n").find("width_px"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {width_px: 5000}\n").find("width_px"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {fovy_deg: 179}\n").find("fovy_deg"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {fovy_deg: 1}\n").find("fovy_deg"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {baseline_m: -0.1}\n").find("baseline_m"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {rate_hz: 0}\n").find("rate_hz"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "laser: {max_range_m: 0}\n").find("max_range_m"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "drive: {speed_mps: -1}\n").find("speed_mps"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {rate_hz: 7}\n").find("rate_hz"), std::string::npos);
+}
+
+TEST(Scenario, RequiredKeysAreNamed) {
+  EXPECT_NE(ErrorOf("seed: 1\n").find("scene"), std::string::npos);
+  EXPECT_NE(ErrorOf("scene: a.xml\npath: [[1, 1]]\n").find("robot"), std::string::npos);
+  EXPECT_NE(ErrorOf("scene: a.xml\nrobot: {start: {x_m: 1, y_m: 1}}\n").find("path"), std::string::npos);
+  EXPECT_NE(ErrorOf("").find("empty"), std::string::npos);
+}
+
+TEST(Scenario, BadWaypointIsNamed) {
+  const std::string e = ErrorOf(
+      "scene: a.xml\nrobot: {start: {x_m: 1, y_m: 1}}\npath:\n  - [1, 2]\n  - [3]\n");
+  EXPECT_NE(e.find("path[1]"), std::string::npos) << e;
+}
+
+TEST(Scenario, ThresholdsNeedKnownMetrics) {
+  const Scenario s = ParseScenario(std::string(kMinimal) +
+                                       "thresholds:\n  ate_rmse_m: {max: 0.1}\n  detection_recall: {min: 0.8}\n",
+                                   "s.yaml");
+  ASSERT_EQ(s.thresholds.size(), 2u);
+  EXPECT_EQ(s.thresholds[0].metric, "ate_rmse_m");
+  EXPECT_DOUBLE_EQ(*s.thresholds[0].max, 0.1);
+  EXPECT_FALSE(s.thresholds[0].min.has_value());
+  const std::string e = ErrorOf(std::string(kMinimal) + "thresholds:\n  speed_of_light: {max: 1}\n");
+  EXPECT_NE(e.find("thresholds.speed_of_light"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown metric"), std::string::npos) << e;
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "thresholds:\n  ate_rmse_m: {maximum: 1}\n").find("maximum"),
+            std::string::npos);
+}
+
+TEST(Scenario, OverridesAreValidatedLikeTheFile) {
+  const Scenario s = ParseScenario(kMinimal, "s.yaml",
+                                   {ParseOverride("camera.width_px=320"), ParseOverride("robot.start.x_m=1.5"),
+                                    ParseOverride("path=[[3, 3]]")});
+  EXPECT_EQ(s.camera.width_px, 320);
+  EXPECT_DOUBLE_EQ(s.robot.start.x_m, 1.5);
+  ASSERT_EQ(s.path.size(), 1u);
+  EXPECT_NE(ErrorOf(kMinimal, {ParseOverride("camera.width_pix=3")}).find("camera.width_pix"), std::string::npos);
+  EXPECT_NE(ErrorOf(kMinimal, {ParseOverride("camera.width_px=0")}).find("width_px"), std::string::npos);
+  EXPECT_NE(ErrorOf(kMinimal, {ParseOverride("seed.x=3")}).find("seed is not a mapping"), std::string::npos);
+  EXPECT_THROW(ParseOverride("noequals"), InputError);
+  EXPECT_THROW(ParseOverride("a..b=1"), InputError);
+}
+
+TEST(Scenario, EnumsAreSpelledOut) {
+  const Scenario s = ParseScenario(std::string(kMinimal) + "detector: {entropy_mode: normalised_shannon}\n", "s.yaml");
+  EXPECT_EQ(s.detector.entropy_mode, saliency::EntropyMode::kNormalisedShannon);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "detector: {entropy_mode: fancy}\n").find("weighted"), std::string::npos);
+}
+
+TEST(Scenario, EveryShippedScenarioLoads) {
+  int n = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(SALSA_SOURCE_DIR "/scenes")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    const Scenario s = LoadScenario(e.path());
+    EXPECT_TRUE(std::filesystem::is_regular_file(s.scene_path)) << s.scene_path;
+    ++n;
+  }
+  EXPECT_GT(n, 0);
+}
+
+TEST(Scenario, MissingFileIsNamed) {
+  try {
+    LoadScenario("/nonexistent/x.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/x.yaml"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace salsa::harness
