@@ -55,8 +55,8 @@ struct DetectorOptions {
   double min_saliency = 0.05;       // saliency (0–1); and when s_in >= this
 
   // --- Execution. ---
-  bool parallel = true;  // run the HSV channels of uniformity/entropy with cv::parallel_for_
-                         // (threads as set by cv::setNumThreads); results do not change
+  bool parallel = true;  // cv::parallel_for_ over rows (HSV, Eq. 3 pass) and over the three
+                         // entropy channels (threads: cv::setNumThreads); results do not change
 
   // nullopt when valid; otherwise a message naming the first broken field and its value.
   std::optional<std::string> Validate() const;
