@@ -4,12 +4,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include <chrono>
-#include <future>
+#include <exception>
+#include <thread>
 
 #include "core/geometry/odometry_increment.h"
 #include "core/saliency/feature_detector.h"
 #include "core/stereo/right_features.h"
 #include "core/stereo/stereo_measurer.h"
+#include "harness/bounded_queue.h"
 #include "harness/detection_scoring.h"
 #include "harness/interrupt.h"
 #include "harness/io/detect_outputs.h"
@@ -53,16 +55,173 @@ std::vector<int> PanelFrames(int total_frames, int panels) {
   return out;
 }
 
+// What the simulation thread hands to the processing thread for one tick.
+struct TickEvent {
+  Tick tick;
+  std::optional<sim::StereoFrame> frame;  // on camera ticks
+  std::optional<sim::LaserScan> scan;     // on laser ticks
+};
+
+// The processing side: everything but the simulator, one tick at a time, in
+// tick order (so the numbers do not depend on the threads).
+class TickProcessor {
+ public:
+  TickProcessor(const Scenario& sc, const sim::World& world, slam::EkfSlam& ekf, RunData& data,
+                const PipelineOptions& opt, int total_frames)
+      : sc_(sc), features_(world.features()), ekf_(ekf), data_(data), opt_(opt),
+        detector_(sc.detector), measurer_(RigFor(sc, world), sc.stereo),
+        dead_reckoning_(ToCore(sc.robot.start)), progress_("run: frame", total_frames) {}
+
+  void Process(TickEvent& ev);
+  void Finish() { progress_.Finish(); }
+
+ private:
+  void Predict(const Tick& t);
+  void Camera(const Tick& t, const sim::StereoFrame& frame);
+  void Laser(sim::LaserScan& scan);
+
+  const Scenario& sc_;
+  const std::vector<sim::FeatureObject>& features_;
+  slam::EkfSlam& ekf_;
+  RunData& data_;
+  const PipelineOptions& opt_;
+  const saliency::FeatureDetector detector_;
+  const stereo::StereoMeasurer measurer_;
+  geometry::Pose2 dead_reckoning_;
+  Progress progress_;
+};
+
+void TickProcessor::Process(TickEvent& ev) {
+  const Tick& t = ev.tick;
+  if (t.index > 0) Predict(t);
+  if (ev.frame) Camera(t, *ev.frame);
+  if (ev.scan) Laser(*ev.scan);
+  data_.t_s.push_back(t.t_s);
+  data_.distance_m.push_back(t.distance_m);
+  data_.truth.push_back(ToCore(t.truth_pose));
+  data_.estimate.push_back(ekf_.pose());
+  data_.estimate_cov.push_back(ekf_.pose_covariance());
+  data_.dead_reckoning.push_back(dead_reckoning_);
+}
+
+void TickProcessor::Predict(const Tick& t) {
+  const sim::OdometryReading& reading = sc_.oracle.perfect_odometry ? t.truth_increment : t.odometry;
+  const geometry::OdometryIncrement u = ToCore(reading);
+  const auto t0 = Clock::now();
+  ekf_.Predict(u);
+  data_.times.ekf_ms += MsSince(t0);
+  ++data_.times.predicts;
+  dead_reckoning_ = geometry::ApplyIncrement(dead_reckoning_, u);
+  data_.odometry_log.push_back({t.t_s, u.drot1_rad, u.dtrans_m, u.drot2_rad});
+}
+
+void TickProcessor::Laser(sim::LaserScan& scan) {
+  const auto t0 = Clock::now();
+  const mapping::ScanView view{scan.ranges_m, scan.angle_min_rad, scan.angle_increment_rad, scan.max_range_m,
+                               {}};
+  data_.online_grid->Integrate(ekf_.pose(), view);
+  data_.dead_reckoning_grid->Integrate(dead_reckoning_, view);
+  data_.times.grid_ms += MsSince(t0);
+  ++data_.times.scans;
+  data_.scans.push_back({std::move(scan.ranges_m), data_.truth.size()});
+}
+
+void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
+  const geometry::Pose2 truth = ToCore(t.truth_pose);
+  // The left image through the whole detector, then SIFT on the part of the
+  // right image where the selected features' matches can lie.
+  auto t0 = Clock::now();
+  const bool panel = std::find(data_.panel_frames.begin(), data_.panel_frames.end(), t.camera_frame) !=
+                     data_.panel_frames.end();
+  saliency::DetectionDebug debug;
+  const saliency::DetectionResult detection = detector_.Detect(frame.left_bgr, panel ? &debug : nullptr);
+  data_.times.detect_ms += MsSince(t0);
+  t0 = Clock::now();
+  std::vector<cv::Rect> boxes;
+  for (const auto& f : detection.features) boxes.push_back(f.bbox);
+  const cv::Rect region = stereo::RightSearchRegion(boxes, frame.right_bgr.size(), sc_.stereo.max_disparity_px);
+  cv::Mat right_grey;
+  cv::cvtColor(frame.right_bgr, right_grey, cv::COLOR_BGR2GRAY);
+  const stereo::RightFeatures right = stereo::ComputeRightFeatures(right_grey, region, sc_.stereo.sift);
+  data_.times.stereo_ms += MsSince(t0);
+  if (panel) {
+    WriteDetectOutputs(frame.left_bgr, detection, debug,
+                       opt_.panel_dir / fmt::format("frame_{:05d}", t.camera_frame));
+  }
+  ScoreDetection(data_.detection, detection, frame);
+
+  t0 = Clock::now();
+  std::vector<stereo::FeatureKeypoints> inputs;
+  for (std::size_t i = 0; i < detection.features.size(); ++i) {
+    const auto& f = detection.features[i];
+    inputs.push_back({static_cast<int>(i), f.keypoints, f.descriptors});
+  }
+  const stereo::StereoResult measured = measurer_.Measure(inputs, right);
+  const std::vector<stereo::Observation> observations = measured.Observations();
+  data_.times.stereo_ms += MsSince(t0);
+
+  // Ground truth behind each observation (the harness's eyes only).
+  std::vector<int> truth_index;
+  std::vector<std::string> truth_objects;
+  for (const auto& o : observations) {
+    const int obj = TruthObjectOf(detection.features[o.feature_index], frame.object_ids);
+    truth_index.push_back(obj);
+    truth_objects.push_back(obj >= 0 ? features_[obj].body_name : std::string(kNoObject));
+  }
+
+  t0 = Clock::now();
+  slam::UpdateSummary summary;
+  if (sc_.oracle.known_association) {
+    std::vector<std::string> keys;
+    for (std::size_t i = 0; i < truth_objects.size(); ++i) keys.push_back(truth_index[i] >= 0 ? truth_objects[i] : "");
+    summary = ekf_.UpdateWithKnownAssociation(observations, keys);
+  } else {
+    summary = ekf_.Update(observations);
+  }
+  data_.times.ekf_ms += MsSince(t0);
+
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const auto& o = observations[i];
+    const auto& outcome = summary.outcomes[i];
+    data_.observation_log.push_back({t.t_s, t.camera_frame, o.range_m, o.bearing_rad, o.covariance(0, 0),
+                                     o.covariance(0, 1), o.covariance(1, 1), outcome.landmark_id,
+                                     truth_objects[i]});
+    data_.labelled.push_back({outcome.landmark_id, truth_objects[i]});
+    const auto& f = detection.features[o.feature_index];
+    if (outcome.decision == slam::AssociationDecision::kNewLandmark) {
+      data_.first_views[outcome.landmark_id] = {t.camera_frame, t.t_s, frame.left_bgr, f.keypoints,
+                                                f.descriptors};
+    }
+    if (truth_index[i] >= 0) {
+      data_.stereo_samples.push_back({truth, features_[truth_index[i]].position_world.head<2>(), o.range_m,
+                                      o.bearing_rad, o.covariance});
+    }
+  }
+  for (const auto& lc : summary.loop_closures) {
+    LoopClosureEvidence ev;
+    ev.event = lc;
+    ev.t_s = t.t_s;
+    ev.camera_frame = t.camera_frame;
+    ev.truth_pose = truth;
+    ev.truth_object = truth_objects[lc.observation_index];
+    if (auto it = data_.first_views.find(lc.landmark_id); it != data_.first_views.end()) {
+      ev.first_view = it->second;
+    }
+    const auto& f = detection.features[observations[lc.observation_index].feature_index];
+    ev.closing_view = {t.camera_frame, t.t_s, frame.left_bgr, f.keypoints, f.descriptors};
+    data_.loop_closures.push_back(std::move(ev));
+  }
+  ++data_.times.frames;
+  progress_.Update(t.camera_frame + 1, fmt::format("t {:.1f} s  landmarks {}  loops {}", t.t_s,
+                                                   ekf_.landmark_count(), data_.loop_closures.size()));
+}
+
 }  // namespace
 
 RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf, const PipelineOptions& opt) {
   const auto start = Clock::now();
   RunData data;
   SensorLoop loop(sc);
-  const saliency::FeatureDetector detector(sc.detector);
-  const stereo::StereoMeasurer measurer(RigFor(sc, world), sc.stereo);
-  const auto& features = world.features();
-
   data.truth_grid = world.RasterizeTruthGrid(sc.grid.cell_m);
   data.grid_options = sc.grid;
   data.grid_options.margin_m = 0.0;  // the truth grid's own extent: one geometry for every map
@@ -74,136 +233,40 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf, c
   data.panel_frames = opt.panel_dir.empty() ? std::vector<int>{}
                                             : PanelFrames(loop.total_camera_frames(), opt.detection_panels);
 
-  Progress progress("run: frame", loop.total_camera_frames());
-  geometry::Pose2 dead_reckoning = ToCore(sc.robot.start);
-  Tick t;
-  while (loop.Next(&t)) {
-    ThrowIfInterrupted();
-    world.SetRobotPose(t.truth_pose);
-    const geometry::Pose2 truth = ToCore(t.truth_pose);
-    if (t.index > 0) {
-      const sim::OdometryReading& reading = sc.oracle.perfect_odometry ? t.truth_increment : t.odometry;
-      const geometry::OdometryIncrement u = ToCore(reading);
+  // The simulation (which owns the GL context) stays on this thread and runs
+  // ahead by up to a few ticks; a second thread processes the ticks in order.
+  TickProcessor processor(sc, world, ekf, data, opt, loop.total_camera_frames());
+  BoundedQueue<TickEvent> queue(static_cast<std::size_t>(3 * *sim::TicksPerSample(sc.drive.tick_hz, sc.camera.rate_hz)));
+  std::exception_ptr failure;
+  std::thread worker([&] {
+    try {
+      while (auto ev = queue.Pop()) processor.Process(*ev);
+    } catch (...) {
+      failure = std::current_exception();
+      queue.Close();
+    }
+  });
+  try {
+    Tick t;
+    while (loop.Next(&t)) {
+      ThrowIfInterrupted();
+      TickEvent ev{t, std::nullopt, std::nullopt};
+      world.SetRobotPose(t.truth_pose);
       const auto t0 = Clock::now();
-      ekf.Predict(u);
-      data.times.ekf_ms += MsSince(t0);
-      ++data.times.predicts;
-      dead_reckoning = geometry::ApplyIncrement(dead_reckoning, u);
-      data.odometry_log.push_back({t.t_s, u.drot1_rad, u.dtrans_m, u.drot2_rad});
-    }
-
-    if (t.camera) {
-      auto t0 = Clock::now();
-      const sim::StereoFrame frame = world.RenderStereo();
+      if (t.camera) ev.frame = world.RenderStereo();
+      if (t.laser) ev.scan = world.CastLaser(loop.laser_noise());
       data.times.render_ms += MsSince(t0);
-
-      // Left: the whole detector; right: SIFT only, on the other core.
-      t0 = Clock::now();
-      cv::Mat right_grey;
-      cv::cvtColor(frame.right_bgr, right_grey, cv::COLOR_BGR2GRAY);
-      auto right_future = std::async(std::launch::async, [&] {
-        return stereo::ComputeRightFeatures(right_grey, sc.stereo.sift);
-      });
-      const bool panel = std::find(data.panel_frames.begin(), data.panel_frames.end(), t.camera_frame) !=
-                         data.panel_frames.end();
-      saliency::DetectionDebug debug;
-      const saliency::DetectionResult detection = detector.Detect(frame.left_bgr, panel ? &debug : nullptr);
-      const stereo::RightFeatures right = right_future.get();
-      data.times.detect_ms += MsSince(t0);
-      if (panel) {
-        WriteDetectOutputs(frame.left_bgr, detection, debug,
-                           opt.panel_dir / fmt::format("frame_{:05d}", t.camera_frame));
-      }
-      ScoreDetection(data.detection, detection, frame);
-
-      t0 = Clock::now();
-      std::vector<stereo::FeatureKeypoints> inputs;
-      for (std::size_t i = 0; i < detection.features.size(); ++i) {
-        const auto& f = detection.features[i];
-        inputs.push_back({static_cast<int>(i), f.keypoints, f.descriptors});
-      }
-      const stereo::StereoResult measured = measurer.Measure(inputs, right);
-      const std::vector<stereo::Observation> observations = measured.Observations();
-      data.times.stereo_ms += MsSince(t0);
-
-      // Ground truth behind each observation (the harness's eyes only).
-      std::vector<std::string> truth_objects;
-      for (const auto& o : observations) {
-        const int obj = TruthObjectOf(detection.features[o.feature_index], frame.object_ids);
-        truth_objects.push_back(obj >= 0 ? features[obj].body_name : std::string(kNoObject));
-      }
-
-      t0 = Clock::now();
-      const slam::UpdateSummary summary =
-          sc.oracle.known_association
-              ? ekf.UpdateWithKnownAssociation(observations, [&] {
-                  std::vector<std::string> keys;
-                  for (const auto& k : truth_objects) keys.push_back(k == kNoObject ? "" : k);
-                  return keys;
-                }())
-              : ekf.Update(observations);
-      data.times.ekf_ms += MsSince(t0);
-
-      for (std::size_t i = 0; i < observations.size(); ++i) {
-        const auto& o = observations[i];
-        const auto& outcome = summary.outcomes[i];
-        data.observation_log.push_back({t.t_s, t.camera_frame, o.range_m, o.bearing_rad, o.covariance(0, 0),
-                                        o.covariance(0, 1), o.covariance(1, 1), outcome.landmark_id,
-                                        truth_objects[i]});
-        data.labelled.push_back({outcome.landmark_id, truth_objects[i]});
-        const auto& f = detection.features[o.feature_index];
-        if (outcome.decision == slam::AssociationDecision::kNewLandmark) {
-          data.first_views[outcome.landmark_id] = {t.camera_frame, t.t_s, frame.left_bgr, f.keypoints,
-                                                   f.descriptors};
-        }
-        if (truth_objects[i] != kNoObject) {
-          const int obj = TruthObjectOf(f, frame.object_ids);
-          data.stereo_samples.push_back(
-              {truth, features[obj].position_world.head<2>(), o.range_m, o.bearing_rad, o.covariance});
-        }
-      }
-      for (const auto& lc : summary.loop_closures) {
-        LoopClosureEvidence ev;
-        ev.event = lc;
-        ev.t_s = t.t_s;
-        ev.camera_frame = t.camera_frame;
-        ev.truth_pose = truth;
-        ev.truth_object = truth_objects[lc.observation_index];
-        if (auto it = data.first_views.find(lc.landmark_id); it != data.first_views.end()) {
-          ev.first_view = it->second;
-        }
-        const auto& f = detection.features[observations[lc.observation_index].feature_index];
-        ev.closing_view = {t.camera_frame, t.t_s, frame.left_bgr, f.keypoints, f.descriptors};
-        data.loop_closures.push_back(std::move(ev));
-      }
-      ++data.times.frames;
-      progress.Update(t.camera_frame + 1,
-                      fmt::format("t {:.1f} s  landmarks {}  loops {}", t.t_s, ekf.landmark_count(),
-                                  data.loop_closures.size()));
+      if (!queue.Push(std::move(ev))) break;  // the worker failed
     }
-
-    if (t.laser) {
-      auto t0 = Clock::now();
-      sim::LaserScan scan = world.CastLaser(loop.laser_noise());
-      data.times.render_ms += MsSince(t0);
-      t0 = Clock::now();
-      const mapping::ScanView view{scan.ranges_m, scan.angle_min_rad, scan.angle_increment_rad,
-                                   scan.max_range_m, {}};
-      data.online_grid->Integrate(ekf.pose(), view);
-      data.dead_reckoning_grid->Integrate(dead_reckoning, view);
-      data.times.grid_ms += MsSince(t0);
-      ++data.times.scans;
-      data.scans.push_back({std::move(scan.ranges_m), data.truth.size()});
-    }
-
-    data.t_s.push_back(t.t_s);
-    data.distance_m.push_back(t.distance_m);
-    data.truth.push_back(truth);
-    data.estimate.push_back(ekf.pose());
-    data.estimate_cov.push_back(ekf.pose_covariance());
-    data.dead_reckoning.push_back(dead_reckoning);
+  } catch (...) {
+    queue.Close();
+    worker.join();
+    throw;
   }
-  progress.Finish();
+  queue.Close();
+  worker.join();
+  if (failure) std::rethrow_exception(failure);
+  processor.Finish();
   data.camera_frames = data.times.frames;
   data.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return data;

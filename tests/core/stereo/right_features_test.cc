@@ -78,3 +78,39 @@ TEST(StereoMeasurer, MeasuresTheDepthOfAShiftedTexturedPlaneWithRealSift) {
 
 }  // namespace
 }  // namespace salsa::stereo
+
+namespace salsa::stereo {
+namespace {
+
+TEST(RightSearchRegion, CoversTheBoxesAndTheirDisparityReachClipped) {
+  const cv::Size image(640, 480);
+  EXPECT_TRUE(RightSearchRegion({}, image, 100).empty());
+  const cv::Rect r = RightSearchRegion({{300, 100, 50, 40}, {400, 200, 20, 20}}, image, 100, 10);
+  EXPECT_EQ(r, cv::Rect(190, 90, 240, 140));
+  EXPECT_EQ(RightSearchRegion({{10, 10, 20, 20}}, image, 100, 10), cv::Rect(0, 0, 40, 40));
+}
+
+TEST(ComputeRightFeatures, InARegionGivesFullImageKeypointsInsideIt) {
+  const cv::Mat img = Texture(3);
+  const cv::Rect region(200, 120, 240, 200);
+  const RightFeatures part = ComputeRightFeatures(img, region);
+  ASSERT_GT(part.keypoints.size(), 20u);
+  EXPECT_EQ(part.descriptors.rows, static_cast<int>(part.keypoints.size()));
+  const RightFeatures whole = ComputeRightFeatures(img);
+  int found_in_whole = 0;
+  for (const auto& k : part.keypoints) {
+    EXPECT_TRUE(region.contains(cv::Point(static_cast<int>(k.pt.x), static_cast<int>(k.pt.y)))) << k.pt;
+    for (const auto& w : whole.keypoints) {
+      if (cv::norm(w.pt - k.pt) < 0.5) {
+        ++found_in_whole;
+        break;
+      }
+    }
+  }
+  // Away from the region's edges the keypoints are those of the whole image.
+  EXPECT_GT(found_in_whole, static_cast<int>(part.keypoints.size()) / 2);
+  EXPECT_TRUE(ComputeRightFeatures(img, cv::Rect()).keypoints.empty());
+}
+
+}  // namespace
+}  // namespace salsa::stereo
