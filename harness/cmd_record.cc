@@ -18,6 +18,7 @@
 #include "harness/sensor_loop.h"
 #include "harness/truth_images.h"
 #include "harness/io/tum_writer.h"
+#include "harness/record_frame.h"
 #include "harness/world_loader.h"
 
 namespace salsa::harness {
@@ -35,14 +36,21 @@ std::string OdometryRow(const Tick& t, const sim::OdometryReading& u) {
   return fmt::format("{},{},{},{}\n", Num(t.t_s), Num(u.drot1_rad), Num(u.dtrans_m), Num(u.drot2_rad));
 }
 
-// Object ids as a 16-bit PNG: stored value = id + 16 (ids >= -16 fit).
+}  // namespace
+
 cv::Mat ObjectIdsPng(const cv::Mat& ids) {
   cv::Mat out;
   ids.convertTo(out, CV_16U, 1.0, 16.0);
   return out;
 }
 
-}  // namespace
+void WriteRecordFrame(const OutputDir& out, int frame_index, const sim::StereoFrame& f) {
+  const std::string id = fmt::format("{:06d}", frame_index);
+  out.WriteImage("left/" + id + ".png", f.left_bgr);
+  out.WriteImage("right/" + id + ".png", f.right_bgr);
+  out.WriteImage("depth/" + id + ".png", DepthMillimetres(f.depth_m));
+  out.WriteImage("object_ids/" + id + ".png", ObjectIdsPng(f.object_ids));
+}
 
 int RunRecord(const CommonArgs& args) {
   const Scenario sc = LoadScenario(args.scenario, args.overrides);
@@ -80,11 +88,8 @@ int RunRecord(const CommonArgs& args) {
     }
     if (t.camera) {
       const sim::StereoFrame f = world.RenderStereo();
+      WriteRecordFrame(out, t.camera_frame, f);
       const std::string id = fmt::format("{:06d}", t.camera_frame);
-      out.WriteImage("left/" + id + ".png", f.left_bgr);
-      out.WriteImage("right/" + id + ".png", f.right_bgr);
-      out.WriteImage("depth/" + id + ".png", DepthMillimetres(f.depth_m));
-      out.WriteImage("object_ids/" + id + ".png", ObjectIdsPng(f.object_ids));
       frames += fmt::format("{},{},{},left/{}.png,right/{}.png,depth/{}.png,object_ids/{}.png,{},{},{}\n",
                             t.camera_frame, t.index, Num(t.t_s), id, id, id, id, Num(t.truth_pose.x_m),
                             Num(t.truth_pose.y_m), Num(t.truth_pose.theta_rad));

@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("salsa ") + h::Version());
   app.require_subcommand(1);
   app.fallthrough(false);
+  app.option_defaults()->always_capture_default();
 
   h::CommonArgs run_args, record_args, eval_args;
   std::vector<std::string> run_sets, record_sets, eval_sets, render_sets, detect_sets;

@@ -18,3 +18,16 @@ endif()
 if(TARGET test_harness)
   add_dependencies(test_harness salsa)
 endif()
+
+# Accuracy: every shipped scenario is a test that runs `salsa run` and passes on
+# exit 0 (every threshold met). Outputs go to build/accuracy/<scenario>/.
+file(GLOB_RECURSE salsa_scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.yaml)
+foreach(scenario ${salsa_scenarios})
+  get_filename_component(name ${scenario} NAME_WE)
+  get_filename_component(scene_dir ${scenario} DIRECTORY)
+  get_filename_component(scene ${scene_dir} NAME)
+  add_test(NAME accuracy.${scene}.${name}
+           COMMAND salsa run ${scenario} --out ${CMAKE_BINARY_DIR}/accuracy/${scene}/${name})
+  set_tests_properties(accuracy.${scene}.${name} PROPERTIES LABELS accuracy TIMEOUT 1200
+                       ENVIRONMENT "CI=1")
+endforeach()
