@@ -10,8 +10,13 @@
 namespace salsa::harness::testing {
 
 CommandResult RunSalsa(const std::string& args, const std::filesystem::path& cwd) {
-  const std::string cmd = "cd '" + cwd.string() + "' && CI=1 '" SALSA_BINARY_DIR "/harness/salsa' " +
-                          args + " 2>&1";
+  return RunSalsaWithPrefix("", args, cwd);
+}
+
+CommandResult RunSalsaWithPrefix(const std::string& prefix, const std::string& args,
+                                 const std::filesystem::path& cwd) {
+  const std::string cmd = "cd '" + cwd.string() + "' && CI=1 " + prefix + " '" SALSA_BINARY_DIR
+                          "/harness/salsa' " + args + " 2>&1";
   CommandResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;

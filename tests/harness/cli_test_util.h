@@ -13,6 +13,9 @@ struct CommandResult {
 
 // Runs `salsa <args>` (args already shell-quoted) with CI=1, in `cwd`.
 CommandResult RunSalsa(const std::string& args, const std::filesystem::path& cwd);
+// The same with a command prefix, e.g. "timeout -s INT 5".
+CommandResult RunSalsaWithPrefix(const std::string& prefix, const std::string& args,
+                                 const std::filesystem::path& cwd);
 
 // A fresh empty folder under the system temp dir, removed by the destructor.
 class TempDir {
