@@ -14,12 +14,16 @@ function(salsa_module name dir)
   endif()
 endfunction()
 
-# salsa_tests(NAME DIR LIBS...): one GoogleTest binary from every *_test.cc in DIR.
+# salsa_tests(NAME DIR LIBS...): one GoogleTest binary from every *_test.cc (and
+# *_util.cc helper) in DIR.
 function(salsa_tests name dir)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*_test.cc)
   if(NOT srcs)
     return()
   endif()
+  # Shared test helpers beside the tests: *_util.cc.
+  file(GLOB utils CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*_util.cc)
+  list(APPEND srcs ${utils})
   add_executable(${name} ${srcs})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
