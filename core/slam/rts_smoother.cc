@@ -48,11 +48,13 @@ PoseHistoryNode PropagateHistoryNode(const PoseHistoryNode& previous, const EkfS
   node.filtered_pose = state.mean().head<3>();
   node.filtered_cov = state.pose_covariance();
   const Eigen::Matrix3d& F = previous.J_f_pose;
-  node.map_regression = F * previous.map_regression;
   node.map_mean = previous.map_mean;
-  node.conditional_cov = previous.map_regression.cols() > 0
-                             ? Sym(F * previous.conditional_cov * F.transpose() + previous.process_noise)
-                             : node.filtered_cov;
+  if (previous.map_regression.cols() > 0) {
+    node.map_regression = F * previous.map_regression;
+    node.conditional_cov = Sym(F * previous.conditional_cov * F.transpose() + previous.process_noise);
+  } else {  // no map yet (or pose-marginal): nothing to regress on; F * (0 x 0) is no product
+    node.conditional_cov = node.filtered_cov;
+  }
   return node;
 }
 

@@ -159,5 +159,28 @@ TEST(RtsSmoother, MapConditionedMatchesCloningWithUpdatesEveryThirdStep) {
   ExpectSmootherMatchesCloning(3);
 }
 
+// Predictions before the first landmark (an empty map: no regression to propagate),
+// then a landmark: every smoother history keeps one pose per node, and with no
+// measurement of the early poses smoothing leaves them at the odometry chain.
+TEST(RtsSmoother, PredictionsBeforeAnyLandmarkAreSmoothed) {
+  for (SmootherHistory h : {SmootherHistory::kMapConditioned, SmootherHistory::kPoseMarginal}) {
+    SlamOptions o;
+    o.smoother_history = h;
+    EkfSlam slam(o, Pose2{0.0, 0.0, 0.0});
+    for (int k = 0; k < 3; ++k) {
+      slam.Predict({0.0, 0.1, 0.0});
+      slam.Update({});
+    }
+    sim::GaussianStream rng(7);
+    const stereo::Observation obs = testing::MakeObservation(
+        2.0, 0.1, Eigen::Vector2d(1e-4, 1e-4).asDiagonal(), testing::RandomDescriptors(8, rng));
+    slam.Update(std::vector<stereo::Observation>{obs});
+    slam.Predict({0.0, 0.1, 0.0});
+    const PoseTrack t = slam.Smooth();
+    ASSERT_EQ(t.poses.size(), 5u);
+    for (int k = 0; k < 5; ++k) EXPECT_NEAR(t.poses[k].x_m, 0.1 * k, 1e-9) << k;
+  }
+}
+
 }  // namespace
 }  // namespace salsa::slam
