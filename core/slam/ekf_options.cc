@@ -18,7 +18,10 @@ std::optional<std::string> EkfOptions::Validate() const {
   for (const auto& [name, v] : {std::pair{"alpha1", alpha1}, std::pair{"alpha2", alpha2},
                                 std::pair{"alpha3", alpha3}, std::pair{"alpha4", alpha4},
                                 std::pair{"min_rot_var_rad2", min_rot_var_rad2},
-                                std::pair{"min_trans_var_m2", min_trans_var_m2}}) {
+                                std::pair{"min_trans_var_m2", min_trans_var_m2},
+                                std::pair{"trans_var_per_m", trans_var_per_m},
+                                std::pair{"rot_var_per_m", rot_var_per_m},
+                                std::pair{"rot_var_per_rad", rot_var_per_rad}}) {
     if (auto e = NonNegative(name, v)) return e;
   }
   return std::nullopt;

@@ -13,6 +13,28 @@ namespace salsa::slam {
 //   var(drot2)  = alpha1 * drot2^2 + alpha2 * dtrans^2 + min_rot_var_rad2
 // The alphas have the same meaning as the simulator's odometry noise, so the
 // harness can hand the simulator's values straight to the filter.
+//
+// The alpha terms are per increment and quadratic in it, so they vanish as the
+// odometry rate grows (N increments of d/N sum to alpha d^2 / N), and they model
+// only independent errors. Three rate-independent terms, linear in the
+// increment, are added on top (the sum over a path depends on its length and the
+// angle turned, not on how it was cut into increments):
+//   var(drot1)  += rot_var_per_rad * |drot1|
+//   var(dtrans) += trans_var_per_m * |dtrans|
+//   var(drot2)  += rot_var_per_rad * |drot2| + rot_var_per_m * |dtrans|
+// (the heading noise of a translation acts after it, as the simulator's heading
+// drift does). They also stand in for systematic errors (a scale error, a heading
+// drift per metre), which no white noise models exactly: a bias b per metre
+// gives an error b s after s metres (variance b^2 s^2), while a random walk of
+// q per metre gives variance q s. With q = b^2 L the walk's variance is at least
+// the bias's over every span s <= L, and equal at s = L: the filter stays
+// consistent (if pessimistic on short spans) up to L metres without a
+// correction. The defaults take L = 30 m (the default loop is 32.5 m) and the
+// simulator's default odometry (sim/odometry_options.h):
+//   scale_error 0.02       -> trans_var_per_m = 0.02^2 * 30 = 0.012 m^2/m
+//   heading_drift 0.01/m   -> rot_var_per_m   = 0.01^2 * 30 = 0.003 rad^2/m
+//   alpha1 0.02 per 50 Hz tick of a 45 deg/s turn (0.0157 rad) -> 0.02 * 0.0157
+//                          ~ 3e-4 rad^2/rad, doubled: rot_var_per_rad = 6e-4
 struct EkfOptions {
   double alpha1 = 0.01;    // rad^2/rad^2: rotation noise from rotation
   double alpha2 = 0.0005;  // rad^2/m^2: rotation noise from translation
@@ -20,6 +42,9 @@ struct EkfOptions {
   double alpha4 = 0.0001;  // m^2/rad^2: translation noise from rotation
   double min_rot_var_rad2 = 1e-8;  // rad^2: floor added to each rotation variance per increment
   double min_trans_var_m2 = 1e-8;  // m^2: floor added to the translation variance per increment
+  double trans_var_per_m = 0.012;   // m^2/m: translation variance per metre driven
+  double rot_var_per_m = 0.003;     // rad^2/m: heading variance per metre driven
+  double rot_var_per_rad = 6e-4;    // rad^2/rad: rotation variance per radian turned
 
   // Empty when valid; otherwise a message naming the first broken field.
   std::optional<std::string> Validate() const;

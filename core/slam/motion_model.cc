@@ -33,9 +33,12 @@ Eigen::Matrix3d ControlNoise(const geometry::OdometryIncrement& u, const EkfOpti
   const double r2 = u.drot2_rad * u.drot2_rad;
   const double t = u.dtrans_m * u.dtrans_m;
   Eigen::Matrix3d Q = Eigen::Matrix3d::Zero();
-  Q(0, 0) = o.alpha1 * r1 + o.alpha2 * t + o.min_rot_var_rad2;
-  Q(1, 1) = o.alpha3 * t + o.alpha4 * (r1 + r2) + o.min_trans_var_m2;
-  Q(2, 2) = o.alpha1 * r2 + o.alpha2 * t + o.min_rot_var_rad2;
+  const double a1 = std::abs(u.drot1_rad), a2 = std::abs(u.drot2_rad);
+  const double d = std::abs(u.dtrans_m);
+  Q(0, 0) = o.alpha1 * r1 + o.alpha2 * t + o.rot_var_per_rad * a1 + o.min_rot_var_rad2;
+  Q(1, 1) = o.alpha3 * t + o.alpha4 * (r1 + r2) + o.trans_var_per_m * d + o.min_trans_var_m2;
+  Q(2, 2) = o.alpha1 * r2 + o.alpha2 * t + o.rot_var_per_rad * a2 + o.rot_var_per_m * d +
+            o.min_rot_var_rad2;
   return Q;
 }
 

@@ -21,7 +21,8 @@ Eigen::Matrix3d MotionJacobianPose(const geometry::Pose2& pose, const geometry::
 Eigen::Matrix3d MotionJacobianControl(const geometry::Pose2& pose,
                                       const geometry::OdometryIncrement& u);
 
-// Q: the diagonal covariance of (drot1, dtrans, drot2) given the alphas (see EkfOptions).
+// Q: the diagonal covariance of (drot1, dtrans, drot2): the alpha terms plus the
+// rate-independent per-metre and per-radian terms (see EkfOptions).
 Eigen::Matrix3d ControlNoise(const geometry::OdometryIncrement& u, const EkfOptions& options);
 
 }  // namespace salsa::slam

@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "core/geometry/angles.h"
+#include "core/slam/ekf_state.h"
 #include "core/slam/motion_model.h"
 #include "core/slam/observation_model.h"
 
@@ -67,7 +68,8 @@ TEST(MotionModel, ControlJacobianMatchesNumericDifferentiation) {
 
 TEST(MotionModel, ControlNoiseFollowsThrunAlphas) {
   EkfOptions o{.alpha1 = 0.1, .alpha2 = 0.2, .alpha3 = 0.3, .alpha4 = 0.4,
-               .min_rot_var_rad2 = 0.0, .min_trans_var_m2 = 0.0};
+               .min_rot_var_rad2 = 0.0, .min_trans_var_m2 = 0.0,
+               .trans_var_per_m = 0.0, .rot_var_per_m = 0.0, .rot_var_per_rad = 0.0};
   const Eigen::Matrix3d Q = ControlNoise({0.5, 2.0, -0.25}, o);
   EXPECT_NEAR(Q(0, 0), 0.1 * 0.25 + 0.2 * 4.0, 1e-12);
   EXPECT_NEAR(Q(1, 1), 0.3 * 4.0 + 0.4 * (0.25 + 0.0625), 1e-12);
@@ -77,6 +79,38 @@ TEST(MotionModel, ControlNoiseFollowsThrunAlphas) {
   const Eigen::Matrix3d Qr = ControlNoise({1.0, 0.0, 0.0}, o);
   EXPECT_GT(Qr(0, 0), 0.0);
   EXPECT_GT(Qr(1, 1), 0.0);
+}
+
+TEST(MotionModel, ControlNoiseAddsPerMetreAndPerRadianTerms) {
+  EkfOptions o{.alpha1 = 0.0, .alpha2 = 0.0, .alpha3 = 0.0, .alpha4 = 0.0,
+               .min_rot_var_rad2 = 0.0, .min_trans_var_m2 = 0.0,
+               .trans_var_per_m = 0.01, .rot_var_per_m = 0.002, .rot_var_per_rad = 0.003};
+  const Eigen::Matrix3d Q = ControlNoise({0.5, 2.0, -0.25}, o);
+  EXPECT_NEAR(Q(0, 0), 0.003 * 0.5, 1e-12);
+  EXPECT_NEAR(Q(1, 1), 0.01 * 2.0, 1e-12);
+  EXPECT_NEAR(Q(2, 2), 0.003 * 0.25 + 0.002 * 2.0, 1e-12);
+  EXPECT_EQ(Q(0, 1), 0.0);
+}
+
+// The linear terms make the pose covariance of a straight drive independent of the
+// odometry rate: 1 m in 10 or in 1000 increments ends with the same covariance, while
+// the alpha terms alone shrink by 100x.
+TEST(MotionModel, PerMetreNoiseDoesNotDependOnTheIncrementRate) {
+  auto drive = [](const EkfOptions& o, int steps) {
+    EkfState s({0.0, 0.0, 0.3}, Eigen::Matrix3d::Zero());
+    for (int i = 0; i < steps; ++i) s.Predict({0.0, 1.0 / steps, 0.0}, o);
+    return Eigen::Matrix3d(s.pose_covariance());
+  };
+  const EkfOptions linear{.alpha1 = 0.0, .alpha2 = 0.0, .alpha3 = 0.0, .alpha4 = 0.0,
+                          .min_rot_var_rad2 = 0.0, .min_trans_var_m2 = 0.0};
+  const Eigen::Matrix3d a = drive(linear, 10), b = drive(linear, 1000);
+  EXPECT_NEAR(a(2, 2), linear.rot_var_per_m * 1.0, 1e-12);
+  // Position: the heading walk's contribution converges (1/3 rot_var_per_m d^3 as the
+  // steps shrink); 10 steps are within 15 % of the limit.
+  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 0.15 * b.cwiseAbs().maxCoeff());
+  const EkfOptions thrun{.alpha3 = 0.01, .min_rot_var_rad2 = 0.0, .min_trans_var_m2 = 0.0,
+                         .trans_var_per_m = 0.0, .rot_var_per_m = 0.0, .rot_var_per_rad = 0.0};
+  EXPECT_NEAR(drive(thrun, 10).trace() / drive(thrun, 1000).trace(), 100.0, 0.1);
 }
 
 const std::pair<Pose2, Eigen::Vector2d> kGeometries[] = {

@@ -70,7 +70,10 @@ inline SyntheticWorld SquareWorld(double side_m, sim::GaussianStream& rng) {
 
 inline SlamOptions LoopOptions() {
   SlamOptions o;
-  o.ekf = {.alpha1 = 0.02, .alpha2 = 0.002, .alpha3 = 0.01, .alpha4 = 0.0005};
+  // This world's odometry noise is the alpha model alone (NoisyOdometry samples the
+  // filter's own Q), so the rate-independent terms are off.
+  o.ekf = {.alpha1 = 0.02, .alpha2 = 0.002, .alpha3 = 0.01, .alpha4 = 0.0005,
+           .trans_var_per_m = 0.0, .rot_var_per_m = 0.0, .rot_var_per_rad = 0.0};
   o.loop_min_travel_m = 10.0;
   return o;
 }

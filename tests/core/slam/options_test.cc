@@ -31,6 +31,9 @@ TEST(SlamOptions, ValidateNamesTheBrokenField) {
   ExpectNamed([](SlamOptions& o) { o.ekf.alpha1 = -1; }, "ekf.alpha1");
   ExpectNamed([](SlamOptions& o) { o.ekf.alpha4 = std::nan(""); }, "ekf.alpha4");
   ExpectNamed([](SlamOptions& o) { o.ekf.min_trans_var_m2 = -1e-3; }, "ekf.min_trans_var_m2");
+  ExpectNamed([](SlamOptions& o) { o.ekf.trans_var_per_m = -1e-3; }, "ekf.trans_var_per_m");
+  ExpectNamed([](SlamOptions& o) { o.ekf.rot_var_per_m = std::nan(""); }, "ekf.rot_var_per_m");
+  ExpectNamed([](SlamOptions& o) { o.ekf.rot_var_per_rad = -1.0; }, "ekf.rot_var_per_rad");
   ExpectNamed([](SlamOptions& o) { o.association_gate_chi2 = 0; }, "association_gate_chi2");
   ExpectNamed([](SlamOptions& o) { o.new_landmark_gate_chi2 = 5.0; }, "new_landmark_gate_chi2");
   ExpectNamed([](SlamOptions& o) { o.min_descriptor_matches = -1; }, "min_descriptor_matches");
