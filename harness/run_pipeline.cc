@@ -154,7 +154,12 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
   std::vector<stereo::FeatureKeypoints> inputs;
   for (std::size_t i = 0; i < detection.features.size(); ++i) {
     const auto& f = detection.features[i];
-    inputs.push_back({static_cast<int>(i), f.keypoints, f.descriptors});
+    inputs.push_back({.feature_index = static_cast<int>(i),
+                      .keypoints = f.keypoints,
+                      .descriptors = f.descriptors,
+                      .bbox = f.bbox,
+                      .mask = f.mask,
+                      .image_size = frame.left_bgr.size()});
   }
   const stereo::StereoResult measured = measurer_.Measure(inputs, right);
   const std::vector<stereo::Observation> observations = measured.Observations();

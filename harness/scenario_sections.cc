@@ -104,10 +104,16 @@ void BindStereo(YamlSection& s, stereo::StereoOptions* o) {
   EnumField<stereo::MedianSpace>(s, "median_space", &o->median_space,
                                  {{"pixel_disparity", stereo::MedianSpace::kPixelDisparity},
                                   {"camera_point", stereo::MedianSpace::kCameraPoint}});
+  EnumField<stereo::FeaturePoint>(s, "feature_point", &o->feature_point,
+                                  {{"region_centroid", stereo::FeaturePoint::kRegionCentroid},
+                                   {"matched_keypoints", stereo::FeaturePoint::kMatchedKeypoints}});
+  s.Field("border_margin_px", &o->border_margin_px);
   s.Field("min_range_m", &o->min_range_m);
   s.Field("max_range_m", &o->max_range_m);
   s.Field("disparity_sigma_px", &o->disparity_sigma_px);
   s.Field("pixel_sigma_px", &o->pixel_sigma_px);
+  s.Field("region_sigma_px", &o->region_sigma_px);
+  s.Field("centroid_offset_weight", &o->centroid_offset_weight);
   EnumField<stereo::PointCovarianceModel>(
       s, "covariance_model", &o->covariance_model,
       {{"single_point", stereo::PointCovarianceModel::kSinglePoint},
@@ -133,6 +139,9 @@ void BindSlam(YamlSection& s, slam::SlamOptions* o) {
     e.Field("alpha4", &o->ekf.alpha4);
     e.Field("min_rot_var_rad2", &o->ekf.min_rot_var_rad2);
     e.Field("min_trans_var_m2", &o->ekf.min_trans_var_m2);
+    e.Field("trans_var_per_m", &o->ekf.trans_var_per_m);
+    e.Field("rot_var_per_m", &o->ekf.rot_var_per_m);
+    e.Field("rot_var_per_rad", &o->ekf.rot_var_per_rad);
   });
   s.Field("association_gate_chi2", &o->association_gate_chi2);
   s.Field("new_landmark_gate_chi2", &o->new_landmark_gate_chi2);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <optional>
 
 #include "core/stereo/epipolar_matcher.h"
 #include "core/stereo/measurement_covariance.h"
@@ -34,6 +35,38 @@ void MedianAndSpread(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d
     (*median)[k] = m;
     (*spread)[k] = 1.4826 * Median(c);
   }
+}
+
+// True when the feature has a region that comes within margin_px of the border.
+bool AtImageBorder(const FeatureKeypoints& f, int margin_px) {
+  if (margin_px < 0 || f.bbox.empty() || f.image_size.empty()) return false;
+  return f.bbox.x <= margin_px || f.bbox.y <= margin_px ||
+         f.bbox.x + f.bbox.width >= f.image_size.width - margin_px ||
+         f.bbox.y + f.bbox.height >= f.image_size.height - margin_px;
+}
+
+// Centroid (u, v) of the feature's region in image pixels (pixel centres at
+// integer coordinates, as OpenCV keypoints); nullopt without a region or with an
+// empty mask.
+std::optional<Eigen::Vector2d> RegionCentroid(const FeatureKeypoints& f) {
+  if (f.bbox.empty()) return std::nullopt;
+  if (f.mask.empty()) {
+    return Eigen::Vector2d(f.bbox.x + 0.5 * (f.bbox.width - 1), f.bbox.y + 0.5 * (f.bbox.height - 1));
+  }
+  assert(f.mask.type() == CV_8U && f.mask.rows == f.bbox.height && f.mask.cols == f.bbox.width);
+  double su = 0.0, sv = 0.0;
+  long n = 0;
+  for (int r = 0; r < f.mask.rows; ++r) {
+    const unsigned char* row = f.mask.ptr<unsigned char>(r);
+    for (int c = 0; c < f.mask.cols; ++c) {
+      if (row[c] == 0) continue;
+      su += c;
+      sv += r;
+      ++n;
+    }
+  }
+  if (n == 0) return std::nullopt;
+  return Eigen::Vector2d(f.bbox.x + su / n, f.bbox.y + sv / n);
 }
 
 void CheckDescriptors(const std::vector<cv::KeyPoint>& keypoints, const cv::Mat& descriptors) {
@@ -70,6 +103,10 @@ StereoResult StereoMeasurer::Measure(const std::vector<FeatureKeypoints>& featur
     FeatureMeasurement& m = result.features.emplace_back();
     m.feature_index = feature.feature_index;
     m.num_keypoints = static_cast<int>(feature.keypoints.size());
+    if (AtImageBorder(feature, options_.border_margin_px)) {
+      m.status = StereoStatus::kAtImageBorder;
+      continue;
+    }
 
     const std::vector<StereoMatch> matches = MatchAlongRows(
         feature.keypoints, feature.descriptors, right, options_, positive, &m.num_with_candidates);
@@ -97,9 +134,16 @@ StereoResult StereoMeasurer::Measure(const std::vector<FeatureKeypoints>& featur
     }
     Eigen::Vector3d p_camera, spread;
     MedianAndSpread(points, &p_camera, &spread);
-    if (options_.median_space == MedianSpace::kPixelDisparity) {
+    const std::optional<Eigen::Vector2d> centroid =
+        options_.feature_point == FeaturePoint::kRegionCentroid ? RegionCentroid(feature) : std::nullopt;
+    double centroid_offset_px = 0.0;  // |u_centroid - u_median of the matches|
+    if (centroid || options_.median_space == MedianSpace::kPixelDisparity) {
       Eigen::Vector3d uvd_median, unused;
       MedianAndSpread(uvds, &uvd_median, &unused);
+      if (centroid) {
+        centroid_offset_px = std::abs(centroid->x() - uvd_median.x());
+        uvd_median.head<2>() = *centroid;
+      }
       p_camera = TriangulatePixel(rig_, uvd_median);
     }
     const Eigen::Vector3d p_robot = rig_.T_robot_left_camera * p_camera;
@@ -117,7 +161,15 @@ StereoResult StereoMeasurer::Measure(const std::vector<FeatureKeypoints>& featur
     Observation obs;
     obs.range_m = rb.x();
     obs.bearing_rad = rb.y();
-    obs.covariance = RangeBearingCovariance(rig_, options_, p_camera, m.num_matches, spread);
+    if (centroid) {
+      StereoOptions region = options_;  // the centroid's (u, v) noise is the region's
+      region.pixel_sigma_px =
+          std::sqrt(options_.region_sigma_px * options_.region_sigma_px +
+                    options_.centroid_offset_weight * centroid_offset_px * centroid_offset_px);
+      obs.covariance = RangeBearingCovariance(rig_, region, p_camera, m.num_matches, spread);
+    } else {
+      obs.covariance = RangeBearingCovariance(rig_, options_, p_camera, m.num_matches, spread);
+    }
     obs.point_camera_m = p_camera;
     obs.feature_index = feature.feature_index;
     obs.descriptors.create(m.num_matches, feature.descriptors.cols, CV_32F);

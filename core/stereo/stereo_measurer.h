@@ -25,7 +25,11 @@ class StereoMeasurer {
   // feature a right keypoint used once. The feature's point is the
   // triangulation (triangulation.h) of the median (u, v, d) of its matches
   // (kPixelDisparity, default) or the component-wise median of the triangulated
-  // matches (kCameraPoint); see MedianSpace. Range, bearing and covariance follow
+  // matches (kCameraPoint); see MedianSpace. With FeaturePoint::kRegionCentroid
+  // and a region, (u, v) is instead the centroid of the region's mask and d the
+  // median disparity of the matches. A feature whose region is within
+  // border_margin_px of the image border is kAtImageBorder before any matching.
+  // Range, bearing and covariance follow
   // in the robot frame (measurement_covariance.h). Observation::descriptors are
   // the matched left rows, in keypoint order. Every input feature gets a
   // FeatureMeasurement with a status, in input order: too few matches gives

@@ -37,6 +37,17 @@ enum class MedianSpace {
   kPixelDisparity,    // median u, median v, median d, then one triangulation
 };
 
+// Which image point stands for the feature (see StereoMeasurer::Measure). The
+// median of the matched keypoints is not the object's centre: it follows the
+// texture (where SIFT finds points) and changes with which keypoints match from
+// each view, so re-observations of one object disagree by several degrees of
+// bearing. The centroid of the feature's region is a steadier estimate of the
+// object's centre; its depth still comes from the matches (median disparity).
+enum class FeaturePoint {
+  kMatchedKeypoints,  // median (u, v) of the stereo-matched keypoints (see MedianSpace)
+  kRegionCentroid,    // centroid (u, v) of the region's mask, median disparity of the matches
+};
+
 struct StereoOptions {
   // --- matching ---
   double max_row_diff_px = 1.5;      // |v_left - v_right| of a candidate, pixels
@@ -49,6 +60,11 @@ struct StereoOptions {
   int min_stereo_matches = 3;        // matches a feature needs to be measured
   bool diagnose_negative_disparity = true;  // a failing feature that matches at d <= 0 is kBehindCamera
   MedianSpace median_space = MedianSpace::kPixelDisparity;  // how the feature's point is formed
+  FeaturePoint feature_point = FeaturePoint::kRegionCentroid;  // the image point of a feature (with a region)
+  // A feature whose region comes within this many pixels of the image border is
+  // rejected (kAtImageBorder): the object is probably cut off, so its region's
+  // centroid (and the matched keypoints) are not its centre. -1 disables the test.
+  int border_margin_px = 10;
 
   // --- accepted ranges (robot frame, x-y plane) ---
   double min_range_m = 0.2;          // closer than this: kTooClose, metres
@@ -57,6 +73,16 @@ struct StereoOptions {
   // --- uncertainty ---
   double disparity_sigma_px = 0.5;   // σ_d, standard deviation of a disparity, pixels
   double pixel_sigma_px = 0.5;       // standard deviation of u and of v, pixels
+  // Standard deviation of u and of v of a region centroid (kRegionCentroid),
+  // pixels, in place of pixel_sigma_px. The detector's region boundary moves from
+  // view to view; on the three-room loop the centroid's bearing scatters by about
+  // 0.9 deg (sd, straight driving) = 6.5 px at fx = 416.
+  double region_sigma_px = 6.0;
+  // The region centroid and the median of the matched keypoints both estimate the
+  // object's centre; where they disagree by Δu pixels, this × Δu² is added to the
+  // centroid's u and v variance (a region that took in background, or lost part
+  // of the object, shows as a disagreement). 0: off.
+  double centroid_offset_weight = 1.0;
   PointCovarianceModel covariance_model = PointCovarianceModel::kSinglePoint;
   double spread_weight = 0.0;        // adds this × (π / 2n) × the matches' robust spread (0: off)
   double covariance_scale = 1.0;     // multiplies the (range, bearing) covariance, unitless

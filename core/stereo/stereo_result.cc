@@ -11,6 +11,7 @@ std::string_view ToString(StereoStatus status) {
     case StereoStatus::kBehindCamera: return "behind_camera";
     case StereoStatus::kTooFar: return "too_far";
     case StereoStatus::kTooClose: return "too_close";
+    case StereoStatus::kAtImageBorder: return "at_image_border";
   }
   return "unknown";
 }

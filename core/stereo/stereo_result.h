@@ -17,6 +17,7 @@ enum class StereoStatus {
                     // a point behind the camera (or a swapped left/right pair)
   kTooFar,          // median point's planar range > max_range_m
   kTooClose,        // median point's planar range < min_range_m
+  kAtImageBorder,   // the feature's region is within border_margin_px of the image border
 };
 
 std::string_view ToString(StereoStatus status);

@@ -379,7 +379,67 @@ TEST(StereoMeasurer, EveryFeatureGetsAStatusInInputOrder) {
   EXPECT_TRUE(StereoMeasurer(rig, StereoOptions{}).Measure({}, {}, {}).features.empty());
 }
 
+// A feature whose keypoints cluster on one side of its region: the region's
+// centroid, not the keypoints' median, gives the bearing; depth still comes from
+// the matches; the disagreement between the two widens the bearing variance.
+TEST(StereoMeasurer, RegionCentroidGivesTheBearingAndItsDisagreementWidensIt) {
+  const StereoRig rig;
+  PairBuilder pair(rig, 21);
+  // Keypoints on a patch centred 0.2 m right of the object centre (0, 0, 4).
+  pair.AddFeature(0, {0.2, 0.0, 4.0}, 15, 0.1);
+  const Eigen::Vector3d centre_uvd = ProjectToUvd(rig, {0.0, 0.0, 4.0});
+  const int cu = static_cast<int>(std::lround(centre_uvd.x()));
+  const int cv = static_cast<int>(std::lround(centre_uvd.y()));
+  FeatureKeypoints& f = pair.mutable_features()[0];
+  f.bbox = cv::Rect(cu - 40, cv - 30, 81, 61);  // symmetric about the centre pixel
+  f.mask = cv::Mat(61, 81, CV_8U, cv::Scalar(255));
+  f.image_size = cv::Size(640, 480);
+  const Eigen::Vector2d truth = TruthRangeBearing(rig, {0.0, 0.0, 4.0});
+
+  StereoOptions o;
+  o.centroid_offset_weight = 0.0;
+  const StereoResult centroid = pair.Measure(StereoMeasurer(rig, o));
+  ASSERT_EQ(centroid.features[0].status, StereoStatus::kOk);
+  const Observation& c = *centroid.features[0].observation;
+  EXPECT_NEAR(c.bearing_rad, truth.y(), 0.2 / rig.fx);  // centroid at a pixel centre
+  EXPECT_NEAR(c.point_camera_m.z(), 4.0, 1e-3);          // depth from the matches
+  EXPECT_NEAR(std::sqrt(c.covariance(1, 1)), o.region_sigma_px / rig.fx, 0.1 * o.region_sigma_px / rig.fx);
+
+  o.centroid_offset_weight = 1.0;
+  const Observation& w = *pair.Measure(StereoMeasurer(rig, o)).features[0].observation;
+  EXPECT_NEAR(w.bearing_rad, c.bearing_rad, 1e-12);
+  const double offset_px = 0.2 * rig.fx / 4.0;  // ≈ |centroid - keypoint median|
+  EXPECT_NEAR(std::sqrt(w.covariance(1, 1)) * rig.fx,
+              std::hypot(o.region_sigma_px, offset_px), 0.3 * offset_px);
+
+  o.feature_point = FeaturePoint::kMatchedKeypoints;
+  const Observation& k = *pair.Measure(StereoMeasurer(rig, o)).features[0].observation;
+  EXPECT_GT(std::abs(k.bearing_rad - truth.y()), 0.03);  // the patch's side, ≈ 0.05 rad
+}
+
+TEST(StereoMeasurer, RegionAtTheImageBorderIsRejected) {
+  const StereoRig rig;
+  PairBuilder pair(rig, 22);
+  pair.AddFeature(0, {0.0, 0.0, 4.0}, 10, 0.2);
+  pair.AddFeature(1, {0.0, 0.0, 4.0}, 10, 0.2);
+  pair.mutable_features()[0].bbox = cv::Rect(5, 100, 200, 100);    // 5 px from the left edge
+  pair.mutable_features()[1].bbox = cv::Rect(200, 100, 200, 100);  // well inside
+  for (auto& f : pair.mutable_features()) f.image_size = cv::Size(640, 480);
+  StereoOptions o;
+  o.border_margin_px = 10;
+  StereoResult r = pair.Measure(StereoMeasurer(rig, o));
+  EXPECT_EQ(r.features[0].status, StereoStatus::kAtImageBorder);
+  EXPECT_EQ(r.features[1].status, StereoStatus::kOk);
+  o.border_margin_px = -1;  // off
+  r = pair.Measure(StereoMeasurer(rig, o));
+  EXPECT_EQ(r.features[0].status, StereoStatus::kOk);
+  // Without an image size there is no border to test.
+  pair.mutable_features()[0].image_size = cv::Size();
+  EXPECT_EQ(pair.Measure(StereoMeasurer(rig, StereoOptions{})).features[0].status, StereoStatus::kOk);
+}
+
 TEST(StereoStatus, HasAName) {
+  EXPECT_EQ(ToString(StereoStatus::kAtImageBorder), "at_image_border");
   EXPECT_EQ(ToString(StereoStatus::kOk), "ok");
   EXPECT_EQ(ToString(StereoStatus::kBehindCamera), "behind_camera");
   EXPECT_EQ(ToString(StereoStatus::kTooFewMatches), "too_few_matches");

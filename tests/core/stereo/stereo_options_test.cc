@@ -50,6 +50,15 @@ TEST(StereoOptions, ValidateNamesTheBrokenField) {
   o.max_row_diff_px = std::nan("");
   EXPECT_TRUE(Names(o.Validate(), "max_row_diff_px"));
   o = {};
+  o.border_margin_px = -2;
+  EXPECT_TRUE(Names(o.Validate(), "border_margin_px"));
+  o = {};
+  o.region_sigma_px = -1.0;
+  EXPECT_TRUE(Names(o.Validate(), "region_sigma_px"));
+  o = {};
+  o.centroid_offset_weight = std::nan("");
+  EXPECT_TRUE(Names(o.Validate(), "centroid_offset_weight"));
+  o = {};
   o.sift.octave_layers = 0;
   EXPECT_TRUE(Names(o.Validate(), "sift.octave_layers"));
 }
