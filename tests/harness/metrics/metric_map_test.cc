@@ -11,6 +11,7 @@ TEST(MetricMap, EveryNameItWritesIsAKnownMetric) {
   MetricMap m;
   AddMetrics(TrajectoryMetrics{}, "", &m);
   AddMetrics(TrajectoryMetrics{}, "odometry_", &m);
+  AddMetrics(TrajectoryMetrics{}, "smoothed_", &m);
   AddMetrics(ConsistencyMetrics{}, &m);
   AddMetrics(LandmarkMetrics{}, &m);
   AddMetrics(AssociationMetrics{}, &m);
@@ -20,7 +21,7 @@ TEST(MetricMap, EveryNameItWritesIsAKnownMetric) {
     AddMetrics(OccupancyMetrics{}, prefix, &m);
     AddMetrics(DoubledWallMetrics{}, prefix, &m);
   }
-  EXPECT_EQ(m.size(), 40u);
+  EXPECT_EQ(m.size(), 46u);
   for (const auto& [name, v] : m) EXPECT_TRUE(IsKnownMetric(name)) << name;
   // What is known but not written here comes from elsewhere in the runner.
   for (const auto& name : KnownMetricNames()) {
