@@ -21,6 +21,11 @@ endif()
 
 # Accuracy: every shipped scenario is a test that runs `salsa run` and passes on
 # exit 0 (every threshold met). Outputs go to build/accuracy/<scenario>/.
+# A scenario listed in SALSA_ACCURACY_PENDING does not meet its thresholds yet:
+# its test is registered but disabled (ctest prints it as "Not Run (Disabled)"),
+# and the open issue says by how much it misses. Remove it from the list the day
+# it passes.
+set(SALSA_ACCURACY_PENDING)
 file(GLOB_RECURSE salsa_scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.yaml)
 foreach(scenario ${salsa_scenarios})
   get_filename_component(name ${scenario} NAME_WE)
@@ -30,4 +35,7 @@ foreach(scenario ${salsa_scenarios})
            COMMAND salsa run ${scenario} --out ${CMAKE_BINARY_DIR}/accuracy/${scene}/${name})
   set_tests_properties(accuracy.${scene}.${name} PROPERTIES LABELS accuracy TIMEOUT 1200
                        ENVIRONMENT "CI=1")
+  if("${scene}/${name}" IN_LIST SALSA_ACCURACY_PENDING)
+    set_tests_properties(accuracy.${scene}.${name} PROPERTIES DISABLED TRUE)
+  endif()
 endforeach()
