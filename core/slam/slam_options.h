@@ -22,7 +22,11 @@ struct SlamOptions {
   // Data association (see data_association.h for the policy).
   double association_gate_chi2 = 9.21;   // squared Mahalanobis distance, chi2(2) at 0.99
   double new_landmark_gate_chi2 = 25.0;  // squared Mahalanobis distance; beyond it for every landmark, a new one may start
-  int min_descriptor_matches = 3;        // count of ratio-test matches a candidate needs (0: position only)
+  // Count of ratio-test matches a candidate needs (0: position only). A stereo
+  // observation carries 40-300 matched rows; with the per-metre odometry noise the
+  // position gate is wide, and 3 matches let a wrong poster in (96 association
+  // errors and a 24 deg heading error on the default loop); 10 none.
+  int min_descriptor_matches = 10;
   double descriptor_ratio = 0.8;         // Lowe ratio: nearest / second-nearest L2 distance below this
 
   // Landmark database.

@@ -63,8 +63,10 @@ struct StereoOptions {
   FeaturePoint feature_point = FeaturePoint::kRegionCentroid;  // the image point of a feature (with a region)
   // A feature whose region comes within this many pixels of the image border is
   // rejected (kAtImageBorder): the object is probably cut off, so its region's
-  // centroid (and the matched keypoints) are not its centre. -1 disables the test.
-  int border_margin_px = 10;
+  // centroid (and the matched keypoints) are not its centre; a region near the
+  // border is cut by it, which moves its centroid as the view turns. -1 disables
+  // the test.
+  int border_margin_px = 20;
 
   // --- accepted ranges (robot frame, x-y plane) ---
   double min_range_m = 0.2;          // closer than this: kTooClose, metres

@@ -115,7 +115,8 @@ TEST_F(Association, GatedLandmarkWithUnrelatedDescriptorsIsNoDescriptorMatch) {
 TEST_F(Association, OneObservationPerLandmarkPerFrame) {
   slam_.Update(std::vector{See(slam_, a_, desc_a_)});
   const UpdateSummary s = slam_.Update(std::vector{
-      See(slam_, a_ + Eigen::Vector2d(0, 0.02), desc_a_.rowRange(0, 4).clone()),
+      See(slam_, a_ + Eigen::Vector2d(0, 0.02),
+          desc_a_.rowRange(0, SlamOptions{}.min_descriptor_matches).clone()),  // a candidate, fewer matches
       See(slam_, a_, NoisyCopy(desc_a_, 0.02, rng_))});
   EXPECT_EQ(s.outcomes[1].decision, AD::kAssociated);  // more descriptor matches wins
   EXPECT_EQ(s.outcomes[0].decision, AD::kLostConflict);
