@@ -89,6 +89,7 @@ class TickProcessor {
   const stereo::StereoMeasurer measurer_;
   geometry::Pose2 dead_reckoning_;
   Progress progress_;
+  Clock::time_point start_ = Clock::now();
 };
 
 void TickProcessor::Process(TickEvent& ev) {
@@ -217,8 +218,11 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
     data_.loop_closures.push_back(std::move(ev));
   }
   ++data_.times.frames;
-  progress_.Update(t.camera_frame + 1, fmt::format("t {:.1f} s  landmarks {}  loops {}", t.t_s,
-                                                   ekf_.landmark_count(), data_.loop_closures.size()));
+  const double wall_s = std::chrono::duration<double>(Clock::now() - start_).count();
+  progress_.Update(t.camera_frame + 1,
+                   fmt::format("sim {:.1f} s  rtf {:.2f}  landmarks {}  loops {}", t.t_s,
+                               wall_s > 0 ? t.t_s / wall_s : 0.0, ekf_.landmark_count(),
+                               data_.loop_closures.size()));
 }
 
 }  // namespace
