@@ -6,6 +6,8 @@
 #include <cstring>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "sim/errors.h"
 #include "sim/world_impl.h"
@@ -282,6 +284,17 @@ void World::SetRobotPose(const Pose2D& pose) {
 
 Pose2D World::robot_pose() const { return impl_->pose; }
 const std::vector<FeatureObject>& World::features() const { return impl_->features; }
+
+Eigen::Matrix3d World::BodyRotationWorld(int body_id) const {
+  if (body_id < 0 || body_id >= impl_->m->nbody) {
+    throw std::out_of_range("World::BodyRotationWorld: body id " + std::to_string(body_id) +
+                            " not in [0, " + std::to_string(impl_->m->nbody) + ")");
+  }
+  const mjtNum* x = impl_->d->xmat + 9 * body_id;  // row-major 3x3
+  Eigen::Matrix3d r;
+  r << x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8];
+  return r;
+}
 CameraIntrinsics World::intrinsics() const { return impl_->options.camera.Intrinsics(); }
 const WorldOptions& World::options() const { return impl_->options; }
 const RendererInfo& World::renderer() const { return impl_->egl.info(); }

@@ -71,6 +71,12 @@ class World {
   // Every body named feature_<name>, in body-id order; object_ids index this.
   const std::vector<FeatureObject>& features() const;
 
+  // R_world_body: the body frame's axes (columns) in world coordinates, at the
+  // current state (static bodies never move). body_id in [0, nbody), else
+  // std::out_of_range. E.g. a poster's outward normal is its body z axis by the
+  // scene convention (DESIGN.md, scene contract).
+  Eigen::Matrix3d BodyRotationWorld(int body_id) const;
+
   // Occupancy of the scene geometry at the laser height. cell_m > 0, else
   // InputError.
   TruthGrid RasterizeTruthGrid(double cell_m = 0.1) const;

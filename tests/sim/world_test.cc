@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "sim/errors.h"
 #include "tests/sim/sim_test_support.h"
 
@@ -28,6 +30,20 @@ TEST_F(WorldTest, LoadsSceneFindsFeaturesAndReportsRenderer) {
   EXPECT_FALSE(r.egl_vendor.empty());
   EXPECT_FALSE(r.gl_renderer.empty());
   EXPECT_FALSE(r.gl_version.empty());
+}
+
+TEST_F(WorldTest, BodyRotationIsTheSceneOrientation) {
+  World world = World::Load(WriteScene("rotation", kBoxRoom), WorldOptions{});
+  // feature_east: xyaxes="0 -1 0 0 0 1", so x = -y_world, y = z_world, z = x × y = -x_world
+  // (it faces into the room, -x); feature_north has no orientation: identity.
+  const Eigen::Matrix3d east = world.BodyRotationWorld(world.features()[0].body_id);
+  EXPECT_TRUE(east.col(0).isApprox(Eigen::Vector3d(0, -1, 0), 1e-12)) << east;
+  EXPECT_TRUE(east.col(1).isApprox(Eigen::Vector3d(0, 0, 1), 1e-12)) << east;
+  EXPECT_TRUE(east.col(2).isApprox(Eigen::Vector3d(-1, 0, 0), 1e-12)) << east;
+  EXPECT_TRUE(world.BodyRotationWorld(world.features()[1].body_id).isIdentity(1e-12));
+  EXPECT_TRUE(world.BodyRotationWorld(0).isIdentity(1e-12));  // the world body
+  EXPECT_THROW(world.BodyRotationWorld(-1), std::out_of_range);
+  EXPECT_THROW(world.BodyRotationWorld(100000), std::out_of_range);
 }
 
 TEST_F(WorldTest, ClassifiesGeomsByNameConvention) {
