@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -17,6 +18,59 @@ using Clock = std::chrono::steady_clock;
 
 double MsSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// The 8-connected components of mask with at least min_area_px pixels as
+// candidates, labelled 1..n in `labels` (0 elsewhere, smaller components too).
+void LabelComponents(const cv::Mat& mask, double min_area_px, cv::Mat& labels,
+                     std::vector<Candidate>& regions) {
+  cv::Mat raw, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask, raw, stats, centroids, 8, CV_32S);
+  std::vector<int> relabel(static_cast<size_t>(std::max(n, 1)), 0);
+  for (int k = 1; k < n; ++k) {
+    if (stats.at<int>(k, cv::CC_STAT_AREA) < min_area_px) continue;
+    Candidate c;
+    c.bbox = cv::Rect(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
+                      stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
+    c.area_px = stats.at<int>(k, cv::CC_STAT_AREA);
+    c.mask = raw(c.bbox) == k;
+    regions.push_back(std::move(c));
+    relabel[k] = static_cast<int>(regions.size());
+  }
+  if (n <= 1 || static_cast<int>(regions.size()) == n - 1) {
+    labels = raw;
+    return;
+  }
+  labels.create(raw.size(), CV_32S);
+  for (int r = 0; r < raw.rows; ++r) {
+    const int* in = raw.ptr<int>(r);
+    int* o = labels.ptr<int>(r);
+    for (int x = 0; x < raw.cols; ++x) o[x] = relabel[in[x]];
+  }
+}
+
+// CandidateForm::kSplit: each filled contour goes to `joined` (with the cluster
+// regions) when the cluster regions cover at least attach_frac of it, else to
+// `apart`; apart ends without the joined pixels.
+void SplitContours(const cv::Mat& cluster_mask, const std::vector<std::vector<cv::Point>>& contours,
+                   double attach_frac, cv::Mat* joined, cv::Mat* apart) {
+  *joined = cluster_mask.clone();
+  *apart = cv::Mat::zeros(cluster_mask.size(), CV_8U);
+  const std::vector<std::vector<cv::Point>> one(1);
+  for (const auto& contour : contours) {
+    const cv::Rect box = cv::boundingRect(contour) & cv::Rect(0, 0, cluster_mask.cols, cluster_mask.rows);
+    if (box.empty()) continue;
+    cv::Mat filled = cv::Mat::zeros(box.size(), CV_8U);
+    cv::drawContours(filled, std::vector<std::vector<cv::Point>>{contour}, 0, cv::Scalar(255),
+                     cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX, -box.tl());
+    const int area = cv::countNonZero(filled);
+    if (area == 0) continue;
+    cv::Mat covered;
+    cv::bitwise_and(filled, cluster_mask(box), covered);
+    cv::Mat target = cv::countNonZero(covered) >= attach_frac * area ? (*joined)(box) : (*apart)(box);
+    target |= filled;
+  }
+  apart->setTo(0, *joined);
 }
 
 }  // namespace
@@ -39,7 +93,8 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
 
   t0 = Clock::now();
   const double link_px = options.cluster_link_frac * grey.cols;
-  const auto clusters = ClusterKeypoints(out.keypoints, link_px, options.min_cluster_keypoints);
+  const auto clusters = ClusterKeypoints(out.keypoints, link_px, options.min_cluster_keypoints,
+                                         options.cluster_core_neighbours);
   out.num_clusters = static_cast<int>(clusters.size());
   out.cluster_mask = ClusterRegionMask(out.keypoints, clusters, options.hull_margin_px, grey.size());
   out.clusters_ms = MsSince(t0);
@@ -51,17 +106,28 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
   out.contours_ms = MsSince(t0);
 
   t0 = Clock::now();
-  out.feature_mask = out.cluster_mask | out.contour_mask;
-  cv::Mat stats, centroids;
-  const int n = cv::connectedComponentsWithStats(out.feature_mask, out.labels, stats, centroids, 8,
-                                                 CV_32S);
-  out.regions.resize(static_cast<size_t>(std::max(0, n - 1)));
-  for (int k = 1; k < n; ++k) {
-    Candidate& c = out.regions[k - 1];
-    c.bbox = cv::Rect(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
-                      stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
-    c.area_px = stats.at<int>(k, cv::CC_STAT_AREA);
-    c.mask = out.labels(c.bbox) == k;
+  if (options.candidate_form == CandidateForm::kUnion) {
+    out.feature_mask = out.cluster_mask | out.contour_mask;
+    LabelComponents(out.feature_mask, 0.0, out.labels, out.regions);
+  } else {
+    cv::Mat joined, apart;
+    SplitContours(out.cluster_mask, contours.contours, options.contour_attach_frac, &joined, &apart);
+    // Cluster regions with the contours that joined them, then the other contours'
+    // pieces (small leftovers dropped), labelled after them.
+    LabelComponents(joined, 0.0, out.labels, out.regions);
+    cv::Mat apart_labels;
+    std::vector<Candidate> apart_regions;
+    if (options.contour_only_candidates) {
+      LabelComponents(apart, options.min_contour_area_px, apart_labels, apart_regions);
+    }
+    const int offset = static_cast<int>(out.regions.size());
+    if (!apart_regions.empty()) {
+      // joined and apart are disjoint: apart's labels go after joined's.
+      cv::Mat shifted = apart_labels + offset;
+      shifted.copyTo(out.labels, apart_labels > 0);
+      for (auto& r : apart_regions) out.regions.push_back(std::move(r));
+    }
+    out.feature_mask = out.labels > 0;
   }
   for (size_t i = 0; i < out.keypoints.size(); ++i) {
     const cv::Point2f& p = out.keypoints[i].pt;

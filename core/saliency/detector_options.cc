@@ -32,6 +32,8 @@ std::optional<std::string> DetectorOptions::Validate() const {
     return Broken("cluster_link_frac", o.cluster_link_frac, "must be in (0, 1]");
   if (o.min_cluster_keypoints < 1)
     return Broken("min_cluster_keypoints", o.min_cluster_keypoints, "must be >= 1");
+  if (o.cluster_core_neighbours < 1)
+    return Broken("cluster_core_neighbours", o.cluster_core_neighbours, "must be >= 1");
   if (!Finite(o.hull_margin_px) || o.hull_margin_px < 0.0)
     return Broken("hull_margin_px", o.hull_margin_px, "must be finite and >= 0");
   if (!Finite(o.canny_low) || o.canny_low < 0.0)
@@ -44,6 +46,12 @@ std::optional<std::string> DetectorOptions::Validate() const {
   if (!Finite(o.max_contour_area_frac) || o.max_contour_area_frac <= 0.0 ||
       o.max_contour_area_frac > 1.0)
     return Broken("max_contour_area_frac", o.max_contour_area_frac, "must be in (0, 1]");
+  if (o.contour_levels != ContourLevels::kOuter && o.contour_levels != ContourLevels::kAll)
+    return Broken("contour_levels", static_cast<int>(o.contour_levels), "is not a ContourLevels");
+  if (o.candidate_form != CandidateForm::kUnion && o.candidate_form != CandidateForm::kSplit)
+    return Broken("candidate_form", static_cast<int>(o.candidate_form), "is not a CandidateForm");
+  if (!Finite(o.contour_attach_frac) || o.contour_attach_frac <= 0.0 || o.contour_attach_frac > 1.0)
+    return Broken("contour_attach_frac", o.contour_attach_frac, "must be in (0, 1]");
   if (o.min_saturation_for_hue < 0 || o.min_saturation_for_hue > 255)
     return Broken("min_saturation_for_hue", o.min_saturation_for_hue, "must be in [0, 255]");
   if (!Finite(o.sigma_hue_deg) || o.sigma_hue_deg <= 0.0)
@@ -66,6 +74,17 @@ std::optional<std::string> DetectorOptions::Validate() const {
   if (!Finite(o.min_saliency) || o.min_saliency < 0.0 || o.min_saliency > 1.0)
     return Broken("min_saliency", o.min_saliency, "must be in [0, 1]");
   return std::nullopt;
+}
+
+DetectorOptions DetectorOptions::Paper() {
+  DetectorOptions o;
+  o.cluster_link_frac = 0.04;
+  o.cluster_core_neighbours = 1;
+  o.contour_levels = ContourLevels::kOuter;
+  o.candidate_form = CandidateForm::kUnion;
+  o.scale_large_region_entropy = false;
+  o.min_contrast_ratio = 2.0;
+  return o;
 }
 
 }  // namespace salsa::saliency

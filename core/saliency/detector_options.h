@@ -14,6 +14,21 @@ enum class EntropyMode {
   kNormalisedShannon,   // q_j = p_j / Σ_k p_k over the neighbours and the centre itself; E_i = -Σ_j q_j ln q_j
 };
 
+// Which Canny outlines are contour candidates (§2.1).
+enum class ContourLevels {
+  kOuter,  // outer contours only (RETR_EXTERNAL; the paper's reading)
+  kAll,    // every outline (RETR_LIST): one nested in another, e.g. a poster on a wall, is kept too
+};
+
+// How the visual-feature candidates are formed from cluster regions and filled
+// contours (§2.1).
+enum class CandidateForm {
+  kUnion,  // 8-connected components of (cluster regions ∪ filled contours) (the paper)
+  kSplit,  // a filled contour joins the cluster regions it overlaps only when they cover at least
+           // contour_attach_frac of it; other contours are candidates of their own with the
+           // cluster regions cut out, so a wall outline cannot merge a poster with the wall
+};
+
 struct DetectorOptions {
   // --- SIFT (cv::SIFT::create arguments), on the grey image. ---
   int sift_nfeatures = 0;                 // count; keep the n best keypoints, 0 = all
@@ -23,8 +38,14 @@ struct DetectorOptions {
   double sift_sigma = 1.6;                // px; Gaussian sigma of octave 0
 
   // --- Keypoint clusters (§2.1). ---
-  double cluster_link_frac = 0.04;  // × image width = px; keypoints closer than this are linked
+  // cluster_link_frac: tuned on the three-room loop with cluster_core_neighbours (0.04 before).
+  double cluster_link_frac = 0.03;  // × image width = px; keypoints closer than this are linked
   int min_cluster_keypoints = 6;    // count; smaller linked groups are not clusters
+  // A choice beyond the paper (DBSCAN's core points): only keypoints with at least this
+  // many neighbours closer than the link distance link; the others join their nearest
+  // core keypoint's cluster, so a sparse chain of corners (a table edge, a chair) cannot
+  // bridge a poster and the furniture below it. 1 = plain single linkage (the paper).
+  int cluster_core_neighbours = 10;  // count
   double hull_margin_px = 8.0;      // px; the cluster's convex hull is grown by this much
 
   // --- Contours (§2.1). ---
@@ -33,6 +54,18 @@ struct DetectorOptions {
   int close_kernel_px = 3;             // px; side of the square closing kernel on the edges, 1 = none
   double min_contour_area_px = 400.0;  // px²; smaller filled outer contours are dropped
   double max_contour_area_frac = 0.5;  // of the image area; larger filled outer contours are dropped
+  ContourLevels contour_levels = ContourLevels::kAll;  // a choice beyond the paper (kOuter: the paper)
+
+  // --- Candidates (§2.1). A choice beyond the paper: in a rendered room the outline of a
+  // whole wall (floor, ceiling and corner edges) closes, and its union with the poster
+  // clusters on it made one component that no truth object covers (kUnion). ---
+  CandidateForm candidate_form = CandidateForm::kSplit;  // kUnion: the paper
+  double contour_attach_frac = 0.5;  // share (0, 1] of a filled contour that cluster regions must
+                                     // cover for the contour to join them (kSplit)
+  bool contour_only_candidates = false;  // kSplit: true keeps the contours that join no cluster
+                                         // (clusters cut out) as candidates; false makes them
+                                         // background: textureless outlines (walls, plain
+                                         // furniture, door frames) carry no SIFT to associate
 
   // --- HSV (§2.2). ---
   int min_saturation_for_hue = 30;  // S (0–255); below it hue is undefined: no hue histogram,
@@ -48,10 +81,14 @@ struct DetectorOptions {
   int min_region_px = 12;                // px; equal-level regions at least this big give a centre point
   double sigma_entropy_frac = 0.03;      // × image width = σ_e in px; neighbours within 3σ_e
   EntropyMode entropy_mode = EntropyMode::kWeighted;  // form of E_i
+  bool scale_large_region_entropy = true;  // a choice beyond the paper: a region larger than
+                                           // π(3σ_e)² px is painted with E_i × that / its area
 
   // --- Selection (§4.2). ---
   int ring_px = 10;                 // px; the surround is dilate(R, ring_px) \ R (elliptic kernel)
-  double min_contrast_ratio = 2.0;  // keep R when s_in >= this × s_out
+  // min_contrast_ratio: the paper's 2, tuned to 1.5 on the three-room loop once candidates
+  // no longer merge objects with walls (a poster on a bright side wall reached 1.5–2).
+  double min_contrast_ratio = 1.5;  // keep R when s_in >= this × s_out
   double min_saliency = 0.05;       // saliency (0–1); and when s_in >= this
 
   // --- Execution. ---
@@ -60,6 +97,11 @@ struct DetectorOptions {
 
   // nullopt when valid; otherwise a message naming the first broken field and its value.
   std::optional<std::string> Validate() const;
+
+  // The paper's reading (PAPER_NOTES §2–4) with every choice beyond the paper off:
+  // single linkage at 0.04 × width, outer contours, union components, region entropy
+  // unscaled, s_in >= 2 s_out. For ablations and the paper-method tests.
+  static DetectorOptions Paper();
 };
 
 }  // namespace salsa::saliency

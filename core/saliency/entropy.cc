@@ -116,8 +116,10 @@ namespace {
 
 // E_i / max E per region (0 for regions below min_region_px): a channel map is
 // these values painted on their regions, so the normalisation can be done here.
+// With scale_large, a region larger than the neighbourhood disc π(3σ_e)² gets
+// E_i × disc area / region area.
 std::vector<float> NormalisedRegionEntropy(const LevelRegions& regions, int min_region_px,
-                                           double sigma_px, EntropyMode mode) {
+                                           double sigma_px, EntropyMode mode, bool scale_large) {
   std::vector<cv::Point2d> centres;
   std::vector<int> centre_of_region(regions.area_px.size(), -1);
   for (size_t k = 0; k < regions.area_px.size(); ++k) {
@@ -126,7 +128,14 @@ std::vector<float> NormalisedRegionEntropy(const LevelRegions& regions, int min_
       centres.push_back(regions.centroid[k]);
     }
   }
-  const std::vector<double> e = CentreEntropies(centres, sigma_px, mode);
+  std::vector<double> e = CentreEntropies(centres, sigma_px, mode);
+  if (scale_large) {
+    const double disc_px = CV_PI * 9.0 * sigma_px * sigma_px;
+    for (size_t k = 0; k < regions.area_px.size(); ++k) {
+      const int i = centre_of_region[k];
+      if (i >= 0 && regions.area_px[k] > disc_px) e[i] *= disc_px / regions.area_px[k];
+    }
+  }
   const double mx = e.empty() ? 0.0 : *std::max_element(e.begin(), e.end());
   std::vector<float> value(regions.area_px.size(), 0.0f);
   if (mx <= 0.0) return value;
@@ -144,9 +153,12 @@ std::vector<uchar> LevelTable(int bins, int levels) {
 
 }  // namespace
 
-cv::Mat EntropyMap(const cv::Mat& levels, int min_region_px, double sigma_px, EntropyMode mode) {
+cv::Mat EntropyMap(const cv::Mat& levels, int min_region_px, double sigma_px, EntropyMode mode,
+                   bool scale_large_regions) {
   const LevelRegions regions = LabelLevelRegions(levels);
-  return PaintRegions(regions, NormalisedRegionEntropy(regions, min_region_px, sigma_px, mode),
+  return PaintRegions(regions,
+                      NormalisedRegionEntropy(regions, min_region_px, sigma_px, mode,
+                                              scale_large_regions),
                       levels.size());
 }
 
@@ -163,7 +175,7 @@ EntropyMaps ComputeEntropy(const HsvImage& hsv, const DetectorOptions& options, 
                                      LevelTable(kByteBins, options.entropy_levels), cv::Mat());
     }
     value[c] = NormalisedRegionEntropy(regions[c], options.min_region_px, sigma_px,
-                                       options.entropy_mode);
+                                       options.entropy_mode, options.scale_large_region_entropy);
   };
   if (options.parallel) {
     cv::parallel_for_(cv::Range(0, 3), [&](const cv::Range& r) {

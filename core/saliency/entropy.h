@@ -7,7 +7,10 @@
 // or, with q_j = p_j / Σ_k p_k over the neighbours and i itself (p_i = 1),
 //   E_i = −Σ_j q_j ln q_j                                          (kNormalisedShannon).
 // Each region is painted with its E_i; smaller regions and hue-undefined pixels get
-// 0. The channel map is divided by its maximum; combined = normalise(E_H + E_S + E_V).
+// 0. With scale_large_region_entropy (a choice beyond the paper) a region larger
+// than the neighbourhood disc A = π(3σ_e)² is painted with E_i · A / area: its one
+// centre stands for the whole region, so a big flat wall whose centroid happens to
+// lie near a textured poster does not take the poster's entropy. The channel map is divided by its maximum; combined = normalise(E_H + E_S + E_V).
 #pragma once
 
 #include <array>
@@ -29,7 +32,8 @@ std::vector<double> CentreEntropies(const std::vector<cv::Point2d>& centres, dou
 
 // One channel's entropy map from its levels image (CV_8U, see QuantiseLevels):
 // CV_32F in [0, 1].
-cv::Mat EntropyMap(const cv::Mat& levels, int min_region_px, double sigma_px, EntropyMode mode);
+cv::Mat EntropyMap(const cv::Mat& levels, int min_region_px, double sigma_px, EntropyMode mode,
+                   bool scale_large_regions = false);
 
 struct EntropyMaps {
   cv::Mat combined;                // CV_32F in [0, 1]

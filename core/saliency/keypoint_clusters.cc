@@ -21,7 +21,8 @@ int Find(std::vector<int>& parent, int x) {
 }  // namespace
 
 std::vector<std::vector<int>> ClusterKeypoints(const std::vector<cv::KeyPoint>& keypoints,
-                                               double link_px, int min_keypoints) {
+                                               double link_px, int min_keypoints,
+                                               int core_neighbours) {
   assert(link_px > 0.0);
   const int n = static_cast<int>(keypoints.size());
   std::vector<int> parent(static_cast<size_t>(n));
@@ -38,20 +39,58 @@ std::vector<std::vector<int>> ClusterKeypoints(const std::vector<cv::KeyPoint>& 
     grid[key(cell[i].first, cell[i].second)].push_back(i);
   }
   const double link2 = link_px * link_px;
-  for (int i = 0; i < n; ++i) {
+  // Calls visit(j) for every keypoint j != i closer than link_px to i.
+  auto for_neighbours = [&](int i, auto&& visit) {
     for (long long dy = -1; dy <= 1; ++dy) {
       for (long long dx = -1; dx <= 1; ++dx) {
         auto it = grid.find(key(cell[i].first + dx, cell[i].second + dy));
         if (it == grid.end()) continue;
         for (int j : it->second) {
-          if (j <= i) continue;
+          if (j == i) continue;
           const double ex = keypoints[j].pt.x - keypoints[i].pt.x;
           const double ey = keypoints[j].pt.y - keypoints[i].pt.y;
-          if (ex * ex + ey * ey >= link2) continue;
-          const int a = Find(parent, i), b = Find(parent, j);
-          if (a != b) parent[std::max(a, b)] = std::min(a, b);
+          if (ex * ex + ey * ey < link2) visit(j);
         }
       }
+    }
+  };
+  // Core keypoints: at least core_neighbours neighbours (every keypoint when <= 1).
+  std::vector<char> core(static_cast<size_t>(n), 1);
+  if (core_neighbours > 1) {
+    for (int i = 0; i < n; ++i) {
+      int count = 0;
+      for_neighbours(i, [&](int) { ++count; });
+      core[i] = count >= core_neighbours;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!core[i]) continue;
+    for_neighbours(i, [&](int j) {
+      if (j < i || !core[j]) return;
+      const int a = Find(parent, i), b = Find(parent, j);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    });
+  }
+  // A non-core keypoint joins the group of its nearest core neighbour, if any
+  // (it does not link groups).
+  if (core_neighbours > 1) {
+    std::vector<int> attach(static_cast<size_t>(n), -1);
+    for (int i = 0; i < n; ++i) {
+      if (core[i]) continue;
+      double best = link2;
+      for_neighbours(i, [&](int j) {
+        if (!core[j]) return;
+        const double ex = keypoints[j].pt.x - keypoints[i].pt.x;
+        const double ey = keypoints[j].pt.y - keypoints[i].pt.y;
+        const double d2 = ex * ex + ey * ey;
+        if (d2 < best) {
+          best = d2;
+          attach[i] = j;
+        }
+      });
+    }
+    for (int i = 0; i < n; ++i) {
+      if (attach[i] >= 0) parent[i] = Find(parent, attach[i]);
     }
   }
   std::vector<int> group_of_root(static_cast<size_t>(n), -1);

@@ -13,9 +13,19 @@ TEST(DetectorOptions, DefaultsAreValid) {
   EXPECT_FALSE(DetectorOptions{}.Validate().has_value());
 }
 
+TEST(DetectorOptions, PaperOptionsAreValidAndTurnEveryChoiceBeyondThePaperOff) {
+  const DetectorOptions p = DetectorOptions::Paper();
+  EXPECT_FALSE(p.Validate().has_value());
+  EXPECT_DOUBLE_EQ(p.cluster_link_frac, 0.04);
+  EXPECT_EQ(p.cluster_core_neighbours, 1);
+  EXPECT_EQ(p.contour_levels, ContourLevels::kOuter);
+  EXPECT_EQ(p.candidate_form, CandidateForm::kUnion);
+  EXPECT_FALSE(p.scale_large_region_entropy);
+  EXPECT_DOUBLE_EQ(p.min_contrast_ratio, 2.0);
+}
+
 TEST(DetectorOptions, DefaultsMatchThePaperNotes) {
   const DetectorOptions o;
-  EXPECT_DOUBLE_EQ(o.cluster_link_frac, 0.04);
   EXPECT_EQ(o.min_cluster_keypoints, 6);
   EXPECT_DOUBLE_EQ(o.sigma_hue_deg, 8.0);
   EXPECT_DOUBLE_EQ(o.sigma_sat, 12.0);
@@ -23,8 +33,21 @@ TEST(DetectorOptions, DefaultsMatchThePaperNotes) {
   EXPECT_EQ(o.entropy_levels, 16);
   EXPECT_DOUBLE_EQ(o.sigma_entropy_frac, 0.03);
   EXPECT_EQ(o.entropy_mode, EntropyMode::kWeighted);
-  EXPECT_DOUBLE_EQ(o.min_contrast_ratio, 2.0);
   EXPECT_EQ(o.sift_nfeatures, 0);
+}
+
+// The defaults that differ from the paper's reading (PAPER_NOTES), each documented in
+// detector_options.h; tuned on scenes/three_rooms/loop.yaml with `salsa detect-eval`.
+TEST(DetectorOptions, DefaultsBeyondThePaper) {
+  const DetectorOptions o;
+  EXPECT_DOUBLE_EQ(o.cluster_link_frac, 0.03);  // the paper notes: 0.04
+  EXPECT_EQ(o.cluster_core_neighbours, 10);     // 1 = the paper's single linkage
+  EXPECT_EQ(o.contour_levels, ContourLevels::kAll);
+  EXPECT_EQ(o.candidate_form, CandidateForm::kSplit);
+  EXPECT_DOUBLE_EQ(o.contour_attach_frac, 0.5);
+  EXPECT_FALSE(o.contour_only_candidates);
+  EXPECT_TRUE(o.scale_large_region_entropy);
+  EXPECT_DOUBLE_EQ(o.min_contrast_ratio, 1.5);  // the paper notes: 2
 }
 
 struct Broken {
@@ -41,12 +64,16 @@ TEST(DetectorOptions, EachBrokenFieldIsNamedWithItsValue) {
       {"sift_sigma", [](DetectorOptions& o) { o.sift_sigma = -1.0; }},
       {"cluster_link_frac", [](DetectorOptions& o) { o.cluster_link_frac = 0.0; }},
       {"min_cluster_keypoints", [](DetectorOptions& o) { o.min_cluster_keypoints = 0; }},
+      {"cluster_core_neighbours", [](DetectorOptions& o) { o.cluster_core_neighbours = 0; }},
       {"hull_margin_px", [](DetectorOptions& o) { o.hull_margin_px = -2.0; }},
       {"canny_low", [](DetectorOptions& o) { o.canny_low = -1.0; }},
       {"canny_high", [](DetectorOptions& o) { o.canny_high = 10.0; }},
       {"close_kernel_px", [](DetectorOptions& o) { o.close_kernel_px = 0; }},
       {"min_contour_area_px", [](DetectorOptions& o) { o.min_contour_area_px = -5.0; }},
       {"max_contour_area_frac", [](DetectorOptions& o) { o.max_contour_area_frac = 1.5; }},
+      {"contour_levels", [](DetectorOptions& o) { o.contour_levels = static_cast<ContourLevels>(5); }},
+      {"candidate_form", [](DetectorOptions& o) { o.candidate_form = static_cast<CandidateForm>(9); }},
+      {"contour_attach_frac", [](DetectorOptions& o) { o.contour_attach_frac = 0.0; }},
       {"min_saturation_for_hue", [](DetectorOptions& o) { o.min_saturation_for_hue = 300; }},
       {"sigma_hue_deg", [](DetectorOptions& o) { o.sigma_hue_deg = 0.0; }},
       {"sigma_sat", [](DetectorOptions& o) { o.sigma_sat = -3.0; }},

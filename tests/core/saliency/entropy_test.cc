@@ -104,6 +104,24 @@ TEST(ComputeEntropy, UniformImageHasZeroEntropyEverywhere) {
   EXPECT_EQ(cv::countNonZero(e.combined), 0);
 }
 
+// A big flat region whose centroid sits among many small regions takes their
+// entropy in the paper's painting; scaled, it gets E_i × π(3σ)² / area, and the
+// small regions (each below the disc) keep theirs.
+TEST(EntropyMap, LargeRegionsAreScaledByTheNeighbourhoodDiscOverTheirArea) {
+  cv::Mat levels(200, 200, CV_8U, cv::Scalar(0));
+  for (int r = 0; r < 5; ++r)
+    for (int c = 0; c < 5; ++c) levels(cv::Rect(80 + 8 * c, 80 + 8 * r, 6, 6)).setTo(1 + (r + c) % 3);
+  const double sigma = 4.0;
+  const cv::Mat plain = EntropyMap(levels, 4, sigma, EntropyMode::kWeighted, false);
+  const cv::Mat scaled = EntropyMap(levels, 4, sigma, EntropyMode::kWeighted, true);
+  const cv::Point flat(5, 5), square(82, 82);
+  ASSERT_GT(plain.at<float>(flat), 0.0f);
+  const double area = 200 * 200 - 25 * 36;
+  // Normalised by the maximum, a small square's value is the same in both maps.
+  EXPECT_FLOAT_EQ(scaled.at<float>(square), plain.at<float>(square));
+  EXPECT_NEAR(scaled.at<float>(flat), plain.at<float>(flat) * CV_PI * 9 * sigma * sigma / area, 1e-6);
+}
+
 TEST(EntropyMap, RegionsBelowMinimumSizeGetZero) {
   cv::Mat levels(40, 40, CV_8U, cv::Scalar(0));
   for (int r = 0; r < 40; r += 2)

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <random>
 #include <stdexcept>
 
 #include "core/saliency/candidates.h"
@@ -26,9 +27,13 @@ void ExpectNoNan(const DetectionResult& r) {
 
 class PostersAndCamouflage : public ::testing::TestWithParam<testing::Camouflage> {};
 
+// The paper's reading (DetectorOptions::Paper): each synthetic poster is one selected
+// feature covering it. (The defaults link only dense keypoints, and this poster's
+// seven blobs are sparse: see DefaultsSelectOnlyPosterPixels.)
 TEST_P(PostersAndCamouflage, SelectsThePostersAndRejectsAPatchInWallColours) {
   const testing::SyntheticScene scene = testing::MakeSyntheticRoom({640, 480}, 7, GetParam());
-  const FeatureDetector detector{DetectorOptions{}};
+  const DetectorOptions paper = DetectorOptions::Paper();
+  const FeatureDetector detector{paper};
   const DetectionResult r = detector.Detect(scene.bgr);
   ExpectNoNan(r);
   for (const cv::Rect& poster : scene.posters) {
@@ -52,8 +57,31 @@ TEST_P(PostersAndCamouflage, SelectsThePostersAndRejectsAPatchInWallColours) {
     EXPECT_EQ(f.mask.size(), f.bbox.size());
     EXPECT_EQ(f.descriptors.rows, static_cast<int>(f.keypoints.size()));
     EXPECT_GT(f.keypoints.size(), 0u);
-    EXPECT_GE(f.ratio, DetectorOptions{}.min_contrast_ratio);
+    EXPECT_GE(f.ratio, paper.min_contrast_ratio);
   }
+}
+
+// With the defaults every selected feature is mostly (>= 50 %, the harness rule) on a
+// poster, each poster has one, and nothing selected lies on the camouflage patch.
+TEST_P(PostersAndCamouflage, DefaultsSelectOnlyPosterPixels) {
+  const testing::SyntheticScene scene = testing::MakeSyntheticRoom({640, 480}, 7, GetParam());
+  const DetectionResult r = FeatureDetector(DetectorOptions{}).Detect(scene.bgr);
+  ExpectNoNan(r);
+  std::vector<int> found(scene.posters.size(), 0);
+  for (const SalientFeature& f : r.features) {
+    const cv::Mat full = FullImageMask(f.mask, f.bbox, scene.bgr.size());
+    const double area = cv::countNonZero(full);
+    bool on_poster = false;
+    for (size_t p = 0; p < scene.posters.size(); ++p) {
+      if (cv::countNonZero(full(scene.posters[p])) >= 0.5 * area) {
+        on_poster = true;
+        ++found[p];
+      }
+    }
+    EXPECT_TRUE(on_poster) << "feature " << f.bbox;
+    EXPECT_EQ(cv::countNonZero(full(scene.camouflage)), 0) << "feature " << f.bbox;
+  }
+  for (size_t p = 0; p < scene.posters.size(); ++p) EXPECT_GE(found[p], 1) << scene.posters[p];
 }
 
 INSTANTIATE_TEST_SUITE_P(FeatureDetector, PostersAndCamouflage,
@@ -195,12 +223,25 @@ TEST(FeatureDetector, EmptyOrWrongDepthOrChannelsThrow) {
   EXPECT_THROW(detector.Detect(cv::Mat::zeros(20, 20, CV_8UC2)), std::invalid_argument);
 }
 
-TEST(ComputeCandidates, MasksAreBboxLocalAndLabelsMatch) {
+class CandidateForms : public ::testing::TestWithParam<int> {};
+
+// 0: the paper's union; 1: split with the contour-only pieces kept (labelled after the
+// cluster regions); 2: the defaults.
+DetectorOptions CandidateFormOptions(int k) {
+  if (k == 0) return DetectorOptions::Paper();
+  DetectorOptions o = DetectorOptions::Paper();
+  o.candidate_form = CandidateForm::kSplit;
+  o.contour_levels = ContourLevels::kAll;
+  o.contour_only_candidates = true;
+  return k == 1 ? o : DetectorOptions{};
+}
+
+TEST_P(CandidateForms, MasksAreBboxLocalAndLabelsMatch) {
   const testing::SyntheticScene scene = testing::MakeSyntheticRoom();
   cv::Mat grey;
   cv::cvtColor(scene.bgr, grey, cv::COLOR_BGR2GRAY);
-  const Candidates c = ComputeCandidates(grey, DetectorOptions{});
-  ASSERT_GE(c.regions.size(), 3u);
+  const Candidates c = ComputeCandidates(grey, CandidateFormOptions(GetParam()));
+  ASSERT_GE(c.regions.size(), GetParam() == 2 ? 2u : 3u);
   EXPECT_EQ(c.descriptors.rows, static_cast<int>(c.keypoints.size()));
   int covered = 0;
   for (size_t k = 0; k < c.regions.size(); ++k) {
@@ -215,6 +256,40 @@ TEST(ComputeCandidates, MasksAreBboxLocalAndLabelsMatch) {
     }
   }
   EXPECT_EQ(covered, cv::countNonZero(c.feature_mask));
+  EXPECT_EQ(covered, cv::countNonZero(c.labels > 0));
+}
+
+INSTANTIATE_TEST_SUITE_P(ComputeCandidates, CandidateForms, ::testing::Values(0, 1, 2));
+
+// A closed wall outline around a textured poster: the paper's union makes one
+// candidate of wall and poster; kSplit keeps the poster's cluster apart (the outline
+// is far bigger than the cluster inside it) and, by default, leaves the wall out.
+TEST(ComputeCandidates, SplitKeepsAPosterApartFromTheWallOutlineAroundIt) {
+  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(200, 200, 200));
+  const cv::Rect wall(140, 90, 360, 300), poster(260, 180, 120, 120);  // wall < half the image
+  img(wall).setTo(cv::Scalar(150, 170, 190));
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> byte(0, 255), u(0, 110);
+  img(poster).setTo(cv::Scalar(240, 240, 240));
+  for (int k = 0; k < 120; ++k) {
+    const cv::Point p(poster.x + u(rng), poster.y + u(rng));
+    cv::circle(img, p, 3 + k % 5, cv::Scalar(byte(rng), byte(rng), byte(rng)), cv::FILLED);
+  }
+  cv::Mat grey;
+  cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
+  auto largest_on_poster = [&](const Candidates& c) {
+    double best = 0.0;  // share of the candidate's pixels on the poster
+    for (const Candidate& r : c.regions) {
+      const cv::Mat full = FullImageMask(r.mask, r.bbox, img.size());
+      if (cv::countNonZero(full(poster)) > 0) best = std::max(best, cv::countNonZero(full(poster)) / double(r.area_px));
+    }
+    return best;
+  };
+  const Candidates paper = ComputeCandidates(grey, DetectorOptions::Paper());
+  const Candidates split = ComputeCandidates(grey, DetectorOptions{});
+  EXPECT_LT(largest_on_poster(paper), 0.2);
+  EXPECT_GT(largest_on_poster(split), 0.8);
+  for (const Candidate& r : split.regions) EXPECT_LT(r.area_px, wall.area() / 4) << r.bbox;
 }
 
 }  // namespace

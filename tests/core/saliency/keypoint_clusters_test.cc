@@ -30,6 +30,31 @@ TEST(ClusterKeypoints, LinksAChainOfCloseKeypointsAndDropsSmallGroups) {
   EXPECT_EQ(ClusterKeypoints(At(pts), 12.0, 2).size(), 2u);
 }
 
+// Two dense 5×5 grids (4 px pitch) joined by a sparse chain of corners 10 px apart:
+// single linkage at 12 px makes one cluster; with core points (>= 4 neighbours) the
+// sparse middle of the chain does not link, so the grids stay two clusters; the chain
+// keypoints next to a grid join it.
+TEST(ClusterKeypoints, CorePointsStopASparseChainBridgingTwoDenseGroups) {
+  std::vector<cv::Point2f> pts;
+  for (float ox : {100.0f, 216.0f}) {
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < 5; ++j) pts.push_back({ox + 4 * i, 100.0f + 4 * j});
+  }
+  const int first_chain = static_cast<int>(pts.size());
+  for (float x = 126.0f; x < 216.0f; x += 10.0f) pts.push_back({x, 108.0f});
+  const auto k = At(pts);
+  EXPECT_EQ(ClusterKeypoints(k, 12.0, 6).size(), 1u);
+  EXPECT_EQ(ClusterKeypoints(k, 12.0, 6, 1).size(), 1u);  // 1 = single linkage
+  const auto clusters = ClusterKeypoints(k, 12.0, 6, 4);
+  ASSERT_EQ(clusters.size(), 2u);
+  for (const auto& c : clusters) {
+    EXPECT_GE(c.size(), 25u);
+    EXPECT_LE(c.size(), 28u);  // a grid and the chain keypoints next to it
+  }
+  // The chain keypoint 10 px from the first grid's edge joined that grid.
+  EXPECT_NE(std::find(clusters[0].begin(), clusters[0].end(), first_chain), clusters[0].end());
+}
+
 // Reference: single linkage over all pairs.
 std::vector<int> AllPairsGroupSizes(const std::vector<cv::KeyPoint>& k, double link) {
   std::vector<int> parent(k.size());
