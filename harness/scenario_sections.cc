@@ -69,12 +69,21 @@ void BindDetector(YamlSection& s, saliency::DetectorOptions* o) {
   s.Field("sift_sigma", &o->sift_sigma);
   s.Field("cluster_link_frac", &o->cluster_link_frac);
   s.Field("min_cluster_keypoints", &o->min_cluster_keypoints);
+  s.Field("cluster_core_neighbours", &o->cluster_core_neighbours);
   s.Field("hull_margin_px", &o->hull_margin_px);
   s.Field("canny_low", &o->canny_low);
   s.Field("canny_high", &o->canny_high);
   s.Field("close_kernel_px", &o->close_kernel_px);
   s.Field("min_contour_area_px", &o->min_contour_area_px);
   s.Field("max_contour_area_frac", &o->max_contour_area_frac);
+  EnumField<saliency::ContourLevels>(s, "contour_levels", &o->contour_levels,
+                                     {{"outer", saliency::ContourLevels::kOuter},
+                                      {"all", saliency::ContourLevels::kAll}});
+  EnumField<saliency::CandidateForm>(s, "candidate_form", &o->candidate_form,
+                                     {{"union", saliency::CandidateForm::kUnion},
+                                      {"split", saliency::CandidateForm::kSplit}});
+  s.Field("contour_attach_frac", &o->contour_attach_frac);
+  s.Field("contour_only_candidates", &o->contour_only_candidates);
   s.Field("min_saturation_for_hue", &o->min_saturation_for_hue);
   s.Field("sigma_hue_deg", &o->sigma_hue_deg);
   s.Field("sigma_sat", &o->sigma_sat);
@@ -82,6 +91,7 @@ void BindDetector(YamlSection& s, saliency::DetectorOptions* o) {
   s.Field("entropy_levels", &o->entropy_levels);
   s.Field("min_region_px", &o->min_region_px);
   s.Field("sigma_entropy_frac", &o->sigma_entropy_frac);
+  s.Field("scale_large_region_entropy", &o->scale_large_region_entropy);
   EnumField<saliency::EntropyMode>(s, "entropy_mode", &o->entropy_mode,
                                    {{"weighted", saliency::EntropyMode::kWeighted},
                                     {"normalised_shannon", saliency::EntropyMode::kNormalisedShannon}});

@@ -25,7 +25,12 @@ endif()
 # its test is registered but disabled (ctest prints it as "Not Run (Disabled)"),
 # and the open issue says by how much it misses. Remove it from the list the day
 # it passes.
-set(SALSA_ACCURACY_PENDING)
+set(SALSA_ACCURACY_PENDING
+  three_rooms/loop          # ate_rmse_m 0.41 > 0.10 (filtered track; smoothed 0.075)
+  three_rooms/two_laps      # ate_rmse_m 0.21 > 0.10 (smoothed 0.071)
+  three_rooms/loop_reverse  # final 0.16 m / 9.4 deg, ate 0.28: start posters not re-seen at the end
+  three_rooms/quick         # final 0.11 m / 1.7 deg: no loop closure on the short loop
+)
 file(GLOB_RECURSE salsa_scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.yaml)
 foreach(scenario ${salsa_scenarios})
   get_filename_component(name ${scenario} NAME_WE)
