@@ -55,8 +55,10 @@ const char* const kFiles[] = {
 TEST_F(DetectOutputsTest, WritesEveryStageAndFeaturesJsonAndNoTemporaryFiles) {
   const auto scene = saliency::testing::MakeSyntheticRoom({320, 240});
   saliency::DetectionDebug debug;
+  // The paper's reading: the synthetic posters' sparse keypoint blobs are too
+  // thin for the defaults' core-point clustering (see feature_detector_test.cc).
   const saliency::DetectionResult result =
-      saliency::FeatureDetector(saliency::DetectorOptions{}).Detect(scene.bgr, &debug);
+      saliency::FeatureDetector(saliency::DetectorOptions::Paper()).Detect(scene.bgr, &debug);
   ASSERT_GT(result.num_selected, 0);
   WriteDetectOutputs(scene.bgr, result, debug, dir_);
 
@@ -94,7 +96,7 @@ TEST_F(DetectOutputsTest, OverwritesAnEarlierRun) {
   const auto scene = saliency::testing::MakeSyntheticRoom({160, 120});
   saliency::DetectionDebug debug;
   const auto result =
-      saliency::FeatureDetector(saliency::DetectorOptions{}).Detect(scene.bgr, &debug);
+      saliency::FeatureDetector(saliency::DetectorOptions::Paper()).Detect(scene.bgr, &debug);
   WriteDetectOutputs(scene.bgr, result, debug, dir_);
   WriteDetectOutputs(scene.bgr, result, debug, dir_);
   EXPECT_TRUE(fs::exists(dir_ / "fig16_panel.png"));
