@@ -1,5 +1,7 @@
 #include "harness/io/tum_writer.h"
 
+#include "tests/harness/io/temp_dir_test.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -17,26 +19,7 @@ namespace {
 using geometry::kPi;
 
 // A fresh folder per test, removed afterwards.
-class TumWriter : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::temp_directory_path() /
-           ("salsa_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  static std::string ReadAll(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  }
-  int Entries() const {
-    return static_cast<int>(std::distance(std::filesystem::directory_iterator(dir_),
-                                          std::filesystem::directory_iterator()));
-  }
-  std::filesystem::path dir_;
-};
+class TumWriter : public testing::TempDirTest {};
 
 TEST(FormatTumTrajectory, WritesYawAsAQuaternionAboutZ) {
   const std::string text = FormatTumTrajectory({{0.5, {1.0, -2.0, kPi / 2}}});
