@@ -1,5 +1,7 @@
 #include "core/saliency/keypoint_clusters.h"
 
+#include "core/saliency/union_find.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -8,18 +10,6 @@
 #include <unordered_map>
 
 namespace salsa::saliency {
-namespace {
-
-int Find(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
-
-}  // namespace
-
 std::vector<std::vector<int>> ClusterKeypoints(const std::vector<cv::KeyPoint>& keypoints,
                                                double link_px, int min_keypoints,
                                                int core_neighbours) {
@@ -67,8 +57,7 @@ std::vector<std::vector<int>> ClusterKeypoints(const std::vector<cv::KeyPoint>& 
     if (!core[i]) continue;
     for_neighbours(i, [&](int j) {
       if (j < i || !core[j]) return;
-      const int a = Find(parent, i), b = Find(parent, j);
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      Union(parent, i, j);
     });
   }
   // A non-core keypoint joins the group of its nearest core neighbour, if any

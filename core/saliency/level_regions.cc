@@ -1,29 +1,12 @@
 #include "core/saliency/level_regions.h"
 
+#include "core/saliency/union_find.h"
+
 #include <cassert>
 #include <functional>
 
 namespace salsa::saliency {
 namespace {
-
-int Find(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
-
-void Union(std::vector<int>& parent, int a, int b) {
-  a = Find(parent, a);
-  b = Find(parent, b);
-  if (a == b) return;
-  if (a < b) {
-    parent[b] = a;
-  } else {
-    parent[a] = b;
-  }
-}
 
 // Level of pixel c of a row: Quantised reads channel values through a table.
 struct Identity {

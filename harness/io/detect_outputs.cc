@@ -1,5 +1,7 @@
 #include "harness/io/detect_outputs.h"
 
+#include "harness/io/atomic_file.h"
+
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -20,32 +22,8 @@ using saliency::DetectionResult;
 
 const cv::Scalar kGreen(60, 220, 60), kRed(40, 40, 230), kYellow(0, 220, 255), kCyan(255, 220, 0);
 
-// NAME.tmp in the same folder, then rename over NAME.
-void WriteBytes(const fs::path& path, const char* data, size_t size) {
-  fs::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(data, static_cast<std::streamsize>(size));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string());
-  }
-}
-
 void WritePng(const fs::path& dir, const std::string& name, const cv::Mat& image) {
-  std::vector<uchar> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw std::runtime_error("cannot encode " + name);
-  WriteBytes(dir / name, reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  WriteImageAtomically(dir / name, image);
 }
 
 // A [0, 1] CV_32F map as grey 0–255.
@@ -221,7 +199,7 @@ void WriteDetectOutputs(const cv::Mat& image, const DetectionResult& result,
   cv::hconcat(std::vector<cv::Mat>{camera, sal, found}, panel);
   WritePng(out_dir, "fig16_panel.png", panel);
   const std::string json = FeaturesJson(bgr, result);
-  WriteBytes(out_dir / "features.json", json.data(), json.size());
+  WriteFileAtomically(out_dir / "features.json", json);
 }
 
 }  // namespace salsa::harness
