@@ -191,7 +191,8 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
     const auto& outcome = summary.outcomes[i];
     data_.observation_log.push_back({t.t_s, t.camera_frame, o.range_m, o.bearing_rad, o.covariance(0, 0),
                                      o.covariance(0, 1), o.covariance(1, 1), outcome.landmark_id,
-                                     truth_objects[i]});
+                                     truth_objects[i], std::string(slam::DecisionName(outcome.decision)),
+                                     outcome.mahalanobis_sq, outcome.descriptor_matches});
     data_.labelled.push_back({outcome.landmark_id, truth_objects[i]});
     const auto& f = detection.features[o.feature_index];
     if (outcome.decision == slam::AssociationDecision::kNewLandmark) {

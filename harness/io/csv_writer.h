@@ -22,9 +22,14 @@ struct OdometryRow {
 };
 
 // observations.csv:
-// t_s,frame,range_m,bearing_rad,var_range_m2,cov_range_bearing,var_bearing_rad2,landmark_id,truth_object
+// t_s,frame,range_m,bearing_rad,var_range_m2,cov_range_bearing,var_bearing_rad2,landmark_id,truth_object,
+// decision,mahalanobis_sq,descriptor_matches
 // — every observation the filter received; landmark_id -1 when none, a new
-// landmark's new id; truth_object "none" when on no feature object.
+// landmark's new id; truth_object "none" when on no feature object. The last
+// three columns (after DESIGN.md's nine) say why: the association decision
+// (slam::DecisionName), the squared Mahalanobis distance at gating (against the
+// chosen landmark, else the nearest; -1 with no landmarks) and the descriptor
+// matches (with the chosen landmark, else the most with any gated one).
 struct ObservationRow {
   double t_s = 0.0;
   int frame = 0;
@@ -35,6 +40,9 @@ struct ObservationRow {
   double var_bearing_rad2 = 0.0;
   int landmark_id = -1;
   std::string truth_object = "none";
+  std::string decision = "invalid_measurement";
+  double mahalanobis_sq = -1.0;
+  int descriptor_matches = 0;
 };
 
 // landmarks.csv: id,x_m,y_m,cov_xx,cov_xy,cov_yy,truth_object,error_m — the
