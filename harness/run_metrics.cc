@@ -1,5 +1,7 @@
 #include "harness/run_metrics.h"
 
+#include <cmath>
+
 #include "harness/metrics/association_metrics.h"
 #include "harness/metrics/consistency.h"
 #include "harness/metrics/map_metrics.h"
@@ -37,6 +39,10 @@ RunScores ScoreRun(const sim::World& world, const slam::EkfSlam& ekf, const RunD
   }
   s.smoothed_metrics = ComputeTrajectoryMetrics(data.truth, s.smoothed);
   AddMetrics(s.smoothed_metrics, "smoothed_", &m);
+
+  const bool biased = ekf.state().estimates_odometry_bias();
+  m["estimated_scale_error"] = biased ? ekf.state().odometry_bias()(0) : std::nan("");
+  m["estimated_heading_drift_rad_per_m"] = biased ? ekf.state().odometry_bias()(1) : std::nan("");
 
   // Landmarks, labelled by the majority of their observations' truth objects.
   s.landmark_labels = MajorityLabels(data.labelled);

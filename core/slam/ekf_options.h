@@ -23,16 +23,21 @@ namespace salsa::slam {
 //   var(dtrans) += trans_var_per_m * |dtrans|
 //   var(drot2)  += rot_var_per_rad * |drot2| + rot_var_per_m * |dtrans|
 // (the heading noise of a translation acts after it, as the simulator's heading
-// drift does). They also stand in for systematic errors (a scale error, a heading
-// drift per metre), which no white noise models exactly: a bias b per metre
-// gives an error b s after s metres (variance b^2 s^2), while a random walk of
-// q per metre gives variance q s. With q = b^2 L the walk's variance is at least
-// the bias's over every span s <= L, and equal at s = L: the filter stays
-// consistent (if pessimistic on short spans) up to L metres without a
-// correction. The defaults take L = 30 m (the default loop is 32.5 m) and the
-// simulator's default odometry (sim/odometry_options.h):
-//   scale_error 0.02       -> trans_var_per_m = 0.02^2 * 30 = 0.012 m^2/m
-//   heading_drift 0.01/m   -> rot_var_per_m   = 0.01^2 * 30 = 0.003 rad^2/m
+// drift does). Without bias states they must also stand in for the systematic
+// errors (a scale error, a heading drift per metre), which no white noise models
+// exactly: a bias b per metre gives an error b s after s metres (variance b^2 s^2),
+// while a random walk of q per metre gives variance q s. With q = b^2 L the walk's
+// variance is at least the bias's over every span s <= L: for the simulator's
+// default odometry and L = 30 m that is trans_var_per_m = 0.02^2 * 30 = 0.012 m^2/m
+// and rot_var_per_m = 0.01^2 * 30 = 0.003 rad^2/m (set these with
+// estimate_odometry_bias: false).
+//
+// The defaults estimate the biases as states instead (estimate_odometry_bias), so
+// the per-metre terms cover the random part and what the bias model misses:
+// trans_var_per_m = 1e-3 m^2/m (3 cm after a metre, 10 cm after ten) and
+// rot_var_per_m = 3e-4 rad^2/m (1 deg after a metre). Measured on the five
+// three-room scenarios (tests/CMakeLists.txt runs them): the filtered ATE falls by
+// 25-45 % against the random-walk model (loop 0.41 -> 0.30 m).
 //   alpha1 0.02 per 50 Hz tick of a 45 deg/s turn (0.0157 rad) -> 0.02 * 0.0157
 //                          ~ 3e-4 rad^2/rad, doubled: rot_var_per_rad = 6e-4
 struct EkfOptions {
@@ -42,9 +47,22 @@ struct EkfOptions {
   double alpha4 = 0.0001;  // m^2/rad^2: translation noise from rotation
   double min_rot_var_rad2 = 1e-8;  // rad^2: floor added to each rotation variance per increment
   double min_trans_var_m2 = 1e-8;  // m^2: floor added to the translation variance per increment
-  double trans_var_per_m = 0.012;   // m^2/m: translation variance per metre driven
-  double rot_var_per_m = 0.003;     // rad^2/m: heading variance per metre driven
+  double trans_var_per_m = 1e-3;    // m^2/m: translation variance per metre driven
+  double rot_var_per_m = 3e-4;      // rad^2/m: heading variance per metre driven
   double rot_var_per_rad = 6e-4;    // rad^2/rad: rotation variance per radian turned
+
+  // Odometry bias states (see motion_model.h, CorrectOdometryBias). When on, EkfSlam
+  // appends the scale error s and the heading drift h to the robot state,
+  // X = [x, y, theta, s, h, landmarks...], starting at zero with these prior sigmas
+  // and wandering as slow random walks; the prediction uses the corrected increment
+  // and its Jacobian in (s, h), so the landmarks seen while driving calibrate the
+  // odometry for the stretches without any. The per-metre terms above then need to
+  // cover only the random part of the odometry error.
+  bool estimate_odometry_bias = true;
+  double scale_bias_prior_sigma = 0.05;            // prior sigma of s (0.05 = 5 %), > 0
+  double heading_bias_prior_sigma_rad_per_m = 0.03;  // prior sigma of h, rad/m, > 0
+  double scale_bias_var_per_m = 1e-6;              // random walk of s: variance per metre driven
+  double heading_bias_var_per_m = 1e-7;            // random walk of h: (rad/m)^2 per metre driven
 
   // Empty when valid; otherwise a message naming the first broken field.
   std::optional<std::string> Validate() const;

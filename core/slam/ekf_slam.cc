@@ -12,7 +12,7 @@ namespace salsa::slam {
 EkfSlam::EkfSlam(const SlamOptions& options, const geometry::Pose2& initial_pose,
                  const Eigen::Matrix3d& initial_pose_cov)
     : options_(options),
-      state_(initial_pose, initial_pose_cov),
+      state_(EkfState::ForOptions(initial_pose, initial_pose_cov, options.ekf)),
       database_(options.max_descriptors_per_landmark, options.anchor_descriptors_per_landmark) {
   assert(!options_.Validate().has_value() && "invalid SlamOptions");
 }
@@ -28,8 +28,8 @@ void EkfSlam::Predict(const geometry::OdometryIncrement& u) {
   }
   const EkfState::PredictTerms t = state_.Predict(u, options_.ekf);
   if (record) {
-    node.predicted_pose = state_.mean().head<3>();
-    node.J_f_pose = t.J_f_pose;
+    node.predicted_pose = state_.mean().head(state_.robot_dim());
+    node.J_f_pose = t.J_f_robot;
     node.process_noise = t.process_noise;
     history_.push_back(std::move(node));
   }
@@ -144,7 +144,7 @@ PoseTrack EkfSlam::FilteredTrack() const {
   out.covariances.reserve(history_.size() + 1);
   for (const PoseHistoryNode& h : history_) {
     out.poses.push_back({h.filtered_pose(0), h.filtered_pose(1), h.filtered_pose(2)});
-    out.covariances.push_back(h.filtered_cov);
+    out.covariances.push_back(h.filtered_cov.topLeftCorner<3, 3>());
   }
   out.poses.push_back(state_.pose());
   out.covariances.push_back(state_.pose_covariance());

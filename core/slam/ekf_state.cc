@@ -28,27 +28,72 @@ EkfState::EkfState(const Pose2& initial_pose, const Eigen::Matrix3d& initial_pos
   assert(initial_pose_cov.isApprox(initial_pose_cov.transpose()) || initial_pose_cov.isZero());
 }
 
+EkfState::EkfState(const Pose2& initial_pose, const Eigen::Matrix3d& initial_pose_cov,
+                   const Eigen::Vector2d& bias_mean, const Eigen::Matrix2d& bias_cov)
+    : X_(5), P_(Eigen::MatrixXd::Zero(5, 5)), robot_dim_(5) {
+  X_ << initial_pose.x_m, initial_pose.y_m, geometry::WrapAngle(initial_pose.theta_rad), bias_mean;
+  P_.topLeftCorner<3, 3>() = initial_pose_cov;
+  P_.bottomRightCorner<2, 2>() = bias_cov;
+  assert(bias_mean(0) > -1.0);
+}
+
+EkfState EkfState::ForOptions(const Pose2& initial_pose, const Eigen::Matrix3d& initial_pose_cov,
+                              const EkfOptions& options) {
+  if (!options.estimate_odometry_bias) return EkfState(initial_pose, initial_pose_cov);
+  const Eigen::Vector2d sigma(options.scale_bias_prior_sigma,
+                              options.heading_bias_prior_sigma_rad_per_m);
+  return EkfState(initial_pose, initial_pose_cov, Eigen::Vector2d::Zero(),
+                  sigma.cwiseAbs2().asDiagonal());
+}
+
 Pose2 EkfState::pose() const { return {X_(0), X_(1), X_(2)}; }
 
-EkfState::PredictTerms EkfState::Predict(const geometry::OdometryIncrement& u,
+Eigen::Vector2d EkfState::odometry_bias() const {
+  return estimates_odometry_bias() ? Eigen::Vector2d(X_.segment<2>(3)) : Eigen::Vector2d::Zero();
+}
+
+Eigen::Matrix2d EkfState::odometry_bias_covariance() const {
+  return estimates_odometry_bias() ? Eigen::Matrix2d(P_.block<2, 2>(3, 3)) : Eigen::Matrix2d::Zero();
+}
+
+EkfState::PredictTerms EkfState::Predict(const geometry::OdometryIncrement& u_measured,
                                          const EkfOptions& options) {
   const Pose2 prior = pose();
-  PredictTerms t;
-  t.J_f_pose = MotionJacobianPose(prior, u);
+  const int r = robot_dim_;
+  geometry::OdometryIncrement u = u_measured;
+  Eigen::Matrix3d du_dmeasured = Eigen::Matrix3d::Identity();
+  Eigen::Matrix<double, 3, 2> du_dbias = Eigen::Matrix<double, 3, 2>::Zero();
+  if (estimates_odometry_bias()) {
+    const BiasCorrection c = CorrectOdometryBias(u_measured, X_(3), X_(4));
+    u = c.u;
+    du_dmeasured = c.du_dmeasured;
+    du_dbias = c.du_dbias;
+  }
   const Eigen::Matrix3d Fu = MotionJacobianControl(prior, u);
-  t.process_noise = Fu * ControlNoise(u, options) * Fu.transpose();
+  const Eigen::Matrix3d G = Fu * du_dmeasured;
+  PredictTerms t;
+  t.J_f_robot = Eigen::MatrixXd::Identity(r, r);
+  t.J_f_robot.topLeftCorner<3, 3>() = MotionJacobianPose(prior, u);
+  t.process_noise = Eigen::MatrixXd::Zero(r, r);
+  t.process_noise.topLeftCorner<3, 3>() = G * ControlNoise(u, options) * G.transpose();
+  if (estimates_odometry_bias()) {
+    t.J_f_robot.topRightCorner<3, 2>() = Fu * du_dbias;
+    const double d = std::abs(u.dtrans_m);
+    t.process_noise(3, 3) = options.scale_bias_var_per_m * d;
+    t.process_noise(4, 4) = options.heading_bias_var_per_m * d;
+  }
 
   const Pose2 next = PredictPose(prior, u);
   X_.head<3>() << next.x_m, next.y_m, next.theta_rad;
 
-  const Eigen::Matrix3d& F = t.J_f_pose;
-  const Eigen::Matrix3d Prr = F * P_.topLeftCorner<3, 3>() * F.transpose() + t.process_noise;
-  P_.topLeftCorner<3, 3>() = 0.5 * (Prr + Prr.transpose());
-  const Eigen::Index m = P_.cols() - 3;
+  const Eigen::MatrixXd& F = t.J_f_robot;
+  const Eigen::MatrixXd Prr = F * P_.topLeftCorner(r, r) * F.transpose() + t.process_noise;
+  P_.topLeftCorner(r, r) = 0.5 * (Prr + Prr.transpose());
+  const Eigen::Index m = P_.cols() - r;
   if (m > 0) {
-    const Eigen::MatrixXd Prm = F * P_.topRightCorner(3, m);
-    P_.topRightCorner(3, m) = Prm;
-    P_.bottomLeftCorner(m, 3) = Prm.transpose();
+    const Eigen::MatrixXd Prm = F * P_.topRightCorner(r, m);
+    P_.topRightCorner(r, m) = Prm;
+    P_.bottomLeftCorner(m, r) = Prm.transpose();
   }
   return t;
 }

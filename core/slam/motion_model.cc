@@ -28,6 +28,22 @@ Eigen::Matrix3d MotionJacobianControl(const geometry::Pose2& pose,
   return J;
 }
 
+BiasCorrection CorrectOdometryBias(const geometry::OdometryIncrement& measured, double scale,
+                                   double heading_drift_per_m) {
+  const double inv = 1.0 / (1.0 + scale);
+  const double t = measured.dtrans_m * inv;
+  BiasCorrection c;
+  c.u = {measured.drot1_rad, t, measured.drot2_rad - heading_drift_per_m * t};
+  const double dt_ds = -measured.dtrans_m * inv * inv;
+  c.du_dbias << 0.0, 0.0,                    //
+      dt_ds, 0.0,                            //
+      -heading_drift_per_m * dt_ds, -t;
+  c.du_dmeasured << 1.0, 0.0, 0.0,           //
+      0.0, inv, 0.0,                         //
+      0.0, -heading_drift_per_m * inv, 1.0;
+  return c;
+}
+
 Eigen::Matrix3d ControlNoise(const geometry::OdometryIncrement& u, const EkfOptions& o) {
   const double r1 = u.drot1_rad * u.drot1_rad;
   const double r2 = u.drot2_rad * u.drot2_rad;

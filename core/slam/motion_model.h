@@ -21,6 +21,19 @@ Eigen::Matrix3d MotionJacobianPose(const geometry::Pose2& pose, const geometry::
 Eigen::Matrix3d MotionJacobianControl(const geometry::Pose2& pose,
                                       const geometry::OdometryIncrement& u);
 
+// The odometry's systematic errors as the simulator applies them (and as a real
+// wheel base shows them): a distance scale error s and a heading drift h per metre
+// driven, dtrans_meas = dtrans (1 + s), drot2_meas = drot2 + h dtrans. The corrected
+// increment inverts that: dtrans = dtrans_meas / (1 + s), drot2 = drot2_meas - h dtrans.
+struct BiasCorrection {
+  geometry::OdometryIncrement u;            // the corrected increment
+  Eigen::Matrix<double, 3, 2> du_dbias;     // d u / d (s, h)
+  Eigen::Matrix3d du_dmeasured;             // d u / d u_meas
+};
+// scale must be > -1.
+BiasCorrection CorrectOdometryBias(const geometry::OdometryIncrement& measured, double scale,
+                                   double heading_drift_per_m);
+
 // Q: the diagonal covariance of (drot1, dtrans, drot2): the alpha terms plus the
 // rate-independent per-metre and per-radian terms (see EkfOptions).
 Eigen::Matrix3d ControlNoise(const geometry::OdometryIncrement& u, const EkfOptions& options);

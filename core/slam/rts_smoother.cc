@@ -11,43 +11,48 @@ namespace {
 
 using geometry::WrapAngle;
 
-Eigen::Vector3d PoseDelta(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return {a(0) - b(0), a(1) - b(1), WrapAngle(a(2) - b(2))};
+// a - b for robot blocks: the heading (row 2) wrapped.
+Eigen::VectorXd RobotDelta(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  Eigen::VectorXd d = a - b;
+  d(2) = WrapAngle(d(2));
+  return d;
 }
 
-Eigen::Matrix3d Sym(const Eigen::Matrix3d& m) { return 0.5 * (m + m.transpose()); }
+Eigen::MatrixXd Sym(const Eigen::MatrixXd& m) { return 0.5 * (m + m.transpose()); }
 
 }  // namespace
 
 PoseHistoryNode MakeHistoryNode(const EkfState& state, bool condition_on_map) {
   const Eigen::VectorXd& X = state.mean();
   const Eigen::MatrixXd& P = state.covariance();
+  const int r = state.robot_dim();
   PoseHistoryNode node;
-  node.filtered_pose = X.head<3>();
-  node.filtered_cov = P.topLeftCorner<3, 3>();
+  node.filtered_pose = X.head(r);
+  node.filtered_cov = P.topLeftCorner(r, r);
   node.conditional_cov = node.filtered_cov;
-  const Eigen::Index m = X.size() - 3;
+  const Eigen::Index m = X.size() - r;
   if (condition_on_map && m > 0) {
     // P_mm is positive definite (every landmark was initialised with R > 0); LDLT
     // only if rounding says otherwise.
     const Eigen::LLT<Eigen::MatrixXd> llt(P.bottomRightCorner(m, m));
     node.map_regression =
         (llt.info() == Eigen::Success
-             ? Eigen::MatrixXd(llt.solve(P.bottomLeftCorner(m, 3)))
-             : Eigen::MatrixXd(P.bottomRightCorner(m, m).ldlt().solve(P.bottomLeftCorner(m, 3))))
+             ? Eigen::MatrixXd(llt.solve(P.bottomLeftCorner(m, r)))
+             : Eigen::MatrixXd(P.bottomRightCorner(m, m).ldlt().solve(P.bottomLeftCorner(m, r))))
             .transpose();
     node.map_mean = X.tail(m);
     node.conditional_cov =
-        Sym(node.filtered_cov - node.map_regression * P.bottomLeftCorner(m, 3));
+        Sym(node.filtered_cov - node.map_regression * P.bottomLeftCorner(m, r));
   }
   return node;
 }
 
 PoseHistoryNode PropagateHistoryNode(const PoseHistoryNode& previous, const EkfState& state) {
+  const int r = state.robot_dim();
   PoseHistoryNode node;
-  node.filtered_pose = state.mean().head<3>();
-  node.filtered_cov = state.pose_covariance();
-  const Eigen::Matrix3d& F = previous.J_f_pose;
+  node.filtered_pose = state.mean().head(r);
+  node.filtered_cov = state.covariance().topLeftCorner(r, r);
+  const Eigen::MatrixXd& F = previous.J_f_pose;
   node.map_mean = previous.map_mean;
   if (previous.map_regression.cols() > 0) {
     node.map_regression = F * previous.map_regression;
@@ -63,40 +68,43 @@ PoseTrack SmoothTrajectory(const std::vector<PoseHistoryNode>& history,
   const Eigen::Index K = static_cast<Eigen::Index>(history.size());
   const Eigen::VectorXd& X = final_state.mean();
   const Eigen::MatrixXd& P = final_state.covariance();
-  const Eigen::Index m_all = X.size() - 3;
+  const int r = final_state.robot_dim();
+  const Eigen::Index m_all = X.size() - r;
   const Eigen::VectorXd m_final = X.tail(m_all);
   const Eigen::MatrixXd P_mm = P.bottomRightCorner(m_all, m_all);
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(r, r);
 
-  std::vector<Eigen::Vector3d> mean(K + 1);
-  std::vector<Eigen::Matrix3d> cov(K + 1);
-  mean[K] = X.head<3>();
-  cov[K] = P.topLeftCorner<3, 3>();
-  Eigen::MatrixXd cross = P.topRightCorner(3, m_all);  // smoothed Cov(x_{k+1}, m)
+  std::vector<Eigen::VectorXd> mean(K + 1);
+  std::vector<Eigen::MatrixXd> cov(K + 1);
+  mean[K] = X.head(r);
+  cov[K] = P.topLeftCorner(r, r);
+  Eigen::MatrixXd cross = P.topRightCorner(r, m_all);  // smoothed Cov(x_{k+1}, m)
 
   for (Eigen::Index k = K - 1; k >= 0; --k) {
     const PoseHistoryNode& h = history[k];
     const Eigen::Index m = h.map_regression.cols();
     assert(m <= m_all);
-    const Eigen::Matrix3d& F = h.J_f_pose;
-    const Eigen::Matrix3d& Sc = h.conditional_cov;
+    const Eigen::MatrixXd& F = h.J_f_pose;
+    const Eigen::MatrixXd& Sc = h.conditional_cov;
+    assert(F.rows() == r && Sc.rows() == r);
 
-    Eigen::Vector3d mu = h.filtered_pose;
+    Eigen::VectorXd mu = h.filtered_pose;
     if (m > 0) mu += h.map_regression * (m_final.head(m) - h.map_mean);
-    const Eigen::Matrix3d pred_cov = Sym(F * Sc * F.transpose() + h.process_noise);
-    const Eigen::Matrix3d A =
-        Sc * F.transpose() * Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix3d>(pred_cov).pseudoInverse();
-    const Eigen::Vector3d pred_mean = h.predicted_pose + F * (mu - h.filtered_pose);
-    mean[k] = mu + A * PoseDelta(mean[k + 1], pred_mean);
+    const Eigen::MatrixXd pred_cov = Sym(F * Sc * F.transpose() + h.process_noise);
+    const Eigen::MatrixXd A =
+        Sc * F.transpose() * Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(pred_cov).pseudoInverse();
+    const Eigen::VectorXd pred_mean = h.predicted_pose + F * (mu - h.filtered_pose);
+    mean[k] = mu + A * RobotDelta(mean[k + 1], pred_mean);
     mean[k](2) = WrapAngle(mean[k](2));
 
     // x_k = A x_{k+1} + G m + noise(Sc - A F Sc), G = (I - A F) B.
-    const Eigen::Matrix3d noise = Sym(Sc - A * F * Sc);
-    Eigen::Matrix3d c = A * cov[k + 1] * A.transpose() + noise;
+    const Eigen::MatrixXd noise = Sym(Sc - A * F * Sc);
+    Eigen::MatrixXd c = A * cov[k + 1] * A.transpose() + noise;
     Eigen::MatrixXd next_cross = A * cross.leftCols(m);
     if (m > 0) {
-      const Eigen::MatrixXd G = (Eigen::Matrix3d::Identity() - A * F) * h.map_regression;
+      const Eigen::MatrixXd G = (I - A * F) * h.map_regression;
       const Eigen::MatrixXd GPmm = G * P_mm.topLeftCorner(m, m);
-      const Eigen::Matrix3d AxG = A * cross.leftCols(m) * G.transpose();
+      const Eigen::MatrixXd AxG = A * cross.leftCols(m) * G.transpose();
       c += AxG + AxG.transpose() + GPmm * G.transpose();
       next_cross += GPmm;
     }
@@ -106,8 +114,9 @@ PoseTrack SmoothTrajectory(const std::vector<PoseHistoryNode>& history,
 
   PoseTrack out;
   out.poses.reserve(K + 1);
-  out.covariances = std::move(cov);
-  for (const Eigen::Vector3d& v : mean) out.poses.push_back({v(0), v(1), v(2)});
+  out.covariances.reserve(K + 1);
+  for (const Eigen::VectorXd& v : mean) out.poses.push_back({v(0), v(1), v(2)});
+  for (const Eigen::MatrixXd& c : cov) out.covariances.push_back(c.topLeftCorner<3, 3>());
   return out;
 }
 

@@ -19,6 +19,10 @@
 // step k are independent of x_k a priori and drop out. The smoothed map is the final
 // filtered map (exact: it is static).
 //
+// x is the robot block of the state (the pose, and the odometry bias when the filter
+// estimates it: the bias is static up to its random walk, so it is smoothed with the
+// pose as one Markov chain); the returned track holds its pose part.
+//
 // With SmootherHistory::kPoseMarginal, B is not recorded (empty): this is the plain
 // pose-marginal RTS on the filtered pose covariances. It ignores that the map ties
 // non-adjacent poses together (the correlation that a re-observed landmark carries
@@ -36,14 +40,14 @@ namespace salsa::slam {
 
 // What EkfSlam records at each Predict (at its start: the filtered estimate of node k).
 struct PoseHistoryNode {
-  Eigen::Vector3d filtered_pose;          // x_k|k
-  Eigen::Matrix3d filtered_cov;           // P_xx at k
-  Eigen::Vector3d predicted_pose;         // x_{k+1|k} = f(x_k|k, u)
-  Eigen::Matrix3d J_f_pose;               // Fx at x_k|k
-  Eigen::Matrix3d process_noise;          // Fu Q Fu^T
-  Eigen::MatrixXd map_regression;         // B, 3 x 2L_k (empty for pose-marginal)
+  Eigen::VectorXd filtered_pose;          // x_k|k: the robot block (robot_dim rows)
+  Eigen::MatrixXd filtered_cov;           // P_xx at k
+  Eigen::VectorXd predicted_pose;         // x_{k+1|k} = f(x_k|k, u)
+  Eigen::MatrixXd J_f_pose;               // Fx at x_k|k (d f / d robot block)
+  Eigen::MatrixXd process_noise;          // Fu Q Fu^T (and the bias random walk)
+  Eigen::MatrixXd map_regression;         // B, robot_dim x 2L_k (empty for pose-marginal)
   Eigen::VectorXd map_mean;               // m_k|k, 2L_k (empty for pose-marginal)
-  Eigen::Matrix3d conditional_cov;        // Sc (= filtered_cov for pose-marginal)
+  Eigen::MatrixXd conditional_cov;        // Sc (= filtered_cov for pose-marginal)
 };
 
 // Fills a node from the state just before a prediction. condition_on_map: O(n^3)

@@ -27,6 +27,11 @@ const std::vector<std::string>& KnownMetricNames() {
       "smoothed_final_position_error_m",
       "smoothed_final_heading_error_deg",
       "smoothed_max_position_error_m",
+      // The filter's estimate of the odometry's systematic errors at the end of the
+      // run (slam.ekf.estimate_odometry_bias; nan when off): compare with the
+      // scenario's odometry.scale_error and odometry.heading_drift_rad_per_m.
+      "estimated_scale_error",
+      "estimated_heading_drift_rad_per_m",
       // Landmarks (landmark_metrics.h).
       "landmarks_mapped",
       "objects_mapped",

@@ -62,7 +62,7 @@ TEST(EkfState, UpdateEqualsDenseJosephForm) {
   const Eigen::MatrixXd P0 = s.covariance();
   const int n = static_cast<int>(X0.size());
   const Eigen::Vector2d z{2.1, -0.9};
-  const int lm = 1, j = EkfState::Offset(lm);
+  const int lm = 1, j = s.Offset(lm);
   const Pose2 pose{X0(0), X0(1), X0(2)};
   const ObservationJacobians J = ObservationJacobian(pose, X0.segment<2>(j));
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(2, n);

@@ -19,20 +19,38 @@ namespace {
 using geometry::Pose2;
 using geometry::WrapAngle;
 
-// Dense EKF over [pose, landmarks and clones in the order added].
+// Dense EKF over [pose, (odometry bias), landmarks and clones in the order added].
 class DenseReference {
  public:
-  DenseReference(const Pose2& p) : X_(Eigen::Vector3d(p.x_m, p.y_m, p.theta_rad)), P_(Eigen::MatrixXd::Zero(3, 3)) {}
+  DenseReference(const Pose2& p, const EkfOptions& o) : r_(o.estimate_odometry_bias ? 5 : 3) {
+    X_ = Eigen::VectorXd::Zero(r_);
+    X_.head<3>() << p.x_m, p.y_m, p.theta_rad;
+    P_ = Eigen::MatrixXd::Zero(r_, r_);
+    if (r_ == 5) {
+      P_(3, 3) = o.scale_bias_prior_sigma * o.scale_bias_prior_sigma;
+      P_(4, 4) = o.heading_bias_prior_sigma_rad_per_m * o.heading_bias_prior_sigma_rad_per_m;
+    }
+  }
 
   Pose2 pose() const { return {X_(0), X_(1), X_(2)}; }
 
-  void Predict(const geometry::OdometryIncrement& u, const EkfOptions& o) {
+  void Predict(const geometry::OdometryIncrement& measured, const EkfOptions& o) {
     const Pose2 prior = pose();
     const Eigen::Index n = X_.size();
+    geometry::OdometryIncrement u = measured;
     Eigen::MatrixXd F = Eigen::MatrixXd::Identity(n, n);
-    F.topLeftCorner<3, 3>() = MotionJacobianPose(prior, u);
-    const Eigen::Matrix3d G = MotionJacobianControl(prior, u);
     Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n);
+    Eigen::Matrix3d G = Eigen::Matrix3d::Identity();
+    if (r_ == 5) {
+      const BiasCorrection c = CorrectOdometryBias(measured, X_(3), X_(4));
+      u = c.u;
+      G = c.du_dmeasured;
+      F.block<3, 2>(0, 3) = MotionJacobianControl(prior, u) * c.du_dbias;
+      Q(3, 3) = o.scale_bias_var_per_m * std::abs(u.dtrans_m);
+      Q(4, 4) = o.heading_bias_var_per_m * std::abs(u.dtrans_m);
+    }
+    F.topLeftCorner<3, 3>() = MotionJacobianPose(prior, u);
+    G = MotionJacobianControl(prior, u) * G;
     Q.topLeftCorner<3, 3>() = G * ControlNoise(u, o) * G.transpose();
     P_ = F * P_ * F.transpose() + Q;
     const Pose2 next = PredictPose(prior, u);
@@ -82,6 +100,7 @@ class DenseReference {
   const Eigen::MatrixXd& cov() const { return P_; }
 
  private:
+  int r_;
   Eigen::VectorXd X_;
   Eigen::MatrixXd P_;
   std::vector<Eigen::Index> landmark_offset_;
@@ -89,16 +108,17 @@ class DenseReference {
 
 // Drives a 2 m circle observing a ring of landmarks every `update_every` steps and
 // compares smoothed nodes with the clones' final estimates.
-void ExpectSmootherMatchesCloning(int update_every) {
+void ExpectSmootherMatchesCloning(int update_every, bool estimate_bias) {
   sim::GaussianStream world_rng(7), odo_rng(8), sensor_rng(9);
   testing::SyntheticWorld world = testing::RingWorld(10, 4.0, world_rng);
   world.half_fov_rad = geometry::DegToRad(50.0);
   world.max_range_m = 5.0;
   SlamOptions options;
   options.ekf = {.alpha1 = 0.02, .alpha2 = 0.002, .alpha3 = 0.01, .alpha4 = 0.0005};
+  options.ekf.estimate_odometry_bias = estimate_bias;
   const Pose2 start{2.0, 0.0, geometry::kPi / 2};
   EkfSlam slam(options, start);
-  DenseReference ref(start);
+  DenseReference ref(start, options.ekf);
   const std::vector<int> clone_nodes{3, 20, 45};
   std::vector<Eigen::Index> clone_offsets;
 
@@ -136,7 +156,9 @@ void ExpectSmootherMatchesCloning(int update_every) {
   }
   ASSERT_GT(slam.landmark_count(), 5);
   // The reference agrees with EkfSlam on the pose.
-  EXPECT_LT((ref.mean().head<3>() - slam.state().mean().head<3>()).cwiseAbs().maxCoeff(), 1e-9);
+  const int r = estimate_bias ? 5 : 3;
+  ASSERT_EQ(slam.state().robot_dim(), r);
+  EXPECT_LT((ref.mean().head(r) - slam.state().mean().head(r)).cwiseAbs().maxCoeff(), 1e-9);
 
   const PoseTrack smoothed = slam.Smooth();
   ASSERT_EQ(smoothed.poses.size(), increments.size() + 1);
@@ -152,11 +174,17 @@ void ExpectSmootherMatchesCloning(int update_every) {
   }
 }
 
-TEST(RtsSmoother, MapConditionedMatchesStochasticCloning) { ExpectSmootherMatchesCloning(1); }
+TEST(RtsSmoother, MapConditionedMatchesStochasticCloning) { ExpectSmootherMatchesCloning(1, false); }
 
 // Nodes after predictions alone take the O(n) propagation path.
 TEST(RtsSmoother, MapConditionedMatchesCloningWithUpdatesEveryThirdStep) {
-  ExpectSmootherMatchesCloning(3);
+  ExpectSmootherMatchesCloning(3, false);
+}
+
+// With the odometry bias in the robot block: the smoother runs on the 5-state chain.
+TEST(RtsSmoother, WithOdometryBiasStatesMatchesStochasticCloning) {
+  ExpectSmootherMatchesCloning(1, true);
+  ExpectSmootherMatchesCloning(3, true);
 }
 
 // Predictions before the first landmark (an empty map: no regression to propagate),
