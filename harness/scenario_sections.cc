@@ -152,10 +152,16 @@ void BindSlam(YamlSection& s, slam::SlamOptions* o) {
     e.Field("trans_var_per_m", &o->ekf.trans_var_per_m);
     e.Field("rot_var_per_m", &o->ekf.rot_var_per_m);
     e.Field("rot_var_per_rad", &o->ekf.rot_var_per_rad);
+    e.Field("estimate_odometry_bias", &o->ekf.estimate_odometry_bias);
+    e.Field("scale_bias_prior_sigma", &o->ekf.scale_bias_prior_sigma);
+    e.Field("heading_bias_prior_sigma_rad_per_m", &o->ekf.heading_bias_prior_sigma_rad_per_m);
+    e.Field("scale_bias_var_per_m", &o->ekf.scale_bias_var_per_m);
+    e.Field("heading_bias_var_per_m", &o->ekf.heading_bias_var_per_m);
   });
   s.Field("association_gate_chi2", &o->association_gate_chi2);
   s.Field("new_landmark_gate_chi2", &o->new_landmark_gate_chi2);
   s.Field("min_descriptor_matches", &o->min_descriptor_matches);
+  s.Field("new_landmark_max_gated_matches", &o->new_landmark_max_gated_matches);
   s.Field("descriptor_ratio", &o->descriptor_ratio);
   s.Field("max_descriptors_per_landmark", &o->max_descriptors_per_landmark);
   s.Field("anchor_descriptors_per_landmark", &o->anchor_descriptors_per_landmark);

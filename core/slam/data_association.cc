@@ -44,6 +44,9 @@ std::vector<AssociationProposal> AssociateObservations(
   std::vector<Candidate> candidates;
   std::vector<bool> in_association_gate(n_obs, false);
 
+  const bool distinct_may_start = options.new_landmark_max_gated_matches >= 0;
+  std::vector<int> near_matches(n_obs, 0);  // most matches with a landmark inside the new-landmark gate
+
   for (int i = 0; i < n_obs; ++i) {
     const stereo::Observation& o = observations[i];
     ObservationOutcome& oc = out[i].outcome;
@@ -56,10 +59,13 @@ std::vector<AssociationProposal> AssociateObservations(
     for (int j = 0; j < n_lm; ++j) {
       const double d2 = state.Innovate(j, z, o.covariance).mahalanobis_sq;
       min_d2 = std::min(min_d2, d2);
-      if (d2 > options.association_gate_chi2) continue;
-      in_association_gate[i] = true;
+      const bool gated = d2 <= options.association_gate_chi2;
+      if (!gated && !(distinct_may_start && d2 <= options.new_landmark_gate_chi2)) continue;
       DescriptorMatch m = MatchDescriptors(o.descriptors, database[j].descriptors,
                                            options.descriptor_ratio);
+      near_matches[i] = std::max(near_matches[i], m.matches);
+      if (!gated) continue;
+      in_association_gate[i] = true;
       oc.descriptor_matches = std::max(oc.descriptor_matches, m.matches);
       if (m.matches >= options.min_descriptor_matches) {
         candidates.push_back({i, j, m.matches, d2, std::move(m.observation_row_matched)});
@@ -87,9 +93,12 @@ std::vector<AssociationProposal> AssociateObservations(
     ObservationOutcome& oc = out[i].outcome;
     if (oc.decision != AssociationDecision::kLostConflict || had_candidate[i]) continue;
     const stereo::Observation& o = observations[i];
-    if (in_association_gate[i]) {
+    // Another object: no landmark near it looks like it.
+    const bool distinct =
+        distinct_may_start && near_matches[i] <= options.new_landmark_max_gated_matches;
+    if (in_association_gate[i] && !distinct) {
       oc.decision = AssociationDecision::kNoDescriptorMatch;
-    } else if (n_lm > 0 && oc.mahalanobis_sq <= options.new_landmark_gate_chi2) {
+    } else if (n_lm > 0 && oc.mahalanobis_sq <= options.new_landmark_gate_chi2 && !distinct) {
       oc.decision = AssociationDecision::kAmbiguous;
     } else if (o.range_m < options.min_new_landmark_range_m ||
                o.range_m > options.max_new_landmark_range_m) {

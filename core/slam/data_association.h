@@ -14,7 +14,10 @@
 //     [min_new_landmark_range_m, max_new_landmark_range_m] and it has at least
 //     min_new_landmark_descriptors rows; otherwise it does neither
 //     (kNoDescriptorMatch when some landmark was inside the association gate,
-//     kAmbiguous when one was only inside the new-landmark gate).
+//     kAmbiguous when one was only inside the new-landmark gate) — unless
+//     new_landmark_max_gated_matches >= 0 and no landmark inside the new-landmark
+//     gate has more than that many descriptor matches with it: then the gates are
+//     waived (it is another object) and only the range and row checks remain.
 #pragma once
 
 #include <span>

@@ -21,6 +21,11 @@ std::optional<std::string> SlamOptions::Validate() const {
   if (min_descriptor_matches < 0) {
     return "min_descriptor_matches must be >= 0 (got " + std::to_string(min_descriptor_matches) + ")";
   }
+  if (new_landmark_max_gated_matches < -1 ||
+      (min_descriptor_matches > 0 && new_landmark_max_gated_matches >= min_descriptor_matches)) {
+    return "new_landmark_max_gated_matches must be -1 or in [0, min_descriptor_matches) (got " +
+           std::to_string(new_landmark_max_gated_matches) + ")";
+  }
   if (!(descriptor_ratio > 0.0 && descriptor_ratio <= 1.0)) {
     return "descriptor_ratio must be in (0, 1] (got " + Num(descriptor_ratio) + ")";
   }

@@ -27,6 +27,13 @@ struct SlamOptions {
   // position gate is wide, and 3 matches let a wrong poster in (96 association
   // errors and a 24 deg heading error on the default loop); 10 none.
   int min_descriptor_matches = 10;
+  // An observation that no landmark takes still starts a new one, even inside the
+  // association gate of some landmarks, when none of those has more than this many
+  // descriptor matches with it: it is another object that happens to lie inside a
+  // wide position gate (a poster beside a mapped one, or next to a landmark whose
+  // position is still poorly known). -1: never inside the gate (the observation
+  // does neither, kNoDescriptorMatch).
+  int new_landmark_max_gated_matches = 1;
   double descriptor_ratio = 0.8;         // Lowe ratio: nearest / second-nearest L2 distance below this
 
   // Landmark database.

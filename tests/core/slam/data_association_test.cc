@@ -80,35 +80,70 @@ TEST_F(Association, IdenticalDescriptorsFarOutsideTheGateDoNotAssociate) {
   EXPECT_EQ(slam_.landmark_count(), 2);
 }
 
-TEST_F(Association, ObservationBetweenTheGatesDoesNeither) {
-  slam_.Update(std::vector{See(slam_, a_, desc_a_)});
-  // Walk sideways from A until d2 lies between the two gates.
-  const SlamOptions o;
-  Eigen::Vector2d p = a_;
+// Moves sideways from `from` until d2 to landmark 0 lies between the two gates.
+Eigen::Vector2d BetweenTheGates(const EkfSlam& slam, const Eigen::Vector2d& from) {
+  const SlamOptions& o = slam.options();
+  Eigen::Vector2d p = from;
   double d2 = 0.0;
   while (d2 < 0.5 * (o.association_gate_chi2 + o.new_landmark_gate_chi2)) {
     p.y() += 0.005;
-    d2 = slam_.state().Innovate(0, PredictObservation(slam_.pose(), p), kR).mahalanobis_sq;
+    d2 = slam.state().Innovate(0, PredictObservation(slam.pose(), p), kR).mahalanobis_sq;
   }
-  ASSERT_GT(d2, o.association_gate_chi2);
-  ASSERT_LT(d2, o.new_landmark_gate_chi2);
-  const Eigen::VectorXd X0 = slam_.state().mean();
-  const Eigen::MatrixXd P0 = slam_.state().covariance();
-  for (const cv::Mat& d : {NoisyCopy(desc_a_, 0.02, rng_), RandomDescriptors(12, rng_)}) {
-    const UpdateSummary s = slam_.Update(std::vector{See(slam_, p, d)});
-    EXPECT_EQ(s.outcomes[0].decision, AD::kAmbiguous);
-    EXPECT_EQ(s.outcomes[0].landmark_id, -1);
-    EXPECT_EQ(slam_.landmark_count(), 1);
-    EXPECT_EQ(slam_.state().mean(), X0);
-    EXPECT_EQ(slam_.state().covariance(), P0);
-  }
+  return p;
 }
 
-TEST_F(Association, GatedLandmarkWithUnrelatedDescriptorsIsNoDescriptorMatch) {
+TEST_F(Association, TheSameObjectBetweenTheGatesDoesNeither) {
+  slam_.Update(std::vector{See(slam_, a_, desc_a_)});
+  const Eigen::Vector2d p = BetweenTheGates(slam_, a_);
+  const double d2 = slam_.state().Innovate(0, PredictObservation(slam_.pose(), p), kR).mahalanobis_sq;
+  ASSERT_GT(d2, slam_.options().association_gate_chi2);
+  ASSERT_LT(d2, slam_.options().new_landmark_gate_chi2);
+  const Eigen::VectorXd X0 = slam_.state().mean();
+  const Eigen::MatrixXd P0 = slam_.state().covariance();
+  const UpdateSummary s = slam_.Update(std::vector{See(slam_, p, NoisyCopy(desc_a_, 0.02, rng_))});
+  EXPECT_EQ(s.outcomes[0].decision, AD::kAmbiguous);
+  EXPECT_EQ(s.outcomes[0].landmark_id, -1);
+  EXPECT_EQ(slam_.landmark_count(), 1);
+  EXPECT_EQ(slam_.state().mean(), X0);
+  EXPECT_EQ(slam_.state().covariance(), P0);
+}
+
+TEST_F(Association, WithoutTheDistinctRuleAnythingBetweenTheGatesDoesNeither) {
+  SlamOptions o;
+  o.new_landmark_max_gated_matches = -1;
+  EkfSlam slam(o, Pose2{});
+  slam.Update(std::vector{See(slam, a_, desc_a_)});
+  const Eigen::Vector2d p = BetweenTheGates(slam, a_);
+  for (const cv::Mat& d : {NoisyCopy(desc_a_, 0.02, rng_), RandomDescriptors(12, rng_)}) {
+    const UpdateSummary s = slam.Update(std::vector{See(slam, p, d)});
+    EXPECT_EQ(s.outcomes[0].decision, AD::kAmbiguous);
+    EXPECT_EQ(slam.landmark_count(), 1);
+  }
+  // ... and inside the association gate, unrelated descriptors are no match.
+  const UpdateSummary s = slam.Update(std::vector{See(slam, a_, RandomDescriptors(12, rng_))});
+  EXPECT_EQ(s.outcomes[0].decision, AD::kNoDescriptorMatch);
+  EXPECT_EQ(slam.landmark_count(), 1);
+}
+
+TEST_F(Association, AnotherObjectInsideTheGateStartsALandmark) {
   slam_.Update(std::vector{See(slam_, a_, desc_a_)});
   const UpdateSummary s = slam_.Update(std::vector{See(slam_, a_, RandomDescriptors(12, rng_))});
+  EXPECT_EQ(s.outcomes[0].decision, AD::kNewLandmark);
+  EXPECT_EQ(s.outcomes[0].landmark_id, 1);
+  EXPECT_LE(s.outcomes[0].descriptor_matches, slam_.options().new_landmark_max_gated_matches);
+  EXPECT_EQ(slam_.landmark_count(), 2);
+}
+
+TEST_F(Association, AFewMatchesInsideTheGateAreNoDescriptorMatch) {
+  slam_.Update(std::vector{See(slam_, a_, desc_a_)});
+  // Half of A's keypoints (a partial view): more than the distinct rule allows,
+  // fewer than an association needs.
+  cv::Mat d;
+  cv::vconcat(NoisyCopy(desc_a_.rowRange(0, 5), 0.02, rng_), RandomDescriptors(7, rng_), d);
+  const UpdateSummary s = slam_.Update(std::vector{See(slam_, a_, d)});
   EXPECT_EQ(s.outcomes[0].decision, AD::kNoDescriptorMatch);
-  EXPECT_EQ(s.outcomes[0].landmark_id, -1);
+  EXPECT_GT(s.outcomes[0].descriptor_matches, slam_.options().new_landmark_max_gated_matches);
+  EXPECT_LT(s.outcomes[0].descriptor_matches, slam_.options().min_descriptor_matches);
   EXPECT_EQ(slam_.landmark_count(), 1);
 }
 
