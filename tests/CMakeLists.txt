@@ -26,10 +26,9 @@ endif()
 # and the open issue says by how much it misses. Remove it from the list the day
 # it passes.
 set(SALSA_ACCURACY_PENDING
-  three_rooms/loop          # ate_rmse_m 0.41 > 0.10 (filtered track; smoothed 0.075)
-  three_rooms/two_laps      # ate_rmse_m 0.21 > 0.10 (smoothed 0.071)
-  three_rooms/loop_reverse  # final 0.16 m / 9.4 deg, ate 0.28: start posters not re-seen at the end
-  three_rooms/quick         # final 0.11 m / 1.7 deg: no loop closure on the short loop
+  three_rooms/loop          # ate_rmse_m 0.29 > 0.10 (filtered track; smoothed 0.094)
+  three_rooms/two_laps      # ate_rmse_m 0.15 > 0.10 (smoothed 0.064)
+  three_rooms/loop_reverse  # final 0.062 m > 0.05, 1.3 deg > 1, ate_rmse_m 0.103 > 0.10
 )
 file(GLOB_RECURSE salsa_scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.yaml)
 foreach(scenario ${salsa_scenarios})
