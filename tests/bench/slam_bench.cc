@@ -17,10 +17,12 @@ using namespace salsa::slam;
 
 const Eigen::Matrix2d kR = Eigen::Vector2d(0.0025, 3e-4).asDiagonal();
 
-// A state with `n` landmarks on a ring around the robot, correlated through motion.
-EkfState MakeState(int n) {
-  EkfState s(Pose2{}, Eigen::Matrix3d::Identity() * 1e-4);
-  const EkfOptions o;
+// A state with `n` landmarks on a ring around the robot, correlated through motion;
+// with the odometry bias states when `bias`.
+EkfState MakeState(int n, bool bias = false) {
+  EkfOptions o;
+  o.estimate_odometry_bias = bias;
+  EkfState s = EkfState::ForOptions(Pose2{}, Eigen::Matrix3d::Identity() * 1e-4, o);
   for (int i = 0; i < n; ++i) {
     s.AddLandmark({3.0 + 0.5 * std::sin(i), -3.1 + 6.2 * i / n}, kR);
     if (i % 5 == 0) s.Predict({0.01, 0.05, 0.0}, o);
@@ -49,6 +51,19 @@ void BM_EkfPredict(benchmark::State& st) {
   st.SetComplexityN(n);
 }
 BENCHMARK(BM_EkfPredict)->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Complexity(benchmark::oN);
+
+// The same with the 5-state robot block (pose + odometry scale and heading bias).
+void BM_EkfPredictWithBias(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  EkfState s = MakeState(n, true);
+  EkfOptions o;
+  o.estimate_odometry_bias = true;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(s.Predict({0.001, 0.01, -0.001}, o));
+  }
+  st.SetComplexityN(n);
+}
+BENCHMARK(BM_EkfPredictWithBias)->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Complexity(benchmark::oN);
 
 // One frame through EkfSlam: association (gating every landmark, descriptor matching
 // the gated ones) plus the update, one observation with 12 descriptor rows.
