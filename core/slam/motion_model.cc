@@ -1,5 +1,6 @@
 #include "core/slam/motion_model.h"
 
+#include <cassert>
 #include <cmath>
 
 namespace salsa::slam {
@@ -30,6 +31,7 @@ Eigen::Matrix3d MotionJacobianControl(const geometry::Pose2& pose,
 
 BiasCorrection CorrectOdometryBias(const geometry::OdometryIncrement& measured, double scale,
                                    double heading_drift_per_m) {
+  assert(scale > -1.0 && "a scale error of -100 % or less has no inverse");
   const double inv = 1.0 / (1.0 + scale);
   const double t = measured.dtrans_m * inv;
   BiasCorrection c;
