@@ -1,37 +1,19 @@
 // Motion, observation and inverse-observation Jacobians against central differences.
 #include <gtest/gtest.h>
 
-#include <functional>
 
 #include "core/geometry/angles.h"
 #include "core/slam/ekf_state.h"
 #include "core/slam/motion_model.h"
 #include "core/slam/observation_model.h"
+#include "numeric_jacobian.h"
 
 namespace salsa::slam {
 namespace {
 
 using geometry::OdometryIncrement;
 using geometry::Pose2;
-using geometry::WrapAngle;
-
-constexpr double kStep = 1e-6;
-
-// Central-difference Jacobian of f: R^n -> R^m; `angle_rows` of the output are wrapped.
-Eigen::MatrixXd Numeric(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,
-                        const Eigen::VectorXd& x0, std::vector<int> angle_rows) {
-  const Eigen::VectorXd y0 = f(x0);
-  Eigen::MatrixXd J(y0.size(), x0.size());
-  for (Eigen::Index c = 0; c < x0.size(); ++c) {
-    Eigen::VectorXd xp = x0, xm = x0;
-    xp(c) += kStep;
-    xm(c) -= kStep;
-    Eigen::VectorXd d = f(xp) - f(xm);
-    for (int r : angle_rows) d(r) = WrapAngle(d(r));
-    J.col(c) = d / (2 * kStep);
-  }
-  return J;
-}
+using testing::NumericJacobian;
 
 Pose2 P(const Eigen::VectorXd& v) { return {v(0), v(1), v(2)}; }
 Eigen::VectorXd V(const Pose2& p) { return Eigen::Vector3d(p.x_m, p.y_m, p.theta_rad); }
@@ -49,7 +31,7 @@ const Case kCases[] = {
 
 TEST(MotionModel, PoseJacobianMatchesNumericDifferentiation) {
   for (const Case& c : kCases) {
-    const Eigen::MatrixXd num = Numeric(
+    const Eigen::MatrixXd num = NumericJacobian(
         [&](const Eigen::VectorXd& x) { return V(PredictPose(P(x), c.u)); }, V(c.pose), {2});
     EXPECT_LT((MotionJacobianPose(c.pose, c.u) - num).cwiseAbs().maxCoeff(), 1e-7);
   }
@@ -57,7 +39,7 @@ TEST(MotionModel, PoseJacobianMatchesNumericDifferentiation) {
 
 TEST(MotionModel, ControlJacobianMatchesNumericDifferentiation) {
   for (const Case& c : kCases) {
-    const Eigen::MatrixXd num = Numeric(
+    const Eigen::MatrixXd num = NumericJacobian(
         [&](const Eigen::VectorXd& u) {
           return V(PredictPose(c.pose, {u(0), u(1), u(2)}));
         },
@@ -123,10 +105,10 @@ const std::pair<Pose2, Eigen::Vector2d> kGeometries[] = {
 TEST(ObservationModel, JacobiansMatchNumericDifferentiation) {
   for (const auto& [pose, m] : kGeometries) {
     const ObservationJacobians J = ObservationJacobian(pose, m);
-    const Eigen::MatrixXd num_pose = Numeric(
+    const Eigen::MatrixXd num_pose = NumericJacobian(
         [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return PredictObservation(P(x), m); },
         V(pose), {1});
-    const Eigen::MatrixXd num_lm = Numeric(
+    const Eigen::MatrixXd num_lm = NumericJacobian(
         [&](const Eigen::VectorXd& l) -> Eigen::VectorXd { return PredictObservation(pose, l); },
         m, {1});
     EXPECT_LT((J.J_h_pose - num_pose).cwiseAbs().maxCoeff(), 1e-6);
@@ -138,10 +120,10 @@ TEST(ObservationModel, InverseJacobiansMatchNumericDifferentiation) {
   for (const auto& [pose, m] : kGeometries) {
     const Eigen::Vector2d z = PredictObservation(pose, m);
     const InverseObservationJacobians G = InverseObservationJacobian(pose, z);
-    const Eigen::MatrixXd num_pose = Numeric(
+    const Eigen::MatrixXd num_pose = NumericJacobian(
         [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return InverseObservation(P(x), z); },
         V(pose), {});
-    const Eigen::MatrixXd num_z = Numeric(
+    const Eigen::MatrixXd num_z = NumericJacobian(
         [&](const Eigen::VectorXd& zz) -> Eigen::VectorXd { return InverseObservation(pose, zz); },
         z, {});
     EXPECT_LT((G.J_g_pose - num_pose).cwiseAbs().maxCoeff(), 1e-6);

@@ -4,12 +4,12 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <functional>
 
 #include "core/geometry/angles.h"
 #include "core/slam/ekf_slam.h"
 #include "core/slam/ekf_state.h"
 #include "core/slam/motion_model.h"
+#include "numeric_jacobian.h"
 #include "sim/random.h"
 #include "synthetic_world.h"
 
@@ -18,24 +18,7 @@ namespace {
 
 using geometry::OdometryIncrement;
 using geometry::Pose2;
-using geometry::WrapAngle;
-
-constexpr double kStep = 1e-6;
-
-Eigen::MatrixXd Numeric(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,
-                        const Eigen::VectorXd& x0, std::vector<int> angle_rows) {
-  const Eigen::VectorXd y0 = f(x0);
-  Eigen::MatrixXd J(y0.size(), x0.size());
-  for (Eigen::Index c = 0; c < x0.size(); ++c) {
-    Eigen::VectorXd xp = x0, xm = x0;
-    xp(c) += kStep;
-    xm(c) -= kStep;
-    Eigen::VectorXd d = f(xp) - f(xm);
-    for (int r : angle_rows) d(r) = WrapAngle(d(r));
-    J.col(c) = d / (2 * kStep);
-  }
-  return J;
-}
+using testing::NumericJacobian;
 
 Eigen::Vector3d V(const OdometryIncrement& u) { return {u.drot1_rad, u.dtrans_m, u.drot2_rad}; }
 OdometryIncrement U(const Eigen::VectorXd& v) { return {v(0), v(1), v(2)}; }
@@ -57,10 +40,10 @@ TEST(OdometryBias, CorrectionJacobiansMatchNumericDifferentiation) {
   const OdometryIncrement um{0.3, 0.9, -0.2};
   const double s = 0.04, h = 0.015;
   const BiasCorrection c = CorrectOdometryBias(um, s, h);
-  const Eigen::MatrixXd Jb = Numeric(
+  const Eigen::MatrixXd Jb = NumericJacobian(
       [&](const Eigen::VectorXd& b) -> Eigen::VectorXd { return V(CorrectOdometryBias(um, b(0), b(1)).u); },
       Eigen::Vector2d(s, h), {});
-  const Eigen::MatrixXd Jm = Numeric(
+  const Eigen::MatrixXd Jm = NumericJacobian(
       [&](const Eigen::VectorXd& v) -> Eigen::VectorXd { return V(CorrectOdometryBias(U(v), s, h).u); },
       V(um), {});
   EXPECT_LT((Jb - c.du_dbias).cwiseAbs().maxCoeff(), 1e-8);
@@ -85,7 +68,7 @@ TEST(OdometryBias, AugmentedPredictJacobianMatchesNumericDifferentiation) {
   EkfState s({x0(0), x0(1), x0(2)}, Eigen::Matrix3d::Zero(), x0.tail<2>(), Eigen::Matrix2d::Zero());
   const EkfState::PredictTerms t = s.Predict(u, o);
   const Eigen::MatrixXd J =
-      Numeric([&](const Eigen::VectorXd& x) { return PredictRobot(x, u, o); }, x0, {2});
+      NumericJacobian([&](const Eigen::VectorXd& x) { return PredictRobot(x, u, o); }, x0, {2});
   ASSERT_EQ(t.J_f_robot.rows(), 5);
   EXPECT_LT((J - t.J_f_robot).cwiseAbs().maxCoeff(), 1e-7);
 }
