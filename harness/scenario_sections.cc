@@ -115,8 +115,11 @@ void BindStereo(YamlSection& s, stereo::StereoOptions* o) {
                                  {{"pixel_disparity", stereo::MedianSpace::kPixelDisparity},
                                   {"camera_point", stereo::MedianSpace::kCameraPoint}});
   EnumField<stereo::FeaturePoint>(s, "feature_point", &o->feature_point,
-                                  {{"region_centroid", stereo::FeaturePoint::kRegionCentroid},
+                                  {{"region_ray_centroid", stereo::FeaturePoint::kRegionRayCentroid},
+                                   {"region_plane_centroid", stereo::FeaturePoint::kRegionPlaneCentroid},
+                                   {"region_centroid", stereo::FeaturePoint::kRegionCentroid},
                                    {"matched_keypoints", stereo::FeaturePoint::kMatchedKeypoints}});
+  s.Field("plane_min_matches", &o->plane_min_matches);
   s.Field("border_margin_px", &o->border_margin_px);
   s.Field("min_range_m", &o->min_range_m);
   s.Field("max_range_m", &o->max_range_m);

@@ -10,9 +10,9 @@ namespace salsa::stereo {
 // depend on the detector. descriptors: CV_32F, one 128-float row per keypoint,
 // in keypoint order.
 //
-// The region (bbox, mask, image_size) is optional: StereoOptions::feature_point
-// kRegionCentroid and border_margin_px use it when it is given (a non-empty
-// bbox), and fall back to the keypoints alone when it is not.
+// The region (bbox, mask, image_size) is optional: the region modes of
+// StereoOptions::feature_point and border_margin_px use it when it is given (a
+// non-empty bbox), and fall back to the keypoints alone when it is not.
 struct FeatureKeypoints {
   int feature_index = -1;               // index of the feature in the frame's detection
   std::vector<cv::KeyPoint> keypoints;  // left image, pixels

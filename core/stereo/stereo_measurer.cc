@@ -8,6 +8,7 @@
 #include "core/stereo/epipolar_matcher.h"
 #include "core/stereo/measurement_covariance.h"
 #include "core/stereo/range_bearing.h"
+#include "core/stereo/region_point.h"
 #include "core/stereo/row_index.h"
 #include "core/stereo/triangulation.h"
 
@@ -43,30 +44,6 @@ bool AtImageBorder(const FeatureKeypoints& f, int margin_px) {
   return f.bbox.x <= margin_px || f.bbox.y <= margin_px ||
          f.bbox.x + f.bbox.width >= f.image_size.width - margin_px ||
          f.bbox.y + f.bbox.height >= f.image_size.height - margin_px;
-}
-
-// Centroid (u, v) of the feature's region in image pixels (pixel centres at
-// integer coordinates, as OpenCV keypoints); nullopt without a region or with an
-// empty mask.
-std::optional<Eigen::Vector2d> RegionCentroid(const FeatureKeypoints& f) {
-  if (f.bbox.empty()) return std::nullopt;
-  if (f.mask.empty()) {
-    return Eigen::Vector2d(f.bbox.x + 0.5 * (f.bbox.width - 1), f.bbox.y + 0.5 * (f.bbox.height - 1));
-  }
-  assert(f.mask.type() == CV_8U && f.mask.rows == f.bbox.height && f.mask.cols == f.bbox.width);
-  double su = 0.0, sv = 0.0;
-  long n = 0;
-  for (int r = 0; r < f.mask.rows; ++r) {
-    const unsigned char* row = f.mask.ptr<unsigned char>(r);
-    for (int c = 0; c < f.mask.cols; ++c) {
-      if (row[c] == 0) continue;
-      su += c;
-      sv += r;
-      ++n;
-    }
-  }
-  if (n == 0) return std::nullopt;
-  return Eigen::Vector2d(f.bbox.x + su / n, f.bbox.y + sv / n);
 }
 
 void CheckDescriptors(const std::vector<cv::KeyPoint>& keypoints, const cv::Mat& descriptors) {
@@ -134,8 +111,22 @@ StereoResult StereoMeasurer::Measure(const std::vector<FeatureKeypoints>& featur
     }
     Eigen::Vector3d p_camera, spread;
     MedianAndSpread(points, &p_camera, &spread);
-    const std::optional<Eigen::Vector2d> centroid =
-        options_.feature_point == FeaturePoint::kRegionCentroid ? RegionCentroid(feature) : std::nullopt;
+    std::optional<Eigen::Vector2d> centroid;
+    std::optional<Eigen::Vector3d> plane_point;
+    switch (options_.feature_point) {
+      case FeaturePoint::kMatchedKeypoints:
+        break;
+      case FeaturePoint::kRegionCentroid:
+        centroid = RegionPixelCentroid(feature);
+        break;
+      case FeaturePoint::kRegionPlaneCentroid:
+        if (const auto plane = FitDisparityPlane(uvds, options_.plane_min_matches))
+          plane_point = RegionPlaneCentroid(feature, rig_, *plane, options_.min_disparity_px);
+        [[fallthrough]];
+      case FeaturePoint::kRegionRayCentroid:
+        centroid = RegionRayCentroid(feature, rig_);
+        break;
+    }
     double centroid_offset_px = 0.0;  // |u_centroid - u_median of the matches|
     if (centroid || options_.median_space == MedianSpace::kPixelDisparity) {
       Eigen::Vector3d uvd_median, unused;
@@ -146,6 +137,7 @@ StereoResult StereoMeasurer::Measure(const std::vector<FeatureKeypoints>& featur
       }
       p_camera = TriangulatePixel(rig_, uvd_median);
     }
+    if (plane_point) p_camera = *plane_point;
     const Eigen::Vector3d p_robot = rig_.T_robot_left_camera * p_camera;
     const Eigen::Vector2d rb = RangeBearingOfPoint(p_robot.head<2>());
     m.range_m = rb.x();

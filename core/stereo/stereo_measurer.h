@@ -25,9 +25,11 @@ class StereoMeasurer {
   // feature a right keypoint used once. The feature's point is the
   // triangulation (triangulation.h) of the median (u, v, d) of its matches
   // (kPixelDisparity, default) or the component-wise median of the triangulated
-  // matches (kCameraPoint); see MedianSpace. With FeaturePoint::kRegionCentroid
-  // and a region, (u, v) is instead the centroid of the region's mask and d the
-  // median disparity of the matches. A feature whose region is within
+  // matches (kCameraPoint); see MedianSpace. With a region, FeaturePoint
+  // kRegionRayCentroid (default) takes (u, v) from the region's mean viewing
+  // direction and kRegionCentroid from its pixel centroid, d being the median
+  // disparity of the matches; kRegionPlaneCentroid takes the region's area
+  // centroid on the disparity plane of the matches (region_point.h). A feature whose region is within
   // border_margin_px of the image border is kAtImageBorder before any matching.
   // Range, bearing and covariance follow
   // in the robot frame (measurement_covariance.h). Observation::descriptors are

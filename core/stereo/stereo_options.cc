@@ -22,6 +22,7 @@ std::optional<std::string> StereoOptions::Validate() const {
   if (!(ratio_test > 0.0 && ratio_test <= 1.0)) return "ratio_test must be in (0, 1]";
   if (!(max_descriptor_distance > 0.0)) return "max_descriptor_distance must be > 0";
   if (min_stereo_matches < 1) return "min_stereo_matches must be >= 1";
+  if (plane_min_matches < 3) return "plane_min_matches must be >= 3";
   if (border_margin_px < -1) return "border_margin_px must be >= -1";
   if (!(min_range_m >= 0.0)) return "min_range_m must be >= 0";
   if (!(max_range_m > min_range_m)) return "max_range_m must be > min_range_m";

@@ -43,9 +43,20 @@ enum class MedianSpace {
 // each view, so re-observations of one object disagree by several degrees of
 // bearing. The centroid of the feature's region is a steadier estimate of the
 // object's centre; its depth still comes from the matches (median disparity).
+//
+// A turn of the camera maps the image by a homography, so the region's pixel
+// centroid moves against the object as it sweeps across the image (on the
+// three-room loop, a poster's bearing error went from -0.8 to -3.0 deg during one
+// turn in place); its mean viewing direction does not (-1.9 to -1.8 deg there).
+// An object seen obliquely still fills more solid angle on its near side; laying
+// the region on the plane fitted to the matches' disparities and taking its area
+// centroid removes that as well, for flat objects (region_point.h).
 enum class FeaturePoint {
-  kMatchedKeypoints,  // median (u, v) of the stereo-matched keypoints (see MedianSpace)
-  kRegionCentroid,    // centroid (u, v) of the region's mask, median disparity of the matches
+  kMatchedKeypoints,     // median (u, v) of the stereo-matched keypoints (see MedianSpace)
+  kRegionCentroid,       // pixel centroid (u, v) of the region's mask, median disparity of the matches
+  kRegionRayCentroid,    // the region's mean viewing direction, median disparity of the matches
+  kRegionPlaneCentroid,  // area centroid of the region on the matches' disparity plane; the ray
+                         // centroid when no plane fits (fewer than plane_min_matches inliers)
 };
 
 struct StereoOptions {
@@ -60,7 +71,8 @@ struct StereoOptions {
   int min_stereo_matches = 3;        // matches a feature needs to be measured
   bool diagnose_negative_disparity = true;  // a failing feature that matches at d <= 0 is kBehindCamera
   MedianSpace median_space = MedianSpace::kPixelDisparity;  // how the feature's point is formed
-  FeaturePoint feature_point = FeaturePoint::kRegionCentroid;  // the image point of a feature (with a region)
+  FeaturePoint feature_point = FeaturePoint::kRegionRayCentroid;  // the image point of a feature (with a region)
+  int plane_min_matches = 8;         // kRegionPlaneCentroid: inlier matches a disparity plane needs, >= 3
   // A feature whose region comes within this many pixels of the image border is
   // rejected (kAtImageBorder): the object is probably cut off, so its region's
   // centroid (and the matched keypoints) are not its centre; a region near the
@@ -75,7 +87,7 @@ struct StereoOptions {
   // --- uncertainty ---
   double disparity_sigma_px = 0.5;   // σ_d, standard deviation of a disparity, pixels
   double pixel_sigma_px = 0.5;       // standard deviation of u and of v, pixels
-  // Standard deviation of u and of v of a region centroid (kRegionCentroid),
+  // Standard deviation of u and of v of a region centroid (kRegion*Centroid),
   // pixels, in place of pixel_sigma_px. The detector's region boundary moves from
   // view to view; on the three-room loop the centroid's bearing scatters by about
   // 0.9 deg (sd, straight driving) = 6.5 px at fx = 416.

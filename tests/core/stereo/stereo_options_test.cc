@@ -41,6 +41,9 @@ TEST(StereoOptions, ValidateNamesTheBrokenField) {
   o.min_stereo_matches = 0;
   EXPECT_TRUE(Names(o.Validate(), "min_stereo_matches"));
   o = {};
+  o.plane_min_matches = 2;
+  EXPECT_TRUE(Names(o.Validate(), "plane_min_matches"));
+  o = {};
   o.max_range_m = 0.1;
   EXPECT_TRUE(Names(o.Validate(), "max_range_m"));
   o = {};
