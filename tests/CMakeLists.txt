@@ -26,9 +26,8 @@ endif()
 # and the open issue says by how much it misses. Remove it from the list the day
 # it passes.
 set(SALSA_ACCURACY_PENDING
-  three_rooms/loop          # ate_rmse_m 0.29 > 0.10 (filtered track; smoothed 0.094)
-  three_rooms/two_laps      # ate_rmse_m 0.15 > 0.10 (smoothed 0.064)
-  three_rooms/loop_reverse  # final 0.062 m > 0.05, 1.3 deg > 1, ate_rmse_m 0.103 > 0.10
+  three_rooms/loop          # ate_rmse_m 0.104 > 0.10 (filtered track; smoothed 0.066)
+  three_rooms/loop_reverse  # final_heading_error_deg 1.12 > 1
 )
 file(GLOB_RECURSE salsa_scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.yaml)
 foreach(scenario ${salsa_scenarios})
