@@ -166,6 +166,7 @@ void BindSlam(YamlSection& s, slam::SlamOptions* o) {
   s.Field("min_descriptor_matches", &o->min_descriptor_matches);
   s.Field("new_landmark_max_gated_matches", &o->new_landmark_max_gated_matches);
   s.Field("descriptor_ratio", &o->descriptor_ratio);
+  s.Field("anchor_gate_chi2", &o->anchor_gate_chi2);
   s.Field("max_descriptors_per_landmark", &o->max_descriptors_per_landmark);
   s.Field("anchor_descriptors_per_landmark", &o->anchor_descriptors_per_landmark);
   s.Field("min_new_landmark_descriptors", &o->min_new_landmark_descriptors);

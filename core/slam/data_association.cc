@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/slam/descriptor_matching.h"
+#include "core/slam/keypoint_anchor.h"
 
 namespace salsa::slam {
 namespace {
@@ -46,6 +47,8 @@ std::vector<AssociationProposal> AssociateObservations(
 
   const bool distinct_may_start = options.new_landmark_max_gated_matches >= 0;
   std::vector<int> near_matches(n_obs, 0);  // most matches with a landmark inside the new-landmark gate
+  std::vector<bool> off_anchor(n_obs, false);
+  const double heading = state.pose().theta_rad;
 
   for (int i = 0; i < n_obs; ++i) {
     const stereo::Observation& o = observations[i];
@@ -67,9 +70,16 @@ std::vector<AssociationProposal> AssociateObservations(
       if (!gated) continue;
       in_association_gate[i] = true;
       oc.descriptor_matches = std::max(oc.descriptor_matches, m.matches);
-      if (m.matches >= options.min_descriptor_matches) {
-        candidates.push_back({i, j, m.matches, d2, std::move(m.observation_row_matched)});
+      if (m.matches < options.min_descriptor_matches) continue;
+      if (options.anchor_gate_chi2 > 0.0) {
+        const auto anchored = AnchoredPoint(o, m.landmark_row, database[j].row_offsets_m, heading,
+                                            std::max(options.min_descriptor_matches, 1));
+        if (anchored && AnchorDisagreementChi2(o, *anchored) > options.anchor_gate_chi2) {
+          off_anchor[i] = true;
+          continue;
+        }
       }
+      candidates.push_back({i, j, m.matches, d2, std::move(m.observation_row_matched)});
     }
     oc.mahalanobis_sq = n_lm > 0 ? min_d2 : -1.0;
     oc.decision = AssociationDecision::kLostConflict;  // provisional, resolved below
@@ -96,7 +106,9 @@ std::vector<AssociationProposal> AssociateObservations(
     // Another object: no landmark near it looks like it.
     const bool distinct =
         distinct_may_start && near_matches[i] <= options.new_landmark_max_gated_matches;
-    if (in_association_gate[i] && !distinct) {
+    if (off_anchor[i]) {
+      oc.decision = AssociationDecision::kOffAnchor;
+    } else if (in_association_gate[i] && !distinct) {
       oc.decision = AssociationDecision::kNoDescriptorMatch;
     } else if (n_lm > 0 && oc.mahalanobis_sq <= options.new_landmark_gate_chi2 && !distinct) {
       oc.decision = AssociationDecision::kAmbiguous;

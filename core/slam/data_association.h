@@ -18,6 +18,10 @@
 //     new_landmark_max_gated_matches >= 0 and no landmark inside the new-landmark
 //     gate has more than that many descriptor matches with it: then the gates are
 //     waived (it is another object) and only the range and row checks remain.
+//  5. With anchor_gate_chi2 > 0, a pair of step 1 whose observation and landmark
+//     both carry row geometry is a candidate only when the observation's point
+//     agrees with the landmark's anchored point (keypoint_anchor.h); an observation
+//     that lost every candidate this way is kOffAnchor.
 #pragma once
 
 #include <span>

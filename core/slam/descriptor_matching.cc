@@ -22,6 +22,7 @@ DescriptorMatch MatchDescriptors(const cv::Mat& observation, const cv::Mat& land
                                  double ratio) {
   DescriptorMatch result;
   result.observation_row_matched.assign(observation.rows, false);
+  result.landmark_row.assign(observation.rows, -1);
   if (observation.rows < 2 || landmark.rows == 0) return result;
   assert(observation.cols == landmark.cols);
 
@@ -35,6 +36,7 @@ DescriptorMatch MatchDescriptors(const cv::Mat& observation, const cv::Mat& land
   D.rowwise() += o2.transpose();
 
   const double ratio2 = ratio * ratio;
+  std::vector<float> paired(observation.rows, std::numeric_limits<float>::infinity());
   for (Eigen::Index i = 0; i < D.rows(); ++i) {
     float best = std::numeric_limits<float>::infinity(), second = best;
     Eigen::Index best_j = -1;
@@ -48,7 +50,13 @@ DescriptorMatch MatchDescriptors(const cv::Mat& observation, const cv::Mat& land
         second = d;
       }
     }
-    if (best_j >= 0 && best < ratio2 * second) result.observation_row_matched[best_j] = true;
+    if (best_j >= 0 && best < ratio2 * second) {
+      result.observation_row_matched[best_j] = true;
+      if (best < paired[best_j]) {
+        paired[best_j] = best;
+        result.landmark_row[best_j] = static_cast<int>(i);
+      }
+    }
   }
   for (bool m : result.observation_row_matched) result.matches += m ? 1 : 0;
   return result;

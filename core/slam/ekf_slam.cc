@@ -6,6 +6,7 @@
 
 #include "core/slam/consistency.h"
 #include "core/slam/descriptor_matching.h"
+#include "core/slam/keypoint_anchor.h"
 
 namespace salsa::slam {
 
@@ -104,7 +105,7 @@ UpdateSummary EkfSlam::Apply(std::span<const stereo::Observation> observations,
     }
     oc.nis = state_.Update(oc.landmark_id, MeasurementOf(o), o.covariance).mahalanobis_sq;
     database_.RecordSighting(oc.landmark_id, o.descriptors, proposals[i].observation_row_matched,
-                             frame_, travel_m_);
+                             frame_, travel_m_, RowOffsets(o, state_.pose().theta_rad));
     ++summary.associated;
     if (loop) {
       event.frame = frame_;
@@ -124,7 +125,7 @@ UpdateSummary EkfSlam::Apply(std::span<const stereo::Observation> observations,
     if (oc.decision != AssociationDecision::kNewLandmark) continue;
     const stereo::Observation& o = observations[i];
     const int index = state_.AddLandmark(MeasurementOf(o), o.covariance);
-    const int id = database_.Add(o.descriptors, frame_, travel_m_);
+    const int id = database_.Add(o.descriptors, frame_, travel_m_, RowOffsets(o, state_.pose().theta_rad));
     assert(index == id);
     oc.landmark_id = id;
     ++summary.new_landmarks;

@@ -2,6 +2,7 @@
 // descriptors, how often and when it was seen, and a free tag for the caller.
 #pragma once
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -10,6 +11,11 @@ namespace salsa::slam {
 struct Landmark {
   int id = -1;                      // equals its index in EkfState (landmarks are never removed)
   cv::Mat descriptors;              // CV_32F rows, at most max_descriptors
+  // Per descriptor row, world-frame (x, y) offset of its keypoint from the
+  // observation's point in the sighting that stored the row: where the object's
+  // keypoints lie around the point that stands for it. Empty when a sighting came
+  // without row points (then no row has one).
+  std::vector<Eigen::Vector2d> row_offsets_m;
   int anchor_rows = 0;              // leading rows from the first sighting, never evicted
   int next_evict = 0;               // next non-anchor row to overwrite once the set is full
   int times_observed = 0;           // sightings, the first one included
@@ -30,12 +36,16 @@ class LandmarkDatabase {
  public:
   LandmarkDatabase(int max_descriptors, int anchor_descriptors);
 
-  // Registers a landmark; its id is the next index. Returns the id.
-  int Add(const cv::Mat& descriptors, int frame, double travel_m);
+  // Registers a landmark; its id is the next index. Returns the id. row_offsets_m:
+  // one per descriptor row, or empty.
+  int Add(const cv::Mat& descriptors, int frame, double travel_m,
+          const std::vector<Eigen::Vector2d>& row_offsets_m = {});
 
-  // A re-observation: updates counts and times, merges the unmatched rows.
+  // A re-observation: updates counts and times, merges the unmatched rows (with
+  // their offsets; a row stored without one drops the landmark's offsets).
   void RecordSighting(int id, const cv::Mat& observation_descriptors,
-                      const std::vector<bool>& observation_row_matched, int frame, double travel_m);
+                      const std::vector<bool>& observation_row_matched, int frame, double travel_m,
+                      const std::vector<Eigen::Vector2d>& row_offsets_m = {});
 
   int size() const { return static_cast<int>(landmarks_.size()); }
   const Landmark& operator[](int id) const { return landmarks_.at(id); }
@@ -43,7 +53,7 @@ class LandmarkDatabase {
   const std::vector<Landmark>& all() const { return landmarks_; }
 
  private:
-  void Insert(Landmark& lm, const cv::Mat& row) const;
+  void Insert(Landmark& lm, const cv::Mat& row, const Eigen::Vector2d* offset) const;
 
   int max_descriptors_;
   int anchor_descriptors_;

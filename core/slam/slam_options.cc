@@ -29,6 +29,9 @@ std::optional<std::string> SlamOptions::Validate() const {
   if (!(descriptor_ratio > 0.0 && descriptor_ratio <= 1.0)) {
     return "descriptor_ratio must be in (0, 1] (got " + Num(descriptor_ratio) + ")";
   }
+  if (!(anchor_gate_chi2 == -1.0 || (std::isfinite(anchor_gate_chi2) && anchor_gate_chi2 > 0.0))) {
+    return "anchor_gate_chi2 must be -1 (off) or > 0 (got " + Num(anchor_gate_chi2) + ")";
+  }
   if (max_descriptors_per_landmark < 1) {
     return "max_descriptors_per_landmark must be >= 1 (got " +
            std::to_string(max_descriptors_per_landmark) + ")";

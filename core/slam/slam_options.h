@@ -35,6 +35,11 @@ struct SlamOptions {
   // does neither, kNoDescriptorMatch).
   int new_landmark_max_gated_matches = 1;
   double descriptor_ratio = 0.8;         // Lowe ratio: nearest / second-nearest L2 distance below this
+  // A candidate whose observed point disagrees with the point its matched
+  // keypoints imply for the landmark (keypoint_anchor.h) by more than this
+  // (Δzᵀ R⁻¹ Δz, R the observation's covariance) is dropped: the region is a
+  // part of the object (kOffAnchor). chi2(2) at 0.99. -1: off.
+  double anchor_gate_chi2 = 9.21;
 
   // Landmark database.
   int max_descriptors_per_landmark = 64;     // rows kept per landmark

@@ -13,6 +13,7 @@ std::string_view DecisionName(AssociationDecision d) {
     case AssociationDecision::kTooFewDescriptors: return "too_few_descriptors";
     case AssociationDecision::kInvalidMeasurement: return "invalid_measurement";
     case AssociationDecision::kNoOracleKey: return "no_oracle_key";
+    case AssociationDecision::kOffAnchor: return "off_anchor";
   }
   return "unknown";
 }

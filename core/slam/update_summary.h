@@ -15,6 +15,8 @@ enum class AssociationDecision {
   kAmbiguous,           // no landmark in the association gate, but one inside the new-landmark gate: neither
   kNoDescriptorMatch,   // landmarks in the association gate, none with enough descriptor matches: neither
   kLostConflict,        // its only candidates were taken by better-scoring observations this frame
+  kOffAnchor,           // descriptors match a landmark, but its point is not where the matched
+                        // keypoints put that landmark (a part of the object): neither
   kRangeOutOfBounds,    // would start a landmark, but range is outside [min, max]_new_landmark_range_m
   kTooFewDescriptors,   // would start a landmark, but has fewer than min_new_landmark_descriptors rows
   kInvalidMeasurement,  // non-finite or non-positive range, or covariance not positive definite

@@ -165,8 +165,11 @@ StereoResult StereoMeasurer::Measure(const std::vector<FeatureKeypoints>& featur
     obs.point_camera_m = p_camera;
     obs.feature_index = feature.feature_index;
     obs.descriptors.create(m.num_matches, feature.descriptors.cols, CV_32F);
-    for (int i = 0; i < m.num_matches; ++i)
+    obs.row_points_robot_m.reserve(m.num_matches);
+    for (int i = 0; i < m.num_matches; ++i) {
       feature.descriptors.row(matches[i].left).copyTo(obs.descriptors.row(i));
+      obs.row_points_robot_m.push_back((rig_.T_robot_left_camera * points[i]).head<2>());
+    }
     m.status = StereoStatus::kOk;
     m.observation = std::move(obs);
   }

@@ -193,10 +193,55 @@ TEST_F(Association, OracleKeysAssociateWhateverTheGatesSay) {
   EXPECT_EQ(slam_.landmark_count(), 1);
 }
 
+// An object of 30 keypoints across the robot's view at (3, y), y in [-0.58, 0.58].
+struct Keypoints {
+  std::vector<Eigen::Vector2d> world;
+  cv::Mat descriptors;
+};
+
+// The view from the filter's pose of rows [first, last) with its point at their
+// mean, bearing σ 1.5 deg.
+stereo::Observation ViewOfRows(const EkfSlam& slam, const Keypoints& k, int first, int last,
+                               sim::GaussianStream& rng) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (int r = first; r < last; ++r) mean += k.world[r] / (last - first);
+  const Eigen::Vector2d z = PredictObservation(slam.pose(), mean);
+  const Eigen::Matrix2d R = Eigen::Vector2d(0.05 * 0.05, std::pow(geometry::DegToRad(1.5), 2)).asDiagonal();
+  stereo::Observation o =
+      MakeObservation(z.x(), z.y(), R, NoisyCopy(k.descriptors.rowRange(first, last), 0.02, rng));
+  for (int r = first; r < last; ++r) o.row_points_robot_m.push_back(k.world[r]);  // pose is the origin
+  return o;
+}
+
+TEST_F(Association, APartOfTheObjectIsOffItsAnchor) {
+  Keypoints k;
+  for (int r = 0; r < 30; ++r) k.world.emplace_back(3.0, -0.58 + 0.04 * r);
+  k.descriptors = RandomDescriptors(30, rng_);
+  slam_.Update(std::vector{ViewOfRows(slam_, k, 0, 30, rng_)});
+  ASSERT_EQ(slam_.database()[0].row_offsets_m.size(), 30u);
+
+  // The left half alone (its point 0.30 m, 5.7 deg, off the object's centre:
+  // inside the association gate, outside the anchor gate), then the whole.
+  UpdateSummary s = slam_.Update(std::vector{ViewOfRows(slam_, k, 15, 30, rng_)});
+  EXPECT_LE(s.outcomes[0].mahalanobis_sq, SlamOptions{}.association_gate_chi2);
+  EXPECT_EQ(s.outcomes[0].decision, AD::kOffAnchor);
+  EXPECT_GE(s.outcomes[0].descriptor_matches, 10);
+  s = slam_.Update(std::vector{ViewOfRows(slam_, k, 0, 30, rng_)});
+  EXPECT_EQ(s.outcomes[0].decision, AD::kAssociated);
+
+  SlamOptions off;
+  off.anchor_gate_chi2 = -1.0;
+  EkfSlam plain(off, Pose2{});
+  plain.Update(std::vector{ViewOfRows(plain, k, 0, 30, rng_)});
+  s = plain.Update(std::vector{ViewOfRows(plain, k, 15, 30, rng_)});
+  EXPECT_EQ(s.outcomes[0].decision, AD::kAssociated);
+}
+
 TEST(DecisionName, NamesEveryDecision) {
   EXPECT_EQ(DecisionName(AD::kAssociated), "associated");
   EXPECT_EQ(DecisionName(AD::kAmbiguous), "ambiguous");
   EXPECT_EQ(DecisionName(AD::kNoOracleKey), "no_oracle_key");
+  EXPECT_EQ(DecisionName(AD::kOffAnchor), "off_anchor");
 }
 
 }  // namespace

@@ -45,6 +45,20 @@ TEST(MatchDescriptors, PartialOverlapCountsOnlySharedKeypoints) {
   for (int r = 0; r < 4; ++r) EXPECT_TRUE(m.observation_row_matched[r]);
 }
 
+TEST(MatchDescriptors, PairsEachMatchedRowWithItsNearestLandmarkRow) {
+  sim::GaussianStream rng(6);
+  const cv::Mat base = RandomDescriptors(5, rng);
+  cv::Mat set = NoisyCopy(base, 0.05, rng);  // rows 0-4: a far view
+  set.push_back(NoisyCopy(base, 0.005, rng));  // rows 5-9: a near view of the same keypoints
+  cv::Mat obs = NoisyCopy(base, 0.005, rng);
+  obs.push_back(RandomDescriptors(2, rng));   // rows 5, 6: not on the landmark
+  const DescriptorMatch m = MatchDescriptors(obs, set, 0.8);
+  ASSERT_EQ(m.landmark_row.size(), 7u);
+  for (int r = 0; r < 5; ++r) EXPECT_EQ(m.landmark_row[r], 5 + r);
+  EXPECT_EQ(m.landmark_row[5], -1);
+  EXPECT_EQ(m.landmark_row[6], -1);
+}
+
 TEST(MatchDescriptors, OneRowObservationCannotBeRatioTested) {
   sim::GaussianStream rng(5);
   const cv::Mat base = RandomDescriptors(3, rng);

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+#include <vector>
+
 #include "synthetic_world.h"
 
 namespace salsa::slam {
@@ -66,6 +69,46 @@ TEST(LandmarkDatabase, FullSetEvictsOldestNonAnchorRowsAndKeepsAnchors) {
   EXPECT_TRUE(SameRow(lm.descriptors.row(3), b.row(1)));
   EXPECT_TRUE(SameRow(lm.descriptors.row(4), b.row(2)));
   EXPECT_TRUE(SameRow(lm.descriptors.row(5), a.row(1)));  // newest of the old survives
+}
+
+std::vector<Eigen::Vector2d> Offsets(int n, double base) {
+  std::vector<Eigen::Vector2d> out;
+  for (int i = 0; i < n; ++i) out.emplace_back(base + i, -base - i);
+  return out;
+}
+
+TEST(LandmarkDatabase, RowOffsetsFollowTheirRows) {
+  sim::GaussianStream rng(5);
+  LandmarkDatabase db(6, 2);
+  db.Add(RandomDescriptors(4, rng), 0, 0.0, Offsets(4, 0.0));
+  db.RecordSighting(0, RandomDescriptors(3, rng), {false, true, false}, 1, 1.0, Offsets(3, 10.0));
+  ASSERT_EQ(db[0].descriptors.rows, 6);
+  ASSERT_EQ(db[0].row_offsets_m.size(), 6u);
+  EXPECT_EQ(db[0].row_offsets_m[4], Eigen::Vector2d(10.0, -10.0));  // row 0 of the sighting
+  EXPECT_EQ(db[0].row_offsets_m[5], Eigen::Vector2d(12.0, -12.0));  // row 2
+  db.RecordSighting(0, RandomDescriptors(1, rng), {}, 2, 2.0, Offsets(1, 20.0));  // evicts row 2
+  EXPECT_EQ(db[0].row_offsets_m[2], Eigen::Vector2d(20.0, -20.0));
+  EXPECT_EQ(db[0].row_offsets_m[0], Eigen::Vector2d(0.0, 0.0));  // anchors keep theirs
+
+  LandmarkDatabase sub(4, 2);  // subsampling keeps each kept row's offset
+  sub.Add(RandomDescriptors(8, rng), 0, 0.0, Offsets(8, 0.0));
+  ASSERT_EQ(sub[0].row_offsets_m.size(), 4u);
+  EXPECT_EQ(sub[0].row_offsets_m[1], Eigen::Vector2d(2.0, -2.0));
+}
+
+TEST(LandmarkDatabase, ARowStoredWithoutAnOffsetDropsThemAll) {
+  sim::GaussianStream rng(6);
+  LandmarkDatabase db(64, 32);
+  db.Add(RandomDescriptors(4, rng), 0, 0.0, Offsets(4, 0.0));
+  db.RecordSighting(0, RandomDescriptors(2, rng), {true, true}, 1, 1.0);  // nothing stored: kept
+  EXPECT_EQ(db[0].row_offsets_m.size(), 4u);
+  db.RecordSighting(0, RandomDescriptors(2, rng), {}, 2, 2.0);  // rows without offsets
+  EXPECT_EQ(db[0].descriptors.rows, 6);
+  EXPECT_TRUE(db[0].row_offsets_m.empty());
+  db.RecordSighting(0, RandomDescriptors(1, rng), {}, 3, 3.0, Offsets(1, 5.0));  // stays dropped
+  EXPECT_TRUE(db[0].row_offsets_m.empty());
+  db.Add(RandomDescriptors(3, rng), 4, 4.0);
+  EXPECT_TRUE(db[1].row_offsets_m.empty());
 }
 
 }  // namespace

@@ -337,6 +337,13 @@ TEST(StereoMeasurer, ObservationCarriesTheMatchedLeftDescriptors) {
   EXPECT_EQ(o.descriptors.cols, 128);
   EXPECT_EQ(o.descriptors.type(), CV_32F);
   for (int i = 0; i < 8; ++i) EXPECT_EQ(cv::norm(o.descriptors.row(i), f.descriptors.row(i)), 0.0);
+  // Each row's own triangulated point, robot frame (noise-free: on the patch's plane).
+  ASSERT_EQ(o.row_points_robot_m.size(), 8u);
+  for (int i = 0; i < 8; ++i) {
+    const cv::Point2f& kp = f.keypoints[i].pt;
+    const Eigen::Vector3d p = TriangulatePixel(rig, {kp.x, kp.y, rig.fx * rig.baseline_m / 2.5});
+    EXPECT_NEAR((o.row_points_robot_m[i] - (rig.T_robot_left_camera * p).head<2>()).norm(), 0.0, 1e-4);
+  }
 }
 
 TEST(StereoMeasurer, ARightKeypointServesOneLeftKeypoint) {
