@@ -25,10 +25,8 @@ endif()
 # its test is registered but disabled (ctest prints it as "Not Run (Disabled)"),
 # and the open issue says by how much it misses. Remove it from the list the day
 # it passes.
-set(SALSA_ACCURACY_PENDING
-  three_rooms/loop          # ate_rmse_m 0.104 > 0.10 (filtered track; smoothed 0.066)
-  three_rooms/loop_reverse  # final_heading_error_deg 1.12 > 1
-)
+# Empty today: every shipped scenario meets its thresholds.
+set(SALSA_ACCURACY_PENDING)
 file(GLOB_RECURSE salsa_scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.yaml)
 foreach(scenario ${salsa_scenarios})
   get_filename_component(name ${scenario} NAME_WE)

@@ -26,14 +26,16 @@ class StereoMeasurer {
   // triangulation (triangulation.h) of the median (u, v, d) of its matches
   // (kPixelDisparity, default) or the component-wise median of the triangulated
   // matches (kCameraPoint); see MedianSpace. With a region, FeaturePoint
-  // kRegionRayCentroid (default) takes (u, v) from the region's mean viewing
-  // direction and kRegionCentroid from its pixel centroid, d being the median
-  // disparity of the matches; kRegionPlaneCentroid takes the region's area
-  // centroid on the disparity plane of the matches (region_point.h). A feature whose region is within
+  // kRegionPlaneCentroid (default) takes the region's area centroid on the
+  // disparity plane of the matches (region_point.h), or, when no plane fits,
+  // what kRegionRayCentroid takes: (u, v) from the region's mean viewing
+  // direction and d the median disparity of the matches; kRegionCentroid takes
+  // (u, v) from the region's pixel centroid. A feature whose region is within
   // border_margin_px of the image border is kAtImageBorder before any matching.
   // Range, bearing and covariance follow
   // in the robot frame (measurement_covariance.h). Observation::descriptors are
-  // the matched left rows, in keypoint order. Every input feature gets a
+  // the matched left rows, in keypoint order, and row_points_robot_m their
+  // triangulated points. Every input feature gets a
   // FeatureMeasurement with a status, in input order: too few matches gives
   // kTooFewMatches (or kBehindCamera, see StereoStatus); else kTooFar, kTooClose
   // or kOk by the planar range.

@@ -50,7 +50,9 @@ enum class MedianSpace {
 // turn in place); its mean viewing direction does not (-1.9 to -1.8 deg there).
 // An object seen obliquely still fills more solid angle on its near side; laying
 // the region on the plane fitted to the matches' disparities and taking its area
-// centroid removes that as well, for flat objects (region_point.h).
+// centroid removes that as well, for flat objects (region_point.h). Default loop
+// (with SlamOptions::anchor_gate_chi2): ate_rmse_m 0.074 with the ray centroid,
+// 0.057 with the plane centroid; 0.29 with the pixel centroid before the gate.
 enum class FeaturePoint {
   kMatchedKeypoints,     // median (u, v) of the stereo-matched keypoints (see MedianSpace)
   kRegionCentroid,       // pixel centroid (u, v) of the region's mask, median disparity of the matches
@@ -71,7 +73,7 @@ struct StereoOptions {
   int min_stereo_matches = 3;        // matches a feature needs to be measured
   bool diagnose_negative_disparity = true;  // a failing feature that matches at d <= 0 is kBehindCamera
   MedianSpace median_space = MedianSpace::kPixelDisparity;  // how the feature's point is formed
-  FeaturePoint feature_point = FeaturePoint::kRegionRayCentroid;  // the image point of a feature (with a region)
+  FeaturePoint feature_point = FeaturePoint::kRegionPlaneCentroid;  // the image point of a feature (with a region)
   int plane_min_matches = 8;         // kRegionPlaneCentroid: inlier matches a disparity plane needs, >= 3
   // A feature whose region comes within this many pixels of the image border is
   // rejected (kAtImageBorder): the object is probably cut off, so its region's
