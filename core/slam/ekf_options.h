@@ -38,6 +38,13 @@ namespace salsa::slam {
 // rot_var_per_m = 3e-4 rad^2/m (1 deg after a metre). Measured on the five
 // three-room scenarios (tests/CMakeLists.txt runs them): the filtered ATE falls by
 // 25-45 % against the random-walk model (loop 0.41 -> 0.30 m).
+// These are well above the simulator's own random part (its alpha2, alpha3 at
+// 50 Hz give about 8e-5 m^2/m and 8e-6 rad^2/m): since the feature point became
+// the region's plane centroid the filter is conservative on the default loop
+// (mean pose NEES 0.21, 34 % of steps inside the two-sided 95 % bounds). With
+// 1e-4 / 3e-5 / rot_var_per_rad 3e-4 it is consistent (NEES 0.58, 89 %; two_laps
+// 0.94, 93 %) but less accurate: loop ATE 0.073 against 0.056 m, loop_reverse
+// final heading 1.21 against 0.96 deg. Kept for accuracy.
 //   alpha1 0.02 per 50 Hz tick of a 45 deg/s turn (0.0157 rad) -> 0.02 * 0.0157
 //                          ~ 3e-4 rad^2/rad, doubled: rot_var_per_rad = 6e-4
 struct EkfOptions {
