@@ -4,6 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "harness/errors.h"
 
@@ -74,6 +77,22 @@ TEST(Scenario, RangesAreValidated) {
   EXPECT_NE(ErrorOf(std::string(kMinimal) + "laser: {max_range_m: 0}\n").find("max_range_m"), std::string::npos);
   EXPECT_NE(ErrorOf(std::string(kMinimal) + "drive: {speed_mps: -1}\n").find("speed_mps"), std::string::npos);
   EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {rate_hz: 7}\n").find("rate_hz"), std::string::npos);
+}
+
+// Every section's range errors name the file, the section, the key and the value.
+TEST(Scenario, RangeErrorsNameTheValue) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"stereo: {plane_min_matches: 2}\n", "dir/s.yaml: stereo: plane_min_matches must be >= 3 (got 2)"},
+      {"stereo: {sift: {sigma: -1}}\n", "sift.sigma must be > 0 (got -1)"},
+      {"grid: {cell_m: -0.5}\n", "dir/s.yaml: grid: cell_m must be > 0 (got -0.5)"},
+      {"slam: {anchor_gate_chi2: 0}\n", "anchor_gate_chi2 must be -1 (off) or > 0 (got 0"},
+      {"detector: {sift_nfeatures: -3}\n", "-3"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    const std::string error = ErrorOf(std::string(kMinimal) + yaml);
+    EXPECT_NE(error.find(expected), std::string::npos) << yaml << " -> " << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;  // one line
+  }
 }
 
 TEST(Scenario, RequiredKeysAreNamed) {
