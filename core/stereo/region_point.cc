@@ -80,8 +80,8 @@ std::optional<Eigen::Vector2d> RegionRayCentroid(const FeatureKeypoints& f, cons
   long n = 0;
   ForEachRegionPixel(f, [&](double u, double v) {
     const Eigen::Vector3d ray((u - rig.cx) / rig.fx, (v - rig.cy) / rig.fy, 1.0);
-    const double norm = ray.norm();
-    sum += ray / (norm * norm * norm * norm);  // unit ray × solid angle (∝ 1/|ray|³)
+    const double n2 = ray.squaredNorm();
+    sum += ray / (n2 * n2);  // unit ray ray/|ray| × solid angle ∝ 1/|ray|³
     ++n;
   });
   if (n == 0) return std::nullopt;

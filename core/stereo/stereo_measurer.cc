@@ -122,6 +122,8 @@ StereoResult StereoMeasurer::Measure(const std::vector<FeatureKeypoints>& featur
       case FeaturePoint::kRegionPlaneCentroid:
         if (const auto plane = FitDisparityPlane(uvds, options_.plane_min_matches))
           plane_point = RegionPlaneCentroid(feature, rig_, *plane, options_.min_disparity_px);
+        // The ray centroid too: the point when no plane fits, and in any case the
+        // (u, v) whose disagreement with the matches widens the covariance below.
         [[fallthrough]];
       case FeaturePoint::kRegionRayCentroid:
         centroid = RegionRayCentroid(feature, rig_);

@@ -1,5 +1,6 @@
 // StereoMeasurer::Measure for ~10 features x ~30 keypoints against ~1000 right
-// keypoints (synthetic), and SIFT on a 640 x 480 right image.
+// keypoints (synthetic), the same with a region per feature under each
+// FeaturePoint mode, and SIFT on a 640 x 480 right image.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -71,6 +72,42 @@ void BM_Measure(benchmark::State& state) {
   state.counters["features_ok"] = ok;
 }
 BENCHMARK(BM_Measure)->Args({10, 30, 1000})->Args({10, 30, 3000})->Args({30, 30, 1000})
+    ->Unit(benchmark::kMicrosecond);
+
+// The same 10 posters, each with a 160 x 120 px region (a full mask), measured
+// with each FeaturePoint mode: the cost of the region's point over the matching.
+void BM_MeasureFeaturePoint(benchmark::State& state) {
+  const StereoRig rig;
+  Scene scene = MakeScene(rig, 10, 30, 1000);
+  for (FeatureKeypoints& f : scene.features) {
+    cv::Point2f c(0, 0);
+    for (const cv::KeyPoint& k : f.keypoints) c += k.pt / static_cast<float>(f.keypoints.size());
+    f.image_size = cv::Size(640, 480);
+    f.bbox = cv::Rect(static_cast<int>(c.x) - 80, static_cast<int>(c.y) - 60, 160, 120) &
+             cv::Rect(30, 30, 580, 420);
+    f.mask = cv::Mat(f.bbox.size(), CV_8U, cv::Scalar(255));
+  }
+  StereoOptions o;
+  o.feature_point = static_cast<FeaturePoint>(state.range(0));
+  o.border_margin_px = -1;
+  const StereoMeasurer measurer(rig, o);
+  int ok = 0;
+  for (auto _ : state) {
+    const StereoResult r = measurer.Measure(scene.features, scene.right);
+    ok = r.num_ok();
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["features_ok"] = ok;
+  state.SetLabel(o.feature_point == FeaturePoint::kMatchedKeypoints     ? "matched_keypoints"
+                 : o.feature_point == FeaturePoint::kRegionCentroid     ? "region_centroid"
+                 : o.feature_point == FeaturePoint::kRegionRayCentroid  ? "region_ray_centroid"
+                                                                        : "region_plane_centroid");
+}
+BENCHMARK(BM_MeasureFeaturePoint)
+    ->Arg(static_cast<int>(FeaturePoint::kMatchedKeypoints))
+    ->Arg(static_cast<int>(FeaturePoint::kRegionCentroid))
+    ->Arg(static_cast<int>(FeaturePoint::kRegionRayCentroid))
+    ->Arg(static_cast<int>(FeaturePoint::kRegionPlaneCentroid))
     ->Unit(benchmark::kMicrosecond);
 
 void BM_ComputeRightFeatures_640x480(benchmark::State& state) {
