@@ -58,11 +58,8 @@ Scene MakeScene(const StereoRig& rig, int num_features, int per_feature, int num
   return s;
 }
 
-void BM_Measure(benchmark::State& state) {
-  const StereoRig rig;
-  const Scene scene = MakeScene(rig, static_cast<int>(state.range(0)),
-                                static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
-  const StereoMeasurer measurer(rig, StereoOptions{});
+// The timed loop: Measure on the scene, the count of measured features as a counter.
+void RunMeasure(benchmark::State& state, const StereoMeasurer& measurer, const Scene& scene) {
   int ok = 0;
   for (auto _ : state) {
     const StereoResult r = measurer.Measure(scene.features, scene.right);
@@ -70,6 +67,13 @@ void BM_Measure(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
   }
   state.counters["features_ok"] = ok;
+}
+
+void BM_Measure(benchmark::State& state) {
+  const StereoRig rig;
+  const Scene scene = MakeScene(rig, static_cast<int>(state.range(0)),
+                                static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  RunMeasure(state, StereoMeasurer(rig, StereoOptions{}), scene);
 }
 BENCHMARK(BM_Measure)->Args({10, 30, 1000})->Args({10, 30, 3000})->Args({30, 30, 1000})
     ->Unit(benchmark::kMicrosecond);
@@ -90,14 +94,7 @@ void BM_MeasureFeaturePoint(benchmark::State& state) {
   StereoOptions o;
   o.feature_point = static_cast<FeaturePoint>(state.range(0));
   o.border_margin_px = -1;
-  const StereoMeasurer measurer(rig, o);
-  int ok = 0;
-  for (auto _ : state) {
-    const StereoResult r = measurer.Measure(scene.features, scene.right);
-    ok = r.num_ok();
-    benchmark::DoNotOptimize(r);
-  }
-  state.counters["features_ok"] = ok;
+  RunMeasure(state, StereoMeasurer(rig, o), scene);
   state.SetLabel(o.feature_point == FeaturePoint::kMatchedKeypoints     ? "matched_keypoints"
                  : o.feature_point == FeaturePoint::kRegionCentroid     ? "region_centroid"
                  : o.feature_point == FeaturePoint::kRegionRayCentroid  ? "region_ray_centroid"
