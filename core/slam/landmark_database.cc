@@ -39,6 +39,8 @@ int LandmarkDatabase::Add(const cv::Mat& descriptors, int frame, double travel_m
 }
 
 void LandmarkDatabase::Insert(Landmark& lm, const cv::Mat& row, const Eigen::Vector2d* offset) const {
+  if (lm.descriptors.rows >= max_descriptors_ && lm.anchor_rows >= max_descriptors_)
+    return;  // all rows are permanent: nothing is stored
   // Offsets are kept only while every row has one.
   if (!offset || (lm.row_offsets_m.size() != static_cast<size_t>(lm.descriptors.rows)))
     lm.row_offsets_m.clear();
@@ -53,7 +55,6 @@ void LandmarkDatabase::Insert(Landmark& lm, const cv::Mat& row, const Eigen::Vec
     if (keep) lm.row_offsets_m.push_back(*offset);
     return;
   }
-  if (lm.anchor_rows >= max_descriptors_) return;  // all rows are permanent
   row.copyTo(lm.descriptors.row(lm.next_evict));
   if (keep) lm.row_offsets_m[lm.next_evict] = *offset;
   lm.next_evict = lm.next_evict + 1 < max_descriptors_ ? lm.next_evict + 1 : lm.anchor_rows;

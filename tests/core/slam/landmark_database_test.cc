@@ -109,6 +109,11 @@ TEST(LandmarkDatabase, ARowStoredWithoutAnOffsetDropsThemAll) {
   EXPECT_TRUE(db[0].row_offsets_m.empty());
   db.Add(RandomDescriptors(3, rng), 4, 4.0);
   EXPECT_TRUE(db[1].row_offsets_m.empty());
+
+  LandmarkDatabase frozen(4, 4);  // every row permanent: a sighting stores nothing, drops nothing
+  frozen.Add(RandomDescriptors(4, rng), 0, 0.0, Offsets(4, 0.0));
+  frozen.RecordSighting(0, RandomDescriptors(2, rng), {}, 1, 1.0);
+  EXPECT_EQ(frozen[0].row_offsets_m.size(), 4u);
 }
 
 }  // namespace
