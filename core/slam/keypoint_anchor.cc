@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/geometry/angles.h"
+#include "core/median.h"
 
 namespace salsa::slam {
 namespace {
@@ -15,14 +16,6 @@ Eigen::Matrix2d Rotation(double theta) {
   Eigen::Matrix2d R;
   R << c, -s, s, c;
   return R;
-}
-
-double MedianOf(std::vector<double>& v) {
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + mid, v.end());
-  const double upper = v[mid];
-  if (v.size() % 2 == 1) return upper;
-  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + mid));
 }
 
 }  // namespace
@@ -55,7 +48,7 @@ std::optional<Eigen::Vector2d> AnchoredPoint(const stereo::Observation& o,
     ys.push_back(a.y());
   }
   if (static_cast<int>(xs.size()) < std::max(min_pairs, 1)) return std::nullopt;
-  return Eigen::Vector2d(MedianOf(xs), MedianOf(ys));
+  return Eigen::Vector2d(core::Median(xs), core::Median(ys));
 }
 
 double AnchorDisagreementChi2(const stereo::Observation& o, const Eigen::Vector2d& a) {

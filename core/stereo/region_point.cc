@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "core/median.h"
 namespace salsa::stereo {
 namespace {
 
@@ -20,13 +21,6 @@ void ForEachRegionPixel(const FeatureKeypoints& f, Fn fn) {
       fn(static_cast<double>(f.bbox.x + c), static_cast<double>(f.bbox.y + r));
     }
   }
-}
-
-double MedianOf(std::vector<double> v) {
-  assert(!v.empty());
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + mid, v.end());
-  return v[mid];
 }
 
 // Least squares d = a + b·u + c·v on the selected points, in coordinates centred
@@ -98,7 +92,8 @@ std::optional<DisparityPlane> FitDisparityPlane(const std::vector<Eigen::Vector3
     std::vector<double> abs_res(uvds.size());
     for (size_t i = 0; i < uvds.size(); ++i)
       abs_res[i] = std::abs(uvds[i].z() - plane->At(uvds[i].x(), uvds[i].y()));
-    const double bound = std::max(min_bound_px, 3.0 * 1.4826 * MedianOf(abs_res));
+    std::vector<double> sorted = abs_res;  // UpperMedian reorders; abs_res stays indexed by match
+    const double bound = std::max(min_bound_px, 3.0 * 1.4826 * core::UpperMedian(sorted));
     int kept = 0;
     for (size_t i = 0; i < uvds.size(); ++i) kept += (use[i] = abs_res[i] <= bound);
     if (kept < min_inliers) return std::nullopt;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "core/median.h"
 #include "core/stereo/epipolar_matcher.h"
 #include "core/stereo/measurement_covariance.h"
 #include "core/stereo/range_bearing.h"
@@ -15,15 +16,7 @@
 namespace salsa::stereo {
 namespace {
 
-// Median of v (reordered); the mean of the two middle values for an even size.
-double Median(std::vector<double>& v) {
-  assert(!v.empty());
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + mid, v.end());
-  const double upper = v[mid];
-  if (v.size() % 2 == 1) return upper;
-  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + mid));
-}
+using core::Median;
 
 // Component-wise median of the points and 1.4826 × the median absolute deviation.
 void MedianAndSpread(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d* median,
