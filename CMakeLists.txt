@@ -22,6 +22,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# Boost.Math (header-only): the sweep's statistics (chi-square, normal, Wilcoxon).
+find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 
 include(cmake/salsa_module.cmake)

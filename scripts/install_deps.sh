@@ -8,7 +8,7 @@ pkgs=(
   libopencv-dev libopencv-contrib-dev
   libeigen3-dev
   libegl-dev libgl1-mesa-dri libegl-mesa0 libgl-dev
-  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libboost-math-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 missing=()
