@@ -36,7 +36,7 @@ int RunDetect(const DetectArgs& args) {
   const std::filesystem::path out =
       args.out_dir.empty() ? std::filesystem::path("runs") / (args.image.stem().string() + "-detect") : args.out_dir;
   try {
-    WriteDetectOutputs(image, result, debug, out);
+    WriteDetectOutputs(image, result, debug, options, out);
   } catch (const std::runtime_error& e) {
     throw EnvironmentError(e.what());
   }

@@ -54,6 +54,7 @@ int RunRender(const RenderArgs& args) {
   out.WriteImage("left.png", frame.left_bgr);
   out.WriteImage("right.png", frame.right_bgr);
   out.WriteImage("depth.png", DepthMillimetres(frame.depth_m));
+  out.WriteImage("depth_preview.png", DepthPreview(frame.depth_m));
   out.WriteImage("mask.png", ColourMask(frame.object_ids));
   out.WriteJson("mask_ids.json", MaskLegend(frame.object_ids, world.features()));
   out.WriteImage("scan.png", DrawScanOverGrid(grid, scan));

@@ -48,7 +48,8 @@ cv::Mat MapFigure(const Scenario& sc, const sim::World& world, const RunData& da
     in.landmarks.push_back(m);
   }
   for (const auto& lc : data.loop_closures) in.loop_closures.push_back({lc.truth_pose.x_m, lc.truth_pose.y_m});
-  in.title = fmt::format("{} (seed {}): {} grid, truth walls in blue", sc.name, sc.seed, which);
+  in.title = fmt::format("{} (seed {}): laser grid built along the {} poses, true walls in blue", sc.name, sc.seed,
+                         which);
   return DrawMapFigure(in);
 }
 
@@ -85,8 +86,8 @@ cv::Mat DrawLoopClosureEvidence(const LoopClosureEvidence& ev) {
 
 void WriteRunFigures(const OutputDir& out, const Scenario& sc, const sim::World& world, const RunData& data,
                      const RunScores& s) {
-  out.WriteImage("map.png", MapFigure(sc, world, data, s, s.smoothed_map, "smoothed"));
-  out.WriteImage("map_online.png", MapFigure(sc, world, data, s, s.online_map, "online"));
+  out.WriteImage("map.png", MapFigure(sc, world, data, s, s.smoothed_map, "smoothed SLAM"));
+  out.WriteImage("map_online.png", MapFigure(sc, world, data, s, s.online_map, "online SLAM"));
   out.WriteImage("map_dead_reckoning.png", MapFigure(sc, world, data, s, s.dead_reckoning_map, "dead-reckoning"));
   out.WriteImage("errors.png", ErrorFigure(sc, data, s));
 }

@@ -146,7 +146,7 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
   const stereo::RightFeatures right = stereo::ComputeRightFeatures(right_grey, region, sc_.stereo.sift);
   data_.times.stereo_ms += MsSince(t0);
   if (panel) {
-    WriteDetectOutputs(frame.left_bgr, detection, debug,
+    WriteDetectOutputs(frame.left_bgr, detection, debug, detector_.options(),
                        opt_.panel_dir / fmt::format("frame_{:05d}", t.camera_frame));
   }
   ScoreDetection(data_.detection, detection, frame);

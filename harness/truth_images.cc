@@ -3,7 +3,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
+
+#include "core/geometry/angles.h"
+#include "harness/figures/scan_figure.h"
+#include "harness/io/depth_preview.h"
 
 namespace salsa::harness {
 
@@ -87,30 +92,28 @@ cv::Mat TruthGridImage(const sim::TruthGrid& g) {
   return img;
 }
 
+cv::Mat DepthPreview(const cv::Mat& depth_m) { return DrawDepthPreview(depth_m); }
+
 cv::Mat DrawScanOverGrid(const sim::TruthGrid& g, const sim::LaserScan& scan, int s) {
-  cv::Mat grey, north_up;
-  cv::flip(TruthGridImage(g), north_up, 0);
-  cv::resize(north_up, grey, cv::Size(g.width * s, g.height * s), 0, 0, cv::INTER_NEAREST);
-  cv::Mat img;
-  cv::cvtColor(grey, img, cv::COLOR_GRAY2BGR);
-  auto px = [&](double x, double y) {
-    return cv::Point2d((x - g.origin_x_m) / g.cell_m * s, (g.height - (y - g.origin_y_m) / g.cell_m) * s);
-  };
+  ScanFigureInput in;
+  in.grid = TruthGridImage(g);
+  in.cell_m = g.cell_m;
+  in.origin_x_m = g.origin_x_m, in.origin_y_m = g.origin_y_m;
+  in.px_per_m = s / g.cell_m;
   const sim::Pose2D& p = scan.robot_pose;
+  in.robot = {p.x_m, p.y_m, p.theta_rad};
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double a = p.theta_rad + scan.AngleRad(i);
-    auto draw = [&](double r, cv::Scalar colour) {
-      if (!std::isfinite(r)) return;
-      cv::circle(img, px(p.x_m + r * std::cos(a), p.y_m + r * std::sin(a)), 1, colour, cv::FILLED);
-    };
-    draw(scan.truth_ranges_m[i], {0, 160, 0});
-    draw(scan.ranges_m[i], {0, 0, 255});
+    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+    const double exact = i < scan.truth_ranges_m.size() ? scan.truth_ranges_m[i] : NAN;
+    if (std::isfinite(exact)) in.exact_returns_m.push_back(Eigen::Vector2d(p.x_m, p.y_m) + exact * dir);
+    if (std::isfinite(scan.ranges_m[i])) in.noisy_returns_m.push_back(Eigen::Vector2d(p.x_m, p.y_m) + scan.ranges_m[i] * dir);
   }
-  const cv::Point2d c = px(p.x_m, p.y_m);
-  cv::circle(img, c, 2 * s, {255, 80, 0}, 2);
-  cv::line(img, c, px(p.x_m + 0.4 * std::cos(p.theta_rad), p.y_m + 0.4 * std::sin(p.theta_rad)),
-           {255, 80, 0}, 2);
-  return img;
+  char title[160];
+  std::snprintf(title, sizeof title, "laser scan at x %.2f m, y %.2f m, heading %.0f deg over the true grid (%.2f m cells)",
+                p.x_m, p.y_m, geometry::RadToDeg(p.theta_rad), g.cell_m);
+  in.title = title;
+  return DrawScanFigure(in);
 }
 
 }  // namespace salsa::harness

@@ -1,5 +1,6 @@
 // Pictures of the simulator's ground truth: colour-coded object-id masks, depth
-// in millimetres, the truth grid as a ROS map_server image, a scan over the grid.
+// in millimetres and its viewable preview, the truth grid as a ROS map_server
+// image, a scan over the grid.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -27,12 +28,18 @@ nlohmann::ordered_json MaskLegend(const cv::Mat& object_ids,
 // depth (inf / NaN).
 cv::Mat DepthMillimetres(const cv::Mat& depth_m);
 
+// depth_preview.png: depth_m (CV_32F metres) colour-mapped (TURBO, 0–10 m, black
+// where there is no depth) with a colour bar labelled in metres, CV_8UC3; see
+// io/depth_preview.h for the layout. depth.png stays DepthMillimetres.
+cv::Mat DepthPreview(const cv::Mat& depth_m);
+
 // The truth grid as a CV_8U image in map_server values (occupied 0, free 254),
 // laid out as the grid (row 0 is the lowest y; io/ros_map_writer.h flips it).
 cv::Mat TruthGridImage(const sim::TruthGrid& grid);
 
-// The truth grid scaled by `px_per_cell`, north up, with the robot and the
-// scan's returns (red: noisy; green: exact) drawn over it.
+// scan.png: the truth grid scaled by `px_per_cell`, north up, with the robot and
+// the scan's returns (red: noisy; green: exact) drawn over it, axes in metres
+// with the world origin marked, a legend and a title (figures/scan_figure.h).
 cv::Mat DrawScanOverGrid(const sim::TruthGrid& grid, const sim::LaserScan& scan,
                          int px_per_cell = 4);
 

@@ -100,6 +100,48 @@ constexpr int kSwatchHalfPx = 12;
 
 int LegendHeight(int entries) { return entries * kLegendRowPx + 2 * kLegendPadPx; }
 
+namespace {
+
+std::vector<std::string> Lines(const std::string& label) {
+  std::vector<std::string> lines;
+  size_t from = 0;
+  for (size_t nl; (nl = label.find('\n', from)) != std::string::npos; from = nl + 1)
+    lines.push_back(label.substr(from, nl - from));
+  lines.push_back(label.substr(from));
+  return lines;
+}
+
+int TextWidth(const std::string& text, double scale) {
+  int baseline = 0;
+  return cv::getTextSize(text, kFont, scale, 1, &baseline).width;
+}
+
+constexpr double kLegendScale = 0.45;
+
+// Where an entry's text starts, right of its swatch (kText: of its sample).
+int TextOffset(const LegendEntry& e) {
+  if (e.swatch == LegendEntry::Swatch::kNone) return kLegendPadPx;
+  const int swatch_w = e.swatch == LegendEntry::Swatch::kText
+                           ? std::max(2 * kSwatchHalfPx, TextWidth(e.sample, kLegendScale))
+                           : 2 * kSwatchHalfPx;
+  return 2 * kLegendPadPx + swatch_w;
+}
+
+}  // namespace
+
+int LegendHeight(const std::vector<LegendEntry>& entries) {
+  int rows = 0;
+  for (const auto& e : entries) rows += static_cast<int>(Lines(e.label).size());
+  return LegendHeight(rows);
+}
+
+int LegendWidth(const std::vector<LegendEntry>& entries) {
+  int w = 0;
+  for (const auto& e : entries)
+    for (const auto& line : Lines(e.label)) w = std::max(w, TextOffset(e) + TextWidth(line, kLegendScale));
+  return w + kLegendPadPx;
+}
+
 void DrawSwatch(cv::Mat& img, cv::Point c, const LegendEntry& e) {
   using S = LegendEntry::Swatch;
   const cv::Point2d l(c.x - kSwatchHalfPx, c.y), r(c.x + kSwatchHalfPx, c.y);
@@ -121,18 +163,30 @@ void DrawSwatch(cv::Mat& img, cv::Point c, const LegendEntry& e) {
       cv::rectangle(img, {c.x - kSwatchHalfPx, c.y - 6}, {c.x + kSwatchHalfPx, c.y + 6}, e.colour, cv::FILLED);
       cv::rectangle(img, {c.x - kSwatchHalfPx, c.y - 6}, {c.x + kSwatchHalfPx, c.y + 6}, {150, 150, 150}, 1);
       break;
+    case S::kNone: break;
+    case S::kPoint: cv::circle(img, c, 2, e.colour, cv::FILLED, cv::LINE_AA); break;
+    case S::kText:
+      cv::putText(img, e.sample, {c.x - kSwatchHalfPx, c.y + 5}, kFont, kLegendScale, kWhite, 3, cv::LINE_AA);
+      cv::putText(img, e.sample, {c.x - kSwatchHalfPx, c.y + 5}, kFont, kLegendScale, e.colour, 1, cv::LINE_AA);
+      break;
   }
 }
 
 void DrawLegend(cv::Mat& img, cv::Point origin, int width, const std::vector<LegendEntry>& entries) {
   if (entries.empty()) return;
-  const cv::Rect box(origin.x, origin.y, width, LegendHeight(static_cast<int>(entries.size())));
+  const cv::Rect box(origin.x, origin.y, width, LegendHeight(entries));
   cv::rectangle(img, box, kWhite, cv::FILLED);
   cv::rectangle(img, box, {160, 160, 160}, 1);
-  for (size_t i = 0; i < entries.size(); ++i) {
-    const int y = origin.y + kLegendPadPx + static_cast<int>(i) * kLegendRowPx + kLegendRowPx / 2;
-    DrawSwatch(img, {origin.x + kLegendPadPx + kSwatchHalfPx, y}, entries[i]);
-    PutText(img, entries[i].label, {origin.x + 2 * kLegendPadPx + 2 * kSwatchHalfPx, y + 5}, 0.45);
+  int row = 0;
+  for (const auto& e : entries) {
+    const int y = origin.y + kLegendPadPx + row * kLegendRowPx + kLegendRowPx / 2;
+    DrawSwatch(img, {origin.x + kLegendPadPx + kSwatchHalfPx, y}, e);
+    const int text_x = origin.x + TextOffset(e);
+    for (const auto& line : Lines(e.label)) {
+      const int line_y = origin.y + kLegendPadPx + row * kLegendRowPx + kLegendRowPx / 2;
+      PutText(img, line, {text_x, line_y + 5}, kLegendScale);
+      ++row;
+    }
   }
 }
 

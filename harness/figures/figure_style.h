@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace salsa::harness::figure {
@@ -52,19 +53,32 @@ Ticks NiceTicks(double lo, double hi, int target_count = 5);
 // A tick label with as many decimals as the step needs ("0.25", "10", "-2").
 std::string FormatTick(double value, double step);
 
-// One legend line: a swatch then the label.
+// One legend entry: a swatch then the label. A label with '\n' takes one row
+// per line, the lines after the first indented under the first (no swatch).
+// kNone: no swatch, the text starts where the swatch would be (a note).
+// kPoint: a small filled dot (one point of a point cloud).
+// kText: the swatch is `sample` drawn in `colour` with a white halo (e.g. "L7").
 struct LegendEntry {
-  enum class Swatch { kLine, kDashedLine, kThickLine, kDot, kBand, kSquare, kStar, kCircle, kPatch };
+  enum class Swatch { kLine, kDashedLine, kThickLine, kDot, kBand, kSquare, kStar, kCircle, kPatch, kNone, kText, kPoint };
+  LegendEntry() = default;
+  LegendEntry(Swatch swatch_, cv::Scalar colour_, std::string label_, std::string sample_ = {})
+      : swatch(swatch_), colour(colour_), label(std::move(label_)), sample(std::move(sample_)) {}
   Swatch swatch = Swatch::kLine;
   cv::Scalar colour = kBlack;
   std::string label;
+  std::string sample;  // kText only
 };
 
-// Height in pixels of a vertical legend of `entries`.
+// Height in pixels of a vertical legend of `entries` one-line entries.
 int LegendHeight(int entries);
+// Height in pixels of the vertical legend of `entries` (multi-line labels count each line).
+int LegendHeight(const std::vector<LegendEntry>& entries);
+// Width in pixels the legend of `entries` needs to fit its longest line.
+int LegendWidth(const std::vector<LegendEntry>& entries);
 // Draws a framed vertical legend with its top-left corner at `origin`, `width` wide.
 void DrawLegend(cv::Mat& img, cv::Point origin, int width, const std::vector<LegendEntry>& entries);
-// Draws a single swatch centred on `centre`, about 24 px wide.
+// Draws a single swatch centred on `centre`, about 24 px wide (kText: its
+// sample, left-aligned at the swatch's left edge, may be wider).
 void DrawSwatch(cv::Mat& img, cv::Point centre, const LegendEntry& entry);
 
 // Text in kText with the given scale; `origin` is the baseline's left end.

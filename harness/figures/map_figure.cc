@@ -7,7 +7,9 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
+#include "harness/figures/axes.h"
 #include "harness/figures/figure_style.h"
+#include "harness/figures/label_placement.h"
 
 namespace salsa::harness {
 namespace {
@@ -16,7 +18,9 @@ using figure::LegendEntry;
 using Swatch = LegendEntry::Swatch;
 
 constexpr int kTitlePx = 36;
+constexpr int kTopPadPx = 8;           // between the title strip and the map
 constexpr int kPanelPadPx = 10;
+constexpr double kLabelScale = 0.45;   // landmark labels
 constexpr int kScaleBarBlockPx = 50;   // scale bar and its label, below the legend
 constexpr double kTruthWallAlpha = 0.55;  // weight of kTruthWall over the built grid
 constexpr int kTruthOccupiedBelow = 128;  // truth cells darker than this are walls
@@ -38,30 +42,48 @@ struct Extent {
   bool Empty() const { return !(min_x <= max_x); }
 };
 
-int PanelWidth(double px_per_m) { return std::max(230, static_cast<int>(std::ceil(px_per_m)) + 2 * kPanelPadPx + 20); }
-
 std::vector<LegendEntry> LegendFor(const MapFigureInput& in) {
   std::vector<LegendEntry> e;
   if (!in.built_grid.empty()) {
-    e.push_back({Swatch::kPatch, {0, 0, 0}, "occupied (built)"});
-    e.push_back({Swatch::kPatch, {254, 254, 254}, "free"});
-    e.push_back({Swatch::kPatch, {205, 205, 205}, "unknown"});
+    e.push_back({Swatch::kPatch, {0, 0, 0}, "occupied cell of the grid the\nrobot built (laser)"});
+    e.push_back({Swatch::kPatch, {254, 254, 254}, "free cell (laser passed through)"});
+    e.push_back({Swatch::kPatch, {205, 205, 205}, "unknown cell (never seen)"});
   }
   if (!in.truth_grid.empty()) {
     const cv::Scalar over_white = figure::kTruthWall * kTruthWallAlpha + figure::kWhite * (1 - kTruthWallAlpha);
-    e.push_back({Swatch::kPatch, over_white, "true walls"});
+    e.push_back({Swatch::kPatch, over_white,
+                 in.built_grid.empty() ? "true walls (simulator)"
+                                       : "true walls (simulator); dark cells\nbeside one: a wall built off its place"});
+    if (!in.built_grid.empty())
+      e.push_back({Swatch::kPatch, figure::kTruthWall * kTruthWallAlpha, "true wall the robot built in place"});
   }
-  if (!in.truth_path.empty()) e.push_back({Swatch::kThickLine, figure::kTruth, "true path"});
-  if (!in.estimated_path.empty()) e.push_back({Swatch::kLine, figure::kEstimate, "SLAM estimate"});
-  if (!in.smoothed_path.empty()) e.push_back({Swatch::kLine, figure::kSmoothed, "smoothed"});
-  if (!in.dead_reckoning_path.empty()) e.push_back({Swatch::kDashedLine, figure::kDeadReckoning, "dead reckoning"});
-  if (!in.landmarks.empty()) e.push_back({Swatch::kDot, figure::kLandmark, "landmark, 2-sigma"});
-  if (!in.truth_objects.empty()) e.push_back({Swatch::kSquare, figure::kTruthObject, "true object"});
-  if (!in.loop_closures.empty()) e.push_back({Swatch::kStar, figure::kLoopClosure, "loop closure"});
+  if (!in.truth_path.empty()) e.push_back({Swatch::kThickLine, figure::kTruth, "true path (simulator)"});
+  if (!in.estimated_path.empty()) e.push_back({Swatch::kLine, figure::kEstimate, "SLAM estimate (online)"});
+  if (!in.smoothed_path.empty()) e.push_back({Swatch::kLine, figure::kSmoothed, "smoothed estimate (RTS)"});
+  if (!in.dead_reckoning_path.empty())
+    e.push_back({Swatch::kDashedLine, figure::kDeadReckoning, "dead reckoning (odometry only)"});
+  if (!in.landmarks.empty()) e.push_back({Swatch::kDot, figure::kLandmark, "landmark estimate, 2-sigma ellipse"});
+  const auto any = [&](auto pred) { return std::any_of(in.landmarks.begin(), in.landmarks.end(), pred); };
+  if (any([](const MapLandmark& l) { return l.truth_position_m.has_value(); }))
+    e.push_back({Swatch::kLine, figure::kLandmark, "thin line: landmark to its true object"});
+  if (!in.truth_objects.empty() || any([](const MapLandmark& l) { return l.truth_position_m.has_value(); }))
+    e.push_back({Swatch::kSquare, figure::kTruthObject, "true object position (simulator)"});
+  if (any([](const MapLandmark& l) { return !l.label.empty(); }))
+    e.push_back({Swatch::kText, figure::kText, "landmark 7, detected on the\ntrue object named chart", "L7 chart"});
+  if (any([](const MapLandmark& l) { return l.label.empty(); }))
+    e.push_back({Swatch::kText, figure::kText, "landmark 7, detected on no true\nobject: a false landmark", "L7"});
+  if (!in.loop_closures.empty()) e.push_back({Swatch::kStar, figure::kLoopClosure, "loop closure (true robot position)"});
   if (!in.truth_path.empty() || !in.estimated_path.empty() || !in.dead_reckoning_path.empty())
-    e.push_back({Swatch::kCircle, figure::kBlack, "start"});
+    e.push_back({Swatch::kCircle, figure::kBlack, "start, tick: heading"});
+  e.push_back({Swatch::kText, figure::kText, "world origin; axes: x, y in metres", "0,0"});
   return e;
 }
+
+int PanelWidth(const MapFigureInput& in, double px_per_m) {
+  return std::max(figure::LegendWidth(LegendFor(in)), static_cast<int>(std::ceil(px_per_m)) + 20) + 2 * kPanelPadPx;
+}
+
+figure::MapFrame FrameOf(const MapFigureLayout& L) { return {L.map_rect, L.min_x_m, L.max_y_m, L.px_per_m}; }
 
 // Paints the cells of `grid` over the map's pixels by nearest cell: `paint`
 // gets the map pixel and the cell value.
@@ -137,11 +159,55 @@ void DrawScaleBar(cv::Mat& img, cv::Point left, double px_per_m) {
   figure::PutText(img, "1 m", {left.x, left.y - 10}, 0.5);
 }
 
+std::string LabelOf(const MapLandmark& l) { return l.label.empty() ? "L" + std::to_string(l.id) : l.label; }
+
+// The rectangle of a mark centred on `c`, `half` pixels each side.
+cv::Rect MarkRect(const cv::Point2d& c, int half) {
+  return {static_cast<int>(std::lround(c.x)) - half, static_cast<int>(std::lround(c.y)) - half, 2 * half + 1,
+          2 * half + 1};
+}
+
 }  // namespace
 
-cv::Point2d MapFigureLayout::ToPixel(const Eigen::Vector2d& p) const {
-  return {map_rect.x + (p.x() - min_x_m) * px_per_m - 0.5, map_rect.y + (max_y_m - p.y()) * px_per_m - 0.5};
+std::vector<figure::PlacedLabel> PlaceLandmarkLabels(const MapFigureInput& in, const MapFigureLayout& L) {
+  std::vector<figure::LabelRequest> requests;
+  std::vector<cv::Rect> reserved;
+  for (const auto& l : in.landmarks) {
+    const cv::Point2d c = L.ToPixel(l.position_m);
+    int baseline = 0;
+    const cv::Size s = cv::getTextSize(LabelOf(l), figure::kFont, kLabelScale, 1, &baseline);
+    requests.push_back({c, {s.width + 2, s.height + baseline + 2}});
+    if (Finite(c)) reserved.push_back(MarkRect(c, 4));  // the dots stay visible
+  }
+  for (const auto& p : in.truth_objects)
+    if (const cv::Point2d c = L.ToPixel(p); Finite(c)) reserved.push_back(MarkRect(c, 5));
+  if (const cv::Rect o = figure::OriginMarkerBounds(FrameOf(L)); !o.empty()) reserved.push_back(o);
+  return figure::PlaceLabels(requests, L.map_rect, reserved);
 }
+
+namespace {
+
+void DrawLandmarkLabels(cv::Mat& img, const MapFigureLayout& L, const MapFigureInput& in) {
+  const std::vector<figure::PlacedLabel> placed = PlaceLandmarkLabels(in, L);
+  for (size_t i = 0; i < in.landmarks.size(); ++i) {
+    const cv::Point2d c = L.ToPixel(in.landmarks[i].position_m);
+    if (!Finite(c) || !placed[i].moved) continue;
+    const cv::Point2d end = figure::NearestPointOnBox(placed[i].box, c);
+    figure::DrawPolyline(img, {c, end}, {110, 110, 110}, 1, false);
+  }
+  for (size_t i = 0; i < in.landmarks.size(); ++i) {
+    if (!Finite(L.ToPixel(in.landmarks[i].position_m))) continue;
+    const cv::Rect& b = placed[i].box;
+    int baseline = 0;
+    const std::string label = LabelOf(in.landmarks[i]);
+    const cv::Size s = cv::getTextSize(label, figure::kFont, kLabelScale, 1, &baseline);
+    figure::PutHaloText(img, label, {b.x + 1, b.y + 1 + s.height}, kLabelScale);
+  }
+}
+
+}  // namespace
+
+cv::Point2d MapFigureLayout::ToPixel(const Eigen::Vector2d& p) const { return FrameOf(*this).ToPixel(p); }
 
 MapFigureLayout LayoutMapFigure(const MapFigureInput& in) {
   assert(in.px_per_m >= 1);
@@ -165,10 +231,10 @@ MapFigureLayout LayoutMapFigure(const MapFigureInput& in) {
   L.px_per_m = std::min<double>(in.px_per_m, kMaxMapSidePx / std::max(w_m, h_m));
   const int map_w = std::max(1, static_cast<int>(std::ceil(w_m * L.px_per_m - 1e-9)));
   const int map_h = std::max(1, static_cast<int>(std::ceil(h_m * L.px_per_m - 1e-9)));
-  const int legend_h = figure::LegendHeight(static_cast<int>(LegendFor(in).size()));
-  const int panel_h = kPanelPadPx + legend_h + kScaleBarBlockPx;
-  L.map_rect = cv::Rect(0, kTitlePx, map_w, map_h);
-  L.image_size = cv::Size(map_w + PanelWidth(L.px_per_m), kTitlePx + std::max(map_h, panel_h));
+  const int panel_h = figure::LegendHeight(LegendFor(in)) + kScaleBarBlockPx;
+  L.map_rect = cv::Rect(figure::kAxisLeftPx, kTitlePx + kTopPadPx, map_w, map_h);
+  L.image_size = cv::Size(L.map_rect.x + map_w + PanelWidth(in, L.px_per_m),
+                          L.map_rect.y + std::max(map_h + figure::kAxisBottomPx, panel_h));
   return L;
 }
 
@@ -189,6 +255,7 @@ cv::Mat DrawMapFigure(const MapFigureInput& in) {
                 for (int k = 0; k < 3; ++k)
                   px[k] = cv::saturate_cast<uchar>(kTruthWallAlpha * wall[k] + (1 - kTruthWallAlpha) * px[k]);
               });
+  figure::DrawAxisGridLines(img, FrameOf(L));
   cv::rectangle(img, L.map_rect, {170, 170, 170}, 1);
 
   // Paths, truth thickest and underneath so an exact estimate still shows both.
@@ -216,14 +283,6 @@ cv::Mat DrawMapFigure(const MapFigureInput& in) {
     DrawCovarianceEllipse(img, L, l.position_m, l.covariance);
     cv::circle(img, figure::Fixed(c), 4 << figure::kShift, figure::kLandmark, cv::FILLED, cv::LINE_AA,
                figure::kShift);
-    const std::string label = l.label.empty() ? "L" + std::to_string(l.id) : l.label;
-    // Right of and below the dot; left of it where it would leave the map.
-    int baseline = 0;
-    const int text_w = cv::getTextSize(label, figure::kFont, 0.45, 1, &baseline).width;
-    const bool fits_right = c.x + 7 + text_w < L.map_rect.x + L.map_rect.width - 2;
-    const int text_x = static_cast<int>(c.x) + (fits_right ? 7 : -7 - text_w);
-    const int text_y = static_cast<int>(c.y) + (c.y + 20 < L.map_rect.y + L.map_rect.height ? 16 : -8);
-    figure::PutHaloText(img, label, {text_x, text_y}, 0.45);
   }
   for (const auto& p : in.loop_closures) {
     const cv::Point2d c = L.ToPixel(p);
@@ -232,21 +291,29 @@ cv::Mat DrawMapFigure(const MapFigureInput& in) {
                    figure::kLoopClosure, cv::MARKER_STAR, 16, 2, cv::LINE_AA);
   }
   DrawStart(img, L, in);
+  figure::DrawOriginMarker(img, FrameOf(L));
+  DrawLandmarkLabels(img, L, in);
+  // The axis margins (left of and below the map) cleared of what spilled over, then the axes.
+  const int map_bottom = L.map_rect.y + L.map_rect.height;
+  cv::rectangle(img, {0, L.map_rect.y, L.map_rect.x, img.rows - L.map_rect.y}, figure::kWhite, cv::FILLED);
+  cv::rectangle(img, {0, map_bottom, L.map_rect.x + L.map_rect.width, img.rows - map_bottom}, figure::kWhite,
+                cv::FILLED);
+  figure::DrawMapAxes(img, FrameOf(L));
 
   // Title strip, legend panel and scale bar (drawn last: never covered).
-  cv::rectangle(img, {0, 0, img.cols, kTitlePx}, figure::kWhite, cv::FILLED);
+  cv::rectangle(img, {0, 0, img.cols, kTitlePx + kTopPadPx}, figure::kWhite, cv::FILLED);
   double scale = 0.6;
   int baseline = 0;
   while (scale > 0.3 && cv::getTextSize(in.title, figure::kFont, scale, 1, &baseline).width > img.cols - 16)
     scale -= 0.05;
   figure::PutText(img, in.title, {8, 24}, scale);
-  const int panel_x = L.map_rect.x + L.map_rect.width;
-  cv::rectangle(img, {panel_x, kTitlePx, img.cols - panel_x, img.rows - kTitlePx}, figure::kWhite, cv::FILLED);
+  const int panel_x = L.map_rect.x + L.map_rect.width + 1;
+  cv::rectangle(img, {panel_x, L.map_rect.y, img.cols - panel_x, img.rows - L.map_rect.y}, figure::kWhite, cv::FILLED);
   const std::vector<LegendEntry> legend = LegendFor(in);
-  const cv::Point legend_at(panel_x + kPanelPadPx, kTitlePx);
+  const cv::Point legend_at(panel_x + kPanelPadPx - 1, L.map_rect.y);
   figure::DrawLegend(img, legend_at, img.cols - legend_at.x - kPanelPadPx, legend);
-  const int legend_h = legend.empty() ? 0 : figure::LegendHeight(static_cast<int>(legend.size()));
-  DrawScaleBar(img, {legend_at.x + 10, kTitlePx + legend_h + kScaleBarBlockPx - 12}, L.px_per_m);
+  DrawScaleBar(img, {legend_at.x + 10, L.map_rect.y + figure::LegendHeight(legend) + kScaleBarBlockPx - 12},
+               L.px_per_m);
   return img;
 }
 

@@ -1,7 +1,9 @@
 // The map figure of a run, like the paper's Fig. 17/18: the laser grid the
 // robot built, the true walls over it (a wall built twice shows as a black wall
-// beside a blue one), the robot's paths, the landmarks with their 2σ ellipses
-// and their true positions, loop closures, a legend, a 1 m scale bar and a title.
+// beside a blue one), the robot's paths, the landmarks with their 2σ ellipses,
+// labels and true positions, loop closures, metric axes (x, y in metres along
+// the bottom and left edges, light grid lines at the ticks, the world origin
+// marked), a legend that explains every mark, a 1 m scale bar and a title.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "core/geometry/pose2.h"
+#include "harness/figures/label_placement.h"
 
 namespace salsa::harness {
 
@@ -19,7 +22,9 @@ struct MapLandmark {
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();          // world frame
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();          // of position_m, m^2
   std::optional<Eigen::Vector2d> truth_position_m;               // the object it stands for
-  std::string label;                                             // drawn beside it; empty: "L<id>"
+  // Drawn beside it: "L<id> <name>" names the true object it stands for; empty:
+  // "L<id>", a landmark that stands for no true object (a false landmark).
+  std::string label;
 };
 
 struct MapFigureInput {
@@ -50,7 +55,10 @@ struct MapFigureInput {
 // and loop closure (non-finite values ignored), grown by kMapMarginM on each
 // side; with nothing to bound, [0, 1] m × [0, 1] m grown likewise.
 // The map is ceil(width_m · px_per_m) × ceil(height_m · px_per_m) pixels below
-// a title strip; a legend panel (with the scale bar) sits to its right.
+// a title strip, figure::kAxisLeftPx from the left edge (the y axis's tick
+// labels and title) with figure::kAxisBottomPx below it (the x axis's); a
+// legend panel (with the scale bar) sits to its right, as wide as its longest
+// line needs (at least px_per_m + 20 for the scale bar).
 // Should a side exceed kMaxMapSidePx (a diverged path far away), px_per_m is
 // lowered until it fits.
 inline constexpr double kMapMarginM = 0.5;
@@ -67,9 +75,16 @@ struct MapFigureLayout {
 };
 MapFigureLayout LayoutMapFigure(const MapFigureInput& input);
 
+// Where each landmark's label goes, one per landmark in order: placed greedily
+// (figure::PlaceLabels) inside the map, clear of the labels before it, of every
+// landmark dot and true-object square and of the origin marker; `moved` ones
+// get a thin leader line to their landmark.
+std::vector<figure::PlacedLabel> PlaceLandmarkLabels(const MapFigureInput& input, const MapFigureLayout& layout);
+
 // The figure, CV_8UC3 BGR, of LayoutMapFigure(input).image_size. Draws only
-// what the input holds (an all-empty input gives a blank map with title strip
-// and scale bar). The legend lists only what is drawn. Colours: see
+// what the input holds (an all-empty input gives a blank map with title strip,
+// axes and scale bar). The legend lists only what is drawn (and the origin and
+// axes), and explains the labels: "L<id> <name>" and "L<id>". Colours: see
 // figure_style.h (truth green, estimate red, smoothed magenta, dead reckoning
 // dashed dark grey, landmarks teal, loop closures orange stars, start a black
 // circle with a heading tick at the first pose of the truth path, else of the

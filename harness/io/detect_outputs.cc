@@ -1,6 +1,9 @@
 #include "harness/io/detect_outputs.h"
 
 #include "harness/io/atomic_file.h"
+#include "harness/io/selection_figure.h"
+#include "harness/io/stage_captions.h"
+#include "harness/io/stage_figure.h"
 
 #include <cstdio>
 #include <fstream>
@@ -20,7 +23,7 @@ namespace fs = std::filesystem;
 using saliency::DetectionDebug;
 using saliency::DetectionResult;
 
-const cv::Scalar kGreen(60, 220, 60), kRed(40, 40, 230), kYellow(0, 220, 255), kCyan(255, 220, 0);
+const cv::Scalar kGreen(60, 220, 60), kYellow(0, 220, 255), kCyan(255, 220, 0);
 
 void WritePng(const fs::path& dir, const std::string& name, const cv::Mat& image) {
   WriteImageAtomically(dir / name, image);
@@ -80,21 +83,6 @@ cv::Mat HueImage(const DetectionDebug& d) {
   cv::Mat out;
   d.hue_deg.convertTo(out, CV_8U, 255.0 / 360.0);
   out.setTo(0, d.hue_defined == 0);
-  return out;
-}
-
-// Fig. 15: candidates on the saliency map, kept in green, dropped in red.
-cv::Mat SelectionImage(const DetectionResult& r, const cv::Mat& saliency) {
-  cv::Mat out = Bgr(Grey(saliency));
-  for (const auto& c : r.candidates) {
-    const cv::Mat full = saliency::FullImageMask(c.mask, c.bbox, saliency.size());
-    const cv::Scalar colour = c.selected ? kGreen : kRed;
-    Outline(out, full, colour);
-    char text[64];
-    std::snprintf(text, sizeof text, "%.2f/%.2f", c.s_in, c.s_out);
-    cv::putText(out, text, {c.bbox.x, std::max(12, c.bbox.y - 4)}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                colour, 1);
-  }
   return out;
 }
 
@@ -163,8 +151,8 @@ cv::Mat AsBgr(const cv::Mat& image) {
 
 }  // namespace
 
-void WriteDetectOutputs(const cv::Mat& image, const DetectionResult& result,
-                        const DetectionDebug& debug, const fs::path& out_dir) {
+void WriteDetectOutputs(const cv::Mat& image, const DetectionResult& result, const DetectionDebug& debug,
+                        const saliency::DetectorOptions& options, const fs::path& out_dir) {
   if (debug.saliency.empty() || debug.candidates.feature_mask.empty()) {
     throw std::invalid_argument(
         "WriteDetectOutputs: the DetectionDebug is empty; pass it to FeatureDetector::Detect");
@@ -175,22 +163,27 @@ void WriteDetectOutputs(const cv::Mat& image, const DetectionResult& result,
   }
   fs::create_directories(out_dir);
   WritePng(out_dir, "fig02_candidates.png", CandidatesPanel(bgr, debug.candidates));
-  WritePng(out_dir, "fig03_hsv_h.png", HueImage(debug));
-  WritePng(out_dir, "fig03_hsv_s.png", debug.sat);
-  WritePng(out_dir, "fig03_hsv_v.png", debug.val);
-  WritePng(out_dir, "fig05_uniformity_feature_hue.png", Grey(debug.uniformity_feature[0]));
-  WritePng(out_dir, "fig06a_uniformity_feature_sat.png", Grey(debug.uniformity_feature[1]));
-  WritePng(out_dir, "fig06b_uniformity_feature_val.png", Grey(debug.uniformity_feature[2]));
-  WritePng(out_dir, "fig08_uniformity_background_hue.png", Grey(debug.uniformity_background[0]));
-  WritePng(out_dir, "fig09a_uniformity_background_sat.png", Grey(debug.uniformity_background[1]));
-  WritePng(out_dir, "fig09b_uniformity_background_val.png", Grey(debug.uniformity_background[2]));
-  WritePng(out_dir, "fig10_uniformity_combined.png", Grey(debug.uniformity_combined));
-  WritePng(out_dir, "fig12_entropy_h.png", Grey(debug.entropy[0]));
-  WritePng(out_dir, "fig12_entropy_s.png", Grey(debug.entropy[1]));
-  WritePng(out_dir, "fig12_entropy_v.png", Grey(debug.entropy[2]));
-  WritePng(out_dir, "fig13_entropy_combined.png", Grey(debug.entropy_combined));
-  WritePng(out_dir, "fig14_saliency.png", Grey(debug.saliency));
-  WritePng(out_dir, "fig15_selected.png", SelectionImage(result, debug.saliency));
+  const auto stage = [&](const std::string& name, const cv::Mat& picture, const StageCaption& caption) {
+    WritePng(out_dir, name, StageFigure(picture, caption));
+  };
+  const auto& o = options;
+  stage("fig03_hsv_h.png", HueImage(debug), HsvCaption(0, o));
+  stage("fig03_hsv_s.png", debug.sat, HsvCaption(1, o));
+  stage("fig03_hsv_v.png", debug.val, HsvCaption(2, o));
+  stage("fig05_uniformity_feature_hue.png", Grey(debug.uniformity_feature[0]), UniformityCaption(true, 0, o));
+  stage("fig06a_uniformity_feature_sat.png", Grey(debug.uniformity_feature[1]), UniformityCaption(true, 1, o));
+  stage("fig06b_uniformity_feature_val.png", Grey(debug.uniformity_feature[2]), UniformityCaption(true, 2, o));
+  stage("fig08_uniformity_background_hue.png", Grey(debug.uniformity_background[0]), UniformityCaption(false, 0, o));
+  stage("fig09a_uniformity_background_sat.png", Grey(debug.uniformity_background[1]), UniformityCaption(false, 1, o));
+  stage("fig09b_uniformity_background_val.png", Grey(debug.uniformity_background[2]), UniformityCaption(false, 2, o));
+  stage("fig10_uniformity_combined.png", Grey(debug.uniformity_combined), CombinedUniformityCaption());
+  for (int ch = 0; ch < 3; ++ch) {
+    stage(std::string("fig12_entropy_") + "hsv"[ch] + ".png", Grey(debug.entropy[ch]),
+          EntropyCaption(ch, o, bgr.cols));
+  }
+  stage("fig13_entropy_combined.png", Grey(debug.entropy_combined), CombinedEntropyCaption());
+  stage("fig14_saliency.png", Grey(debug.saliency), SaliencyCaption());
+  WritePng(out_dir, "fig15_selected.png", DrawSelectionFigure(result, debug.saliency, options));
   cv::Mat camera = bgr.clone(), sal = Bgr(Grey(debug.saliency)), found = FeaturesImage(bgr, result);
   Label(camera, "camera");
   Label(sal, "saliency");

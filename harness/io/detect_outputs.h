@@ -3,6 +3,12 @@
 //
 //   fig02_candidates.png              2×2: (a) SIFT keypoints and cluster regions, (b) filled
 //                                     contours, (c) visual-feature candidates, (d) background
+// Every figure from fig03 to fig15 is the stage map with a caption strip on top
+// (what it shows, the paper's figure number, the options behind it) and a
+// colour bar below (its values: 0–1, hue 0–360°, S and V 0–255), so it is
+// taller (and may be wider) than the image; the map itself is unchanged
+// (StageFigure, stage_figure.h).
+//
 //   fig03_hsv_{h,s,v}.png             hue (0–359° as 0–255; undefined hue black), S, V
 //   fig05_uniformity_feature_hue.png        Eq. 1, feature candidates, H
 //   fig06a_uniformity_feature_sat.png       Eq. 1, feature candidates, S
@@ -15,7 +21,7 @@
 //   fig13_entropy_combined.png        §3.2
 //   fig14_saliency.png                §4.1, grey 0–255
 //   fig15_selected.png                candidates on the saliency map: green kept, red dropped,
-//                                     with s_in/s_out
+//                                     labelled s_in/s_out r=ratio, the thresholds in the caption
 //   fig16_panel.png                   camera | saliency | detected features
 //   features.json                     funnel counts, stage timings, every feature (bbox,
 //                                     contour, keypoint count, s_in, s_out, ratio) and candidate
@@ -25,17 +31,19 @@
 #include <opencv2/core.hpp>
 
 #include "core/saliency/detection_types.h"
+#include "core/saliency/detector_options.h"
 
 namespace salsa::harness {
 
 // Writes every file above into out_dir (created if missing). Each file is written
 // to NAME.tmp in out_dir and renamed, so none is ever half-written.
 // bgr: the image given to Detect (CV_8UC3, or CV_8UC1/CV_8UC4, converted);
-// debug: the DetectionDebug filled by that same Detect call.
+// debug: the DetectionDebug filled by that same Detect call; options: that
+// detector's options (the captions quote its thresholds).
 // Throws std::invalid_argument when debug was not filled or does not match the
 // image's size, std::runtime_error naming the file when writing fails.
 void WriteDetectOutputs(const cv::Mat& bgr, const saliency::DetectionResult& result,
-                        const saliency::DetectionDebug& debug,
+                        const saliency::DetectionDebug& debug, const saliency::DetectorOptions& options,
                         const std::filesystem::path& out_dir);
 
 }  // namespace salsa::harness

@@ -42,7 +42,7 @@ class CliBadInput : public ::testing::Test {
 TEST_F(CliBadInput, GoodScenarioRenders) {
   const auto r = RunSalsa("render ok.yaml --at 1,1,0 --out out", dir_.path());
   EXPECT_EQ(r.exit_code, 0) << r.out;
-  for (const char* f : {"left.png", "right.png", "depth.png", "mask.png", "mask_ids.json", "scan.png",
+  for (const char* f : {"left.png", "right.png", "depth.png", "depth_preview.png", "mask.png", "mask_ids.json", "scan.png",
                         "truth_grid.pgm", "truth_grid.yaml", "render.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / f)) << f;
   }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "harness/figures/axes.h"
 #include "harness/figures/figure_style.h"
 #include "tests/harness/figures/figure_test_util.h"
 
@@ -110,8 +111,9 @@ TEST(MapFigure, ADoubledWallShowsBuiltBlackBesideTruthBlue) {
   in.truth_cell_m = 0.05;
   const cv::Mat img = DrawMapFigure(in);
   const MapFigureLayout L = LayoutMapFigure(in);
-  const cv::Vec3b built = PixelAt(img, L, {0.05, 5.0});
-  const cv::Vec3b truth = PixelAt(img, L, {0.325, 5.0});
+  // y 5.05, not 5.0: off the light grid line at the 5 m tick.
+  const cv::Vec3b built = PixelAt(img, L, {0.05, 5.05});
+  const cv::Vec3b truth = PixelAt(img, L, {0.325, 5.05});
   EXPECT_TRUE(Near(built, figure::kBlack, 5)) << built;
   EXPECT_GT(truth[0], truth[2] + 80) << truth;  // blue, not grey
   EXPECT_GT(truth[0], 150) << truth;            // over free, so light
@@ -134,6 +136,98 @@ TEST(MapFigure, TheEllipseReachesTwoSigmaAlongTheMajorAxis) {
   EXPECT_TRUE(near_in_3x3({5.0, 5.2}));
   EXPECT_TRUE(near_in_3x3({5.0, 4.8}));
   EXPECT_FALSE(near_in_3x3({5.0, 5.45}));  // not the x semi-axis in y: the axes are not swapped
+}
+
+int DarkPixels(const cv::Mat& img, const cv::Rect& r) {
+  int n = 0;
+  for (int y = r.y; y < r.y + r.height; ++y)
+    for (int x = r.x; x < r.x + r.width; ++x) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+      if (p[0] + p[1] + p[2] < 3 * 120) ++n;
+    }
+  return n;
+}
+
+TEST(MapFigure, TheMapLeavesMarginsForItsAxesAndTheirLabelsAreDrawnThere) {
+  const MapFigureInput in = RoomInput();
+  const MapFigureLayout L = LayoutMapFigure(in);
+  EXPECT_EQ(L.map_rect.x, figure::kAxisLeftPx);
+  EXPECT_GE(L.image_size.height, L.map_rect.y + L.map_rect.height + figure::kAxisBottomPx);
+  const cv::Mat img = DrawMapFigure(in);
+  const cv::Rect below(L.map_rect.x, L.map_rect.y + L.map_rect.height, L.map_rect.width, figure::kAxisBottomPx);
+  const cv::Rect left(0, L.map_rect.y, figure::kAxisLeftPx, L.map_rect.height);
+  EXPECT_GT(DarkPixels(img, below), 200);  // tick labels -0 … 10 and "x (m)"
+  EXPECT_GT(DarkPixels(img, left), 200);
+  // A tick mark under the map at x = 0, 5 and 10 m (ticks every metre at 60 px/m).
+  for (double x : {0.0, 5.0, 10.0}) {
+    const int u = static_cast<int>(std::lround(L.ToPixel({x, 0.0}).x));
+    EXPECT_TRUE(Near(img.at<cv::Vec3b>(L.map_rect.y + L.map_rect.height + 2, u), figure::kBlack, 60)) << x;
+  }
+  // And no text under the legend panel's part of the bottom margin is needed: the
+  // margin right of the map stays white.
+  const cv::Rect right_of(L.map_rect.x + L.map_rect.width + 1, L.map_rect.y + L.map_rect.height + 5, 5, 20);
+  EXPECT_EQ(DarkPixels(img, right_of), 0);
+}
+
+TEST(MapFigure, TheOriginMarkerIsAtTheWorldOrigin) {
+  MapFigureInput in;
+  in.truth_path = Square(-2.0, 2.0);  // around the origin, nothing drawn on it
+  in.title = "origin";
+  const MapFigureLayout L = LayoutMapFigure(in);
+  const cv::Mat img = DrawMapFigure(in);
+  testing::MaybeDump(img, "map_figure_origin");
+  EXPECT_TRUE(Near(PixelAt(img, L, {0.0, 0.0}), figure::kOrigin, 60)) << PixelAt(img, L, {0.0, 0.0});
+  const cv::Point2d o = L.ToPixel({0.0, 0.0});
+  EXPECT_TRUE(Near(img.at<cv::Vec3b>(std::lround(o.y), std::lround(o.x) + 7), figure::kOrigin, 60));
+  EXPECT_FALSE(Near(PixelAt(img, L, {1.0, 1.0}), figure::kOrigin, 60));
+
+  in.truth_path = Square(2.0, 4.0);  // the origin is outside: no marker anywhere near (2, 2)
+  const MapFigureLayout far = LayoutMapFigure(in);
+  EXPECT_GT(far.min_x_m, 0.0);
+  const cv::Mat none = DrawMapFigure(in);
+  EXPECT_EQ(DarkPixels(none, {far.map_rect.x + 2, far.map_rect.y + far.map_rect.height - 12, 10, 10}), 0);
+}
+
+TEST(MapFigure, TwoLandmarksAtTheSameSpotGetLabelsThatDoNotOverlap) {
+  MapFigureInput in = RoomInput();
+  MapLandmark twin = in.landmarks[0];
+  twin.id = 4;
+  twin.label = "L4 landscape";
+  in.landmarks[0].label = "L3 poster";
+  in.landmarks.push_back(twin);
+  MapLandmark unnamed = twin;
+  unnamed.id = 13, unnamed.label.clear(), unnamed.truth_position_m.reset();
+  in.landmarks.push_back(unnamed);
+  const MapFigureLayout L = LayoutMapFigure(in);
+  const auto placed = PlaceLandmarkLabels(in, L);
+  ASSERT_EQ(placed.size(), 3u);
+  const cv::Point2d dot = L.ToPixel({5.0, 5.0});
+  for (size_t i = 0; i < placed.size(); ++i) {
+    EXPECT_EQ(placed[i].box & L.map_rect, placed[i].box) << i;
+    EXPECT_FALSE(placed[i].box.contains({static_cast<int>(dot.x), static_cast<int>(dot.y)})) << i;
+    for (size_t j = i + 1; j < placed.size(); ++j) EXPECT_TRUE((placed[i].box & placed[j].box).empty()) << i << j;
+  }
+  testing::MaybeDump(DrawMapFigure(in), "map_figure_labels");
+}
+
+TEST(MapFigure, AFalseLandmarkAddsALegendLine) {
+  MapFigureInput named = RoomInput();
+  named.landmarks[0].label = "L3 poster";
+  MapFigureInput both = named;
+  MapLandmark unnamed = named.landmarks[0];
+  unnamed.id = 13, unnamed.label.clear(), unnamed.position_m = {3.0, 6.0};
+  both.landmarks.push_back(unnamed);
+  // The legend panel's text reaches lower with the "L7: a false landmark" entry.
+  const auto lowest_dark_row = [](const MapFigureInput& in) {
+    const MapFigureLayout L = LayoutMapFigure(in);
+    const cv::Mat img = DrawMapFigure(in);
+    const int x0 = L.map_rect.x + L.map_rect.width + 12;
+    int lowest = -1;
+    for (int y = L.map_rect.y; y < img.rows; ++y)
+      if (DarkPixels(img, {x0, y, img.cols - x0 - 12, 1}) > 0) lowest = y;
+    return lowest;
+  };
+  EXPECT_GT(lowest_dark_row(both), lowest_dark_row(named) + 30);  // two lines of 20 px
 }
 
 TEST(MapFigure, EmptyInputGivesAValidImage) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -60,7 +61,7 @@ TEST_F(DetectOutputsTest, WritesEveryStageAndFeaturesJsonAndNoTemporaryFiles) {
   const saliency::DetectionResult result =
       saliency::FeatureDetector(saliency::DetectorOptions::Paper()).Detect(scene.bgr, &debug);
   ASSERT_GT(result.num_selected, 0);
-  WriteDetectOutputs(scene.bgr, result, debug, dir_);
+  WriteDetectOutputs(scene.bgr, result, debug, saliency::DetectorOptions::Paper(), dir_);
 
   int files = 0;
   for (const auto& entry : fs::directory_iterator(dir_)) {
@@ -77,7 +78,7 @@ TEST_F(DetectOutputsTest, WritesEveryStageAndFeaturesJsonAndNoTemporaryFiles) {
     EXPECT_GE(img.cols, scene.bgr.cols) << name;
   }
   EXPECT_EQ(cv::imread((dir_ / "fig16_panel.png").string()).cols, 3 * scene.bgr.cols);
-  EXPECT_EQ(cv::imread((dir_ / "fig14_saliency.png").string()).size(), scene.bgr.size());
+  EXPECT_EQ(cv::imread((dir_ / "fig02_candidates.png").string()).cols, 2 * scene.bgr.cols);
 
   std::ifstream in(dir_ / "features.json");
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -97,15 +98,15 @@ TEST_F(DetectOutputsTest, OverwritesAnEarlierRun) {
   saliency::DetectionDebug debug;
   const auto result =
       saliency::FeatureDetector(saliency::DetectorOptions::Paper()).Detect(scene.bgr, &debug);
-  WriteDetectOutputs(scene.bgr, result, debug, dir_);
-  WriteDetectOutputs(scene.bgr, result, debug, dir_);
+  WriteDetectOutputs(scene.bgr, result, debug, saliency::DetectorOptions::Paper(), dir_);
+  WriteDetectOutputs(scene.bgr, result, debug, saliency::DetectorOptions::Paper(), dir_);
   EXPECT_TRUE(fs::exists(dir_ / "fig16_panel.png"));
 }
 
 TEST_F(DetectOutputsTest, RefusesAnEmptyDebugAndWritesNothing) {
   const auto scene = saliency::testing::MakeSyntheticRoom({160, 120});
   const auto result = saliency::FeatureDetector(saliency::DetectorOptions{}).Detect(scene.bgr);
-  EXPECT_THROW(WriteDetectOutputs(scene.bgr, result, saliency::DetectionDebug{}, dir_),
+  EXPECT_THROW(WriteDetectOutputs(scene.bgr, result, saliency::DetectionDebug{}, saliency::DetectorOptions{}, dir_),
                std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir_));
 }
@@ -114,8 +115,35 @@ TEST_F(DetectOutputsTest, AnImageWithNoFeaturesStillWritesEveryFile) {
   const cv::Mat flat(60, 80, CV_8UC3, cv::Scalar(100, 110, 120));
   saliency::DetectionDebug debug;
   const auto result = saliency::FeatureDetector(saliency::DetectorOptions{}).Detect(flat, &debug);
-  WriteDetectOutputs(flat, result, debug, dir_);
+  WriteDetectOutputs(flat, result, debug, saliency::DetectorOptions{}, dir_);
   for (const char* name : kFiles) EXPECT_TRUE(fs::exists(dir_ / name)) << name;
+}
+
+// fig03–fig15: a caption strip with text on top, the stage map unchanged under
+// it (fig14: the saliency map in grey), a colour bar at the bottom.
+TEST_F(DetectOutputsTest, StageImagesHaveATitleStripAboveTheUnchangedMap) {
+  const auto scene = saliency::testing::MakeSyntheticRoom({320, 240});
+  saliency::DetectionDebug debug;
+  const saliency::DetectorOptions options = saliency::DetectorOptions::Paper();
+  const saliency::DetectionResult result = saliency::FeatureDetector(options).Detect(scene.bgr, &debug);
+  WriteDetectOutputs(scene.bgr, result, debug, options, dir_);
+  for (int i = 1; i <= 16; ++i) {  // fig03_hsv_h … fig15_selected
+    const cv::Mat img = cv::imread((dir_ / kFiles[i]).string(), cv::IMREAD_COLOR);
+    ASSERT_FALSE(img.empty()) << kFiles[i];
+    EXPECT_GT(img.rows, scene.bgr.rows + 40) << kFiles[i];
+    cv::Mat grey;
+    cv::cvtColor(img(cv::Rect(0, 0, img.cols, 24)), grey, cv::COLOR_BGR2GRAY);
+    EXPECT_GT(cv::countNonZero(grey < 100), 50) << kFiles[i] << ": no title text";
+  }
+  // Where the saliency map lies in fig14: its rows start under the strip.
+  const cv::Mat fig14 = cv::imread((dir_ / "fig14_saliency.png").string(), cv::IMREAD_GRAYSCALE);
+  cv::Mat expected;
+  debug.saliency.convertTo(expected, CV_8U, 255.0);
+  bool found = false;
+  for (int y = 0; y + expected.rows <= fig14.rows && !found; ++y)
+    found = cv::norm(fig14(cv::Rect(0, y, expected.cols, expected.rows)), expected, cv::NORM_INF) == 0.0;
+  EXPECT_TRUE(found) << "the saliency map is not in fig14 unchanged";
+  EXPECT_FALSE(cv::norm(fig14(cv::Rect(0, 0, expected.cols, expected.rows)), expected, cv::NORM_INF) == 0.0);
 }
 
 }  // namespace
