@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,26 @@ int RunDetect(const DetectArgs& args);
 int RunDetectEval(const CommonArgs& args);
 
 int RunScenario(const CommonArgs& args);
+
+// `salsa sweep ...` (cmd_sweep.cc).
+struct SweepRunArgs {
+  std::filesystem::path dir;          // the sweep folder (or, for RunSweepAll, a spec or a folder)
+  std::optional<int> index;           // --index I
+  std::optional<std::string> shard;   // --shard K/N
+  int jobs = 1;                       // -j J
+  bool keep_all = false;              // --keep all
+};
+int RunSweepPlan(const std::filesystem::path& spec, const std::filesystem::path& out_dir);
+int RunSweepRun(const SweepRunArgs& args);
+int RunSweepMerge(const std::filesystem::path& dir);
+// SPEC --out DIR (plan, run, merge) or a planned DIR (run, merge).
+int RunSweepAll(const SweepRunArgs& args, const std::filesystem::path& out_dir);
+
+struct SweepCompareArgs {
+  std::filesystem::path base, candidate, out_dir;
+  std::vector<std::string> metrics;
+  std::vector<std::string> tolerances;  // METRIC=x
+};
+int RunSweepCompare(const SweepCompareArgs& args);
 
 }  // namespace salsa::harness

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <opencv2/core/utility.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -32,12 +33,27 @@ std::string OneLine(std::string s) {
 }
 
 std::string MetricList() {
-  std::string s = "Metric names for thresholds:";
-  int col = 0;
-  for (const auto& m : h::KnownMetricNames()) {
-    s += (col++ % 3 == 0 ? "\n  " : "  ") + m;
+  std::size_t width = 0;
+  for (const auto& m : h::KnownMetrics()) width = std::max(width, m.name.size());
+  std::string s = "Metrics of report.json, for thresholds (nan, written null, when undefined for the run):";
+  for (const auto& m : h::KnownMetrics()) {
+    s += "\n  " + m.name + std::string(width + 2 - m.name.size(), ' ') + m.meaning;
   }
   return s;
+}
+
+// CLI11's usage errors as one line in salsa's style: "salsa: <what>; see ...".
+int UsageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  std::string what = OneLine(e.what());
+  std::string command;
+  for (const CLI::App* sub : app.get_subcommands()) command = sub->get_name();
+  if (command.empty() && argc > 1 && argv[1][0] != '-') {
+    what = std::string("unknown command '") + argv[1] +
+           "' (commands: run, record, render, detect, detect-eval, sweep)";
+  }
+  const std::string help = command.empty() ? "salsa --help" : "salsa " + command + " --help";
+  std::fprintf(stderr, "salsa: %s; see '%s'\n", what.c_str(), help.c_str());
+  return h::kExitBadInput;
 }
 
 void AddCommon(CLI::App* cmd, h::CommonArgs* a, std::vector<std::string>* sets, const char* what) {
@@ -57,7 +73,6 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("salsa ") + h::Version());
   app.require_subcommand(1);
   app.fallthrough(false);
-  app.option_defaults()->always_capture_default();
 
   h::CommonArgs run_args, record_args, eval_args;
   std::vector<std::string> run_sets, record_sets, eval_sets, render_sets, detect_sets;
@@ -65,7 +80,8 @@ int main(int argc, char** argv) {
   h::DetectArgs detect_args;
 
   CLI::App* run = app.add_subcommand(
-      "run", "run a scenario end to end and score it; writes report.json, logs, maps, figures, junit.xml");
+      "run", "run a scenario end to end and score it; writes report.json, junit.xml, trajectories (TUM),\n"
+      "measurement CSVs, occupancy maps and figures");
   AddCommon(run, &run_args, &run_sets, "run");
   run->footer(MetricList());
 
@@ -90,11 +106,61 @@ int main(int argc, char** argv) {
       "detect-eval", "score the detector on the scenario's camera frames against the truth masks, with baselines");
   AddCommon(eval, &eval_args, &eval_sets, "detect-eval");
 
+  // salsa sweep: SPEC --out DIR or DIR (all in one), or plan / run / merge / compare.
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "trials over seeds x scenarios x options, statistics and gates, A/B comparison");
+  sweep->require_subcommand(0, 1);
+  h::SweepRunArgs sweep_all;
+  std::string sweep_all_out, sweep_keep = "report";
+  auto add_run_opts = [&](CLI::App* c, h::SweepRunArgs* a, std::string* keep) {
+    c->add_option("--index", a->index, "run only trial I (0-based)");
+    c->add_option("--shard", a->shard, "run trials i with i mod N == K (K/N, 0-based)");
+    c->add_option("-j,--jobs", a->jobs, "trial processes at once (default 1)");
+    c->add_option("--keep", *keep, "report (default: report.json, nees_pose.csv, log.txt) or all (every output)")
+        ->check(CLI::IsMember({"report", "all"}));
+  };
+  sweep->add_option("SPEC_OR_DIR", sweep_all.dir, "a sweep spec (plan, run, merge) or a planned folder (run, merge)");
+  sweep->add_option("--out", sweep_all_out, "the sweep folder for a spec (default runs/<spec>-sweep)");
+  add_run_opts(sweep, &sweep_all, &sweep_keep);
+  sweep->footer(
+      "Without --index/--shard a run takes its trials from SALSA_TRIAL_INDEX, SLURM_ARRAY_TASK_ID,\n"
+      "JOB_COMPLETION_INDEX, AWS_BATCH_JOB_ARRAY_INDEX, CI_NODE_INDEX/CI_NODE_TOTAL or\n"
+      "GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS, in that order; else it runs them all.\n"
+      "Exit codes: merge 0 every gate holds, 1 a gate missed or a trial failed; run 0 every trial\n"
+      "completed, 1 a trial failed; compare 1 when a metric is worse beyond its tolerance (p < 0.05).");
+  std::string plan_spec, plan_out;
+  CLI::App* sweep_plan = sweep->add_subcommand("plan", "write DIR/plan.json: every trial, in a fixed order, with a stable id");
+  sweep_plan->add_option("SPEC", plan_spec, "sweep spec (YAML)")->required();
+  sweep_plan->add_option("--out", plan_out, "the sweep folder (default runs/<spec>-sweep)");
+  h::SweepRunArgs run_sweep;
+  std::string run_keep = "report";
+  CLI::App* sweep_run = sweep->add_subcommand("run", "run the plan's trials (all, one, or a shard); resumes");
+  sweep_run->add_option("DIR", run_sweep.dir, "a planned sweep folder")->required();
+  add_run_opts(sweep_run, &run_sweep, &run_keep);
+  std::string merge_dir;
+  CLI::App* sweep_merge = sweep->add_subcommand(
+      "merge", "trials.csv, summary.json (statistics with intervals), junit.xml (the gates)");
+  sweep_merge->add_option("DIR", merge_dir, "a sweep folder")->required();
+  h::SweepCompareArgs cmp;
+  CLI::App* sweep_compare = sweep->add_subcommand(
+      "compare", "pair two sweeps' trials: median difference, Wilcoxon p, better / worse / no change");
+  sweep_compare->add_option("BASE_DIR", cmp.base, "the baseline sweep folder")->required();
+  sweep_compare->add_option("NEW_DIR", cmp.candidate, "the new sweep folder")->required();
+  sweep_compare->add_option("--metric", cmp.metrics, "a metric to compare (repeatable)");
+  sweep_compare->add_option("--tolerance", cmp.tolerances, "METRIC=x: a change within x is no change (repeatable)");
+  sweep_compare->add_option("--out", cmp.out_dir, "where compare.json and compare.md go (default NEW_DIR)");
+
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);  // prints help, version or the error
-    return code == 0 ? h::kExitPassed : h::kExitBadInput;
+    if (e.get_exit_code() == 0) return app.exit(e);
+    return UsageError(app, e, argc, argv);
   }
 
   h::InstallInterruptHandler();
@@ -114,6 +180,18 @@ int main(int argc, char** argv) {
     if (*detect) {
       detect_args.overrides = ParseSets(detect_sets);
       return h::RunDetect(detect_args);
+    }
+    if (*sweep) {
+      if (*sweep_plan) return h::RunSweepPlan(plan_spec, plan_out);
+      if (*sweep_run) {
+        run_sweep.keep_all = run_keep == "all";
+        return h::RunSweepRun(run_sweep);
+      }
+      if (*sweep_merge) return h::RunSweepMerge(merge_dir);
+      if (*sweep_compare) return h::RunSweepCompare(cmp);
+      if (sweep_all.dir.empty()) throw h::InputError("sweep: give a spec or a sweep folder (see salsa sweep --help)");
+      sweep_all.keep_all = sweep_keep == "all";
+      return h::RunSweepAll(sweep_all, sweep_all_out);
     }
     if (*eval) {
       eval_args.overrides = ParseSets(eval_sets);

@@ -7,6 +7,7 @@
 #include "harness/io/number_format.h"
 #include "harness/io/ros_map_writer.h"
 #include "harness/io/tum_writer.h"
+#include "harness/metrics/consistency.h"
 #include "harness/run_figures.h"
 
 namespace salsa::harness {
@@ -92,6 +93,11 @@ void WriteRunOutputs(const OutputDir& out, const Scenario& sc, const sim::World&
                     l.truth_object, err});
   }
   out.WriteText("landmarks.csv", FormatLandmarksCsv(rows));
+  std::vector<NeesRow> nees;
+  for (std::size_t i = 0; i < data.truth.size(); ++i) {
+    nees.push_back({data.t_s[i], PoseNees(data.truth[i], data.estimate[i], data.estimate_cov[i])});
+  }
+  out.WriteText("nees_pose.csv", FormatNeesCsv(nees));
   WriteLoopClosures(out, data);
   WriteRunFigures(out, sc, world, data, s);
 }

@@ -11,7 +11,13 @@ namespace salsa::harness {
 sim::World LoadWorld(const Scenario& sc, bool check_path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(sc.scene_path, ec)) {
-    throw InputError(sc.file.string() + ": scene: no such scene file " + sc.scene_path.string());
+    // The path as tried, absolute: a scenario copied elsewhere keeps its
+    // relative `scene:`, which then points beside the copy.
+    const std::filesystem::path tried = std::filesystem::absolute(sc.scene_path, ec);
+    throw InputError(sc.file.string() + ": scene: no such scene file " +
+                     (ec ? sc.scene_path : tried).string() +
+                     " (`scene:` is relative to the scenario file; a copied scenario must point "
+                     "at its scene, e.g. with an absolute path)");
   }
   try {
     sim::World world = sim::World::Load(sc.scene_path, {sc.camera, sc.laser});

@@ -8,6 +8,7 @@ salsa_tests(test_sim tests/sim salsa_sim)
 salsa_tests(test_harness_metrics tests/harness/metrics salsa_harness_metrics)
 salsa_tests(test_harness_io tests/harness/io salsa_harness_io)
 salsa_tests(test_harness_figures tests/harness/figures salsa_harness_figures)
+salsa_tests(test_harness_stats tests/harness/stats salsa_harness_stats)
 salsa_tests(test_harness tests/harness salsa_harness)
 
 if(SALSA_BUILD_BENCH)
@@ -28,6 +29,8 @@ endif()
 # Empty today: every shipped scenario meets its thresholds.
 set(SALSA_ACCURACY_PENDING)
 file(GLOB_RECURSE salsa_scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.yaml)
+# scenes/sweeps/ holds sweep specs, not scenarios (see the sweep tests below).
+list(FILTER salsa_scenarios EXCLUDE REGEX "/scenes/sweeps/")
 foreach(scenario ${salsa_scenarios})
   get_filename_component(name ${scenario} NAME_WE)
   get_filename_component(scene_dir ${scenario} DIRECTORY)

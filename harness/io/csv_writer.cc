@@ -53,6 +53,12 @@ std::string FormatLandmarksCsv(const std::vector<LandmarkRow>& rows) {
   return out;
 }
 
+std::string FormatNeesCsv(const std::vector<NeesRow>& rows) {
+  std::string out = "t_s,nees_pose\n";
+  for (const NeesRow& r : rows) out += N(r.t_s) + "," + N(r.nees_pose) + "\n";
+  return out;
+}
+
 void WriteOdometryCsv(const std::filesystem::path& path, const std::vector<OdometryRow>& rows) {
   WriteFileAtomically(path, FormatOdometryCsv(rows));
 }

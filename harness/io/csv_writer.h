@@ -65,6 +65,15 @@ std::string FormatOdometryCsv(const std::vector<OdometryRow>& rows);
 std::string FormatObservationsCsv(const std::vector<ObservationRow>& rows);
 std::string FormatLandmarksCsv(const std::vector<LandmarkRow>& rows);
 
+// nees_pose.csv: t_s,nees_pose — the pose NEES of every tick (consistency.h;
+// inf when the covariance is not positive definite), for Monte-Carlo ANEES
+// over the trials of a sweep.
+struct NeesRow {
+  double t_s = 0.0;
+  double nees_pose = 0.0;
+};
+std::string FormatNeesCsv(const std::vector<NeesRow>& rows);
+
 // Each writes its Format* atomically; throws std::runtime_error naming `path`.
 void WriteOdometryCsv(const std::filesystem::path& path, const std::vector<OdometryRow>& rows);
 void WriteObservationsCsv(const std::filesystem::path& path, const std::vector<ObservationRow>& rows);

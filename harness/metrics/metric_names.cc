@@ -4,78 +4,148 @@
 
 namespace salsa::harness {
 
-const std::vector<std::string>& KnownMetricNames() {
-  static const std::vector<std::string> kNames = {
+const std::vector<MetricInfo>& KnownMetrics() {
+  static const std::vector<MetricInfo> kMetrics = {
       // SLAM trajectory against truth (trajectory_metrics.h).
-      "final_position_error_m",
-      "final_heading_error_deg",
-      "ate_rmse_m",
-      "ate_aligned_rmse_m",
-      "rpe_trans_per_m",
-      "max_position_error_m",
+      {"final_position_error_m",
+       "SLAM: distance between estimated and true position at the end of the path"},
+      {"final_heading_error_deg",
+       "SLAM: |estimated - true heading| at the end of the path"},
+      {"ate_rmse_m",
+       "SLAM: RMS position error over the whole run (filtered track, no alignment)"},
+      {"ate_aligned_rmse_m",
+       "SLAM: ATE after the best rigid 2-D alignment of estimate to truth"},
+      {"rpe_trans_per_m",
+       "SLAM: mean translation drift per metre travelled (1 m windows)"},
+      {"max_position_error_m",
+       "SLAM: largest position error at any time"},
       // Dead-reckoned odometry against truth, the baseline SLAM must beat.
-      "odometry_ate_rmse_m",
-      "odometry_ate_aligned_rmse_m",
-      "odometry_rpe_trans_per_m",
-      "odometry_final_position_error_m",
-      "odometry_final_heading_error_deg",
-      "odometry_max_position_error_m",
+      {"odometry_ate_rmse_m",
+       "dead reckoning (odometry only): RMS position error"},
+      {"odometry_ate_aligned_rmse_m",
+       "dead reckoning: ATE after rigid alignment"},
+      {"odometry_rpe_trans_per_m",
+       "dead reckoning: translation drift per metre"},
+      {"odometry_final_position_error_m",
+       "dead reckoning: position error at the end of the path"},
+      {"odometry_final_heading_error_deg",
+       "dead reckoning: heading error at the end of the path"},
+      {"odometry_max_position_error_m",
+       "dead reckoning: largest position error"},
       // The RTS-smoothed trajectory (the one the smoothed map is built from).
-      "smoothed_ate_rmse_m",
-      "smoothed_ate_aligned_rmse_m",
-      "smoothed_rpe_trans_per_m",
-      "smoothed_final_position_error_m",
-      "smoothed_final_heading_error_deg",
-      "smoothed_max_position_error_m",
+      {"smoothed_ate_rmse_m",
+       "RTS-smoothed track: RMS position error"},
+      {"smoothed_ate_aligned_rmse_m",
+       "smoothed track: ATE after rigid alignment"},
+      {"smoothed_rpe_trans_per_m",
+       "smoothed track: translation drift per metre"},
+      {"smoothed_final_position_error_m",
+       "smoothed track: position error at the end"},
+      {"smoothed_final_heading_error_deg",
+       "smoothed track: heading error at the end"},
+      {"smoothed_max_position_error_m",
+       "smoothed track: largest position error"},
       // The filter's estimate of the odometry's systematic errors at the end of the
       // run (slam.ekf.estimate_odometry_bias; nan when off): compare with the
       // scenario's odometry.scale_error and odometry.heading_drift_rad_per_m.
-      "estimated_scale_error",
-      "estimated_heading_drift_rad_per_m",
+      {"estimated_scale_error",
+       "the filter's final estimate of the odometry scale error (nan when not estimated)"},
+      {"estimated_heading_drift_rad_per_m",
+       "the filter's final estimate of the odometry heading drift (nan when not estimated)"},
       // Landmarks (landmark_metrics.h).
-      "landmarks_mapped",
-      "objects_mapped",
-      "duplicate_landmarks",
-      "false_landmarks",
-      "landmark_rmse_m",
-      "loop_closures",
+      {"landmarks_mapped",
+       "landmarks in the final map"},
+      {"objects_mapped",
+       "distinct true feature objects at least one landmark stands for"},
+      {"duplicate_landmarks",
+       "extra landmarks for an object already mapped"},
+      {"false_landmarks",
+       "landmarks whose observations were mostly on no feature object"},
+      {"landmark_rmse_m",
+       "RMS distance of landmarks from their true objects (false landmarks excluded)"},
+      {"loop_closures",
+       "re-associations with a landmark last seen long ago (slam.loop_min_travel_m)"},
       // Data association (association_metrics.h).
-      "correct_associations",
-      "association_errors",
-      "unassociated_observations",
+      {"correct_associations",
+       "observations associated with the landmark of the object they saw"},
+      {"association_errors",
+       "observations associated with a landmark that stands for another object"},
+      {"unassociated_observations",
+       "observations the filter did not use (gated out or ambiguous)"},
       // Detection (detection_metrics.h).
-      "detection_precision",
-      "detection_recall",
-      "features_per_frame",
+      {"detection_precision",
+       "share of detected features lying on a true feature object"},
+      {"detection_recall",
+       "share of visible feature objects (large enough, mostly in view) detected"},
+      {"features_per_frame",
+       "detected salient features per camera frame"},
       // Stereo measurements (stereo_metrics.h).
-      "stereo_range_mean_error_m",
-      "stereo_range_rmse_m",
-      "stereo_range_within_2sigma_frac",
-      "stereo_bearing_mean_error_deg",
-      "stereo_bearing_rmse_deg",
-      "stereo_bearing_within_2sigma_frac",
+      {"stereo_range_mean_error_m",
+       "stereo: mean signed range error (bias) against the true object"},
+      {"stereo_range_rmse_m",
+       "stereo: RMS range error"},
+      {"stereo_range_within_2sigma_frac",
+       "stereo: share of range errors inside the measurement's 2 sigma"},
+      {"stereo_bearing_mean_error_deg",
+       "stereo: mean signed bearing error (bias)"},
+      {"stereo_bearing_rmse_deg",
+       "stereo: RMS bearing error"},
+      {"stereo_bearing_within_2sigma_frac",
+       "stereo: share of bearing errors inside 2 sigma"},
       // Occupancy maps (map_metrics.h).
-      "map_occupied_precision",
-      "map_occupied_recall",
-      "smoothed_map_occupied_precision",
-      "smoothed_map_occupied_recall",
-      "odometry_map_occupied_precision",
-      "odometry_map_occupied_recall",
-      "map_doubled_wall",
-      "smoothed_map_doubled_wall",
-      "odometry_map_doubled_wall",
+      {"map_occupied_precision",
+       "online grid: share of occupied cells within a cell of a true wall"},
+      {"map_occupied_recall",
+       "online grid: share of true wall cells with an occupied cell within one cell"},
+      {"smoothed_map_occupied_precision",
+       "grid rebuilt on the smoothed track: occupied-cell precision"},
+      {"smoothed_map_occupied_recall",
+       "grid rebuilt on the smoothed track: occupied-cell recall"},
+      {"odometry_map_occupied_precision",
+       "grid built on dead reckoning: occupied-cell precision"},
+      {"odometry_map_occupied_recall",
+       "grid built on dead reckoning: occupied-cell recall"},
+      {"map_doubled_wall",
+       "online grid: share of wall cells drawn a second time beside the true wall"},
+      {"smoothed_map_doubled_wall",
+       "smoothed grid: share of wall cells drawn twice"},
+      {"odometry_map_doubled_wall",
+       "dead-reckoning grid: share of wall cells drawn twice"},
       // Filter consistency (consistency.h).
-      "nees_pose_mean",
-      "nees_pose_in_bounds_frac",
+      {"nees_pose_mean",
+       "mean pose NEES (normalised estimation error squared); 3 when consistent"},
+      {"nees_pose_in_bounds_frac",
+       "share of steps whose pose NEES is inside its 95 % chi-square bounds"},
       // Timing.
-      "real_time_factor",
+      {"real_time_factor",
+       "timing: simulated seconds per wall-clock second (varies between runs)"},
   };
+  return kMetrics;
+}
+
+const std::vector<std::string>& KnownMetricNames() {
+  static const std::vector<std::string> kNames = [] {
+    std::vector<std::string> names;
+    for (const auto& m : KnownMetrics()) names.push_back(m.name);
+    return names;
+  }();
   return kNames;
 }
 
 bool IsKnownMetric(std::string_view name) {
   const auto& names = KnownMetricNames();
   return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+bool MetricHigherIsBetter(std::string_view name) {
+  static const std::vector<std::string_view> kHigher = {
+      "objects_mapped", "loop_closures", "correct_associations", "detection_precision",
+      "detection_recall", "features_per_frame", "stereo_range_within_2sigma_frac",
+      "stereo_bearing_within_2sigma_frac", "map_occupied_precision", "map_occupied_recall",
+      "smoothed_map_occupied_precision", "smoothed_map_occupied_recall",
+      "odometry_map_occupied_precision", "odometry_map_occupied_recall", "nees_pose_in_bounds_frac",
+      "real_time_factor"};
+  return std::find(kHigher.begin(), kHigher.end(), name) != kHigher.end();
 }
 
 const std::vector<std::string>& TimingMetricNames() {

@@ -147,6 +147,7 @@ TEST(Scenario, EveryShippedScenarioLoads) {
   int n = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(SALSA_SOURCE_DIR "/scenes")) {
     if (e.path().extension() != ".yaml") continue;
+    if (e.path().parent_path().filename() == "sweeps") continue;  // sweep specs (sweep_spec_test.cc)
     SCOPED_TRACE(e.path().string());
     const Scenario s = LoadScenario(e.path());
     EXPECT_TRUE(std::filesystem::is_regular_file(s.scene_path)) << s.scene_path;

@@ -18,6 +18,15 @@ TEST(MetricNames, AreUniqueAndCarryTheDesignNames) {
   EXPECT_FALSE(IsKnownMetric("ate_rmse"));
 }
 
+TEST(MetricNames, EveryMetricSaysWhatItMeansOnOneLine) {
+  ASSERT_EQ(KnownMetrics().size(), KnownMetricNames().size());
+  for (const auto& m : KnownMetrics()) {
+    EXPECT_GE(m.meaning.size(), 10u) << m.name;
+    EXPECT_EQ(m.meaning.find('\n'), std::string::npos) << m.name;
+    EXPECT_LE(m.name.size() + m.meaning.size(), 120u) << m.name << ": too long for one help line";
+  }
+}
+
 TEST(MetricNames, TimingMetricsAreKnownMetrics) {
   for (const auto& n : TimingMetricNames()) EXPECT_TRUE(IsKnownMetric(n)) << n;
   EXPECT_TRUE(IsTimingMetric("real_time_factor"));

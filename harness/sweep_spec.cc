@@ -1,0 +1,291 @@
+#include "harness/sweep_spec.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <sstream>
+
+#include "harness/errors.h"
+#include "harness/metrics/metric_names.h"
+#include "harness/scenario.h"
+
+namespace salsa::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Flow(const YAML::Node& node) {
+  YAML::Emitter e;
+  e.SetSeqFormat(YAML::Flow);
+  e.SetMapFormat(YAML::Flow);
+  e << node;
+  return e.c_str();
+}
+
+class SpecReader {
+ public:
+  explicit SpecReader(fs::path file) : file_(std::move(file)) {}
+
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
+    throw InputError(file_.string() + ": " + key + ": " + what);
+  }
+
+  std::uint64_t Seed(const std::string& text, const std::string& where) const {
+    std::size_t used = 0;
+    unsigned long long v = 0;
+    try {
+      if (text.empty() || text[0] == '-' || text[0] == '+') throw std::invalid_argument(text);
+      v = std::stoull(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != text.size()) {
+      throw InputError(where + ": '" + text + "' is not a seed (a non-negative integer)");
+    }
+    return v;
+  }
+
+  const fs::path& file() const { return file_; }
+
+ private:
+  fs::path file_;
+};
+
+std::vector<fs::path> ReadScenarios(const YAML::Node& n, const SpecReader& r) {
+  if (!n.IsDefined()) r.Fail("scenarios", "is required (a list of scenario files, relative to the spec)");
+  if (!n.IsSequence() || n.size() == 0) r.Fail("scenarios", "must be a non-empty list of scenario files");
+  std::vector<fs::path> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar() || n[i].Scalar().empty()) {
+      r.Fail(fmt::format("scenarios[{}]", i), "must be a file name");
+    }
+    const fs::path p = (r.file().parent_path() / n[i].Scalar()).lexically_normal();
+    if (std::find(out.begin(), out.end(), p) != out.end()) {
+      r.Fail(fmt::format("scenarios[{}]", i), "'" + n[i].Scalar() + "' is listed twice");
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<SweepAxis> ReadGrid(const YAML::Node& n, const SpecReader& r) {
+  std::vector<SweepAxis> out;
+  if (!n.IsDefined()) return out;
+  if (!n.IsMap()) r.Fail("grid", "must be a mapping of scenario keys to lists of values");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.Scalar();
+    if (!kv.second.IsSequence() || kv.second.size() == 0) {
+      r.Fail("grid." + key, "must be a non-empty list of values");
+    }
+    SweepAxis axis{ParseOverride(key + "=0").dotted_key, {}};
+    for (const auto& v : kv.second) axis.values.push_back(Flow(v));
+    out.push_back(std::move(axis));
+  }
+  return out;
+}
+
+std::vector<Override> ReadSet(const YAML::Node& n, const SpecReader& r) {
+  std::vector<Override> out;
+  if (!n.IsDefined()) return out;
+  if (!n.IsMap()) r.Fail("set", "must be a mapping of scenario keys to values");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.Scalar();
+    if (key == "seed") r.Fail("set.seed", "the seed is the sweep's `seeds:`, not a set value");
+    out.push_back({ParseOverride(key + "=0").dotted_key, Flow(kv.second)});
+  }
+  return out;
+}
+
+double Bound(const YAML::Node& n, const std::string& key, const SpecReader& r) {
+  double v = 0;
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    r.Fail(key, "must be a number");
+  }
+  if (!std::isfinite(v)) r.Fail(key, "must be a finite number");
+  return v;
+}
+
+// {max: v} and/or {min: v}.
+void ReadBounds(const YAML::Node& n, const std::string& key, SweepGate* g, const SpecReader& r) {
+  if (!n.IsMap() || n.size() == 0) r.Fail(key, "must be {max: v} and/or {min: v}");
+  for (const auto& kv : n) {
+    const std::string b = kv.first.Scalar();
+    if (b == "max") {
+      g->max = Bound(kv.second, key + ".max", r);
+    } else if (b == "min") {
+      g->min = Bound(kv.second, key + ".min", r);
+    } else {
+      r.Fail(key + "." + b, "unknown bound (max or min)");
+    }
+  }
+  if (g->min && g->max && *g->min > *g->max) r.Fail(key, "min is above max");
+}
+
+std::vector<SweepGate> ReadGates(const YAML::Node& n, const SpecReader& r) {
+  std::vector<SweepGate> out;
+  if (!n.IsDefined()) return out;
+  if (!n.IsMap()) r.Fail("gates", "must be a mapping of metrics to statistics and bounds");
+  for (const auto& kv : n) {
+    const std::string metric = kv.first.Scalar();
+    const std::string key = "gates." + metric;
+    if (metric == "pass_rate") {
+      SweepGate g{metric, "rate", {}, {}};
+      ReadBounds(kv.second, key, &g, r);
+      if ((g.min && (*g.min < 0 || *g.min > 1)) || (g.max && (*g.max < 0 || *g.max > 1))) {
+        r.Fail(key, "a rate bound must be in [0, 1]");
+      }
+      out.push_back(g);
+      continue;
+    }
+    if (metric == "anees_pose") {
+      const YAML::Node w = kv.second.IsMap() ? kv.second["within_chi2_95"] : YAML::Node();
+      if (!kv.second.IsMap() || kv.second.size() != 1 || !w.IsDefined() || !w.IsScalar() ||
+          w.Scalar() != "true") {
+        r.Fail(key, "must be {within_chi2_95: true}");
+      }
+      out.push_back({metric, "within_chi2_95", {}, {}});
+      continue;
+    }
+    if (!IsKnownMetric(metric)) r.Fail(key, "unknown metric (see `salsa run --help`)");
+    if (!kv.second.IsMap() || kv.second.size() == 0) {
+      r.Fail(key, "must map statistics (mean, median, p10, p90, min, max, sd) to bounds");
+    }
+    for (const auto& s : kv.second) {
+      const std::string stat = s.first.Scalar();
+      const auto* end = std::end(kGateStatistics);
+      if (std::find_if(std::begin(kGateStatistics), end, [&](const char* k) { return stat == k; }) == end) {
+        r.Fail(key + "." + stat, "unknown statistic (mean, median, p10, p90, min, max, sd)");
+      }
+      SweepGate g{metric, stat, {}, {}};
+      ReadBounds(s.second, key + "." + stat, &g, r);
+      out.push_back(g);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string SweepGate::Name() const {
+  if (statistic == "rate") return metric;
+  return metric + "." + statistic;
+}
+
+std::vector<std::uint64_t> ParseSeedRange(const std::string& text, const std::string& where) {
+  SpecReader r("");
+  YAML::Node n;
+  try {
+    n = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(where + ": '" + text + "' is not a seed list (" + e.msg + ")");
+  }
+  std::vector<std::uint64_t> out;
+  auto add = [&](std::uint64_t s) {
+    if (std::find(out.begin(), out.end(), s) != out.end()) {
+      throw InputError(fmt::format("{}: seed {} is listed twice", where, s));
+    }
+    out.push_back(s);
+    if (out.size() > kMaxSweepSeeds) throw InputError(fmt::format("{}: more than {} seeds", where, kMaxSweepSeeds));
+  };
+  auto add_item = [&](const std::string& item) {
+    const auto dash = item.find('-', 1);
+    if (dash == std::string::npos) {
+      add(r.Seed(item, where));
+      return;
+    }
+    const std::uint64_t a = r.Seed(item.substr(0, dash), where), b = r.Seed(item.substr(dash + 1), where);
+    if (b < a) throw InputError(where + ": '" + item + "' is an empty range (the first seed is above the last)");
+    if (b - a >= kMaxSweepSeeds) throw InputError(fmt::format("{}: more than {} seeds", where, kMaxSweepSeeds));
+    for (std::uint64_t s = a; s <= b; ++s) add(s);
+  };
+  if (n.IsScalar()) {
+    add_item(n.Scalar());
+  } else if (n.IsSequence() && n.size() > 0) {
+    for (const auto& item : n) {
+      if (!item.IsScalar()) throw InputError(where + ": a list of seeds holds integers or 'a-b' ranges");
+      add_item(item.Scalar());
+    }
+  } else {
+    throw InputError(where + ": must be a seed, a range 'a-b' or a list of them");
+  }
+  return out;
+}
+
+SweepSpec ParseSweepSpec(const std::string& yaml_text, const fs::path& file) {
+  const SpecReader r(file);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file.string() + ": not valid YAML: " + e.what());
+  }
+  if (!root.IsMap()) throw InputError(file.string() + ": a sweep spec is a mapping (scenarios:, seeds:, ...)");
+  static const std::set<std::string> kKeys = {"scenarios", "seeds", "grid", "set", "gates", "generated"};
+  for (const auto& kv : root) {
+    if (!kv.first.IsScalar() || !kKeys.count(kv.first.Scalar())) {
+      r.Fail(kv.first.IsScalar() ? kv.first.Scalar() : "<key>",
+             "unknown key (scenarios, seeds, grid, set, gates)");
+    }
+  }
+  if (root["generated"].IsDefined()) {
+    r.Fail("generated", "needs `salsa generate`, which this version does not have yet");
+  }
+  SweepSpec spec;
+  spec.file = file;
+  spec.scenarios = ReadScenarios(root["scenarios"], r);
+  const YAML::Node seeds = root["seeds"];
+  if (!seeds.IsDefined()) r.Fail("seeds", "is required (e.g. seeds: 1-20)");
+  spec.seeds = ParseSeedRange(Flow(seeds), file.string() + ": seeds");
+  spec.grid = ReadGrid(root["grid"], r);
+  spec.set = ReadSet(root["set"], r);
+  spec.gates = ReadGates(root["gates"], r);
+
+  std::uint64_t trials = spec.scenarios.size() * spec.seeds.size();
+  for (const auto& axis : spec.grid) {
+    trials *= axis.values.size();
+    if (trials > kMaxSweepTrials) r.Fail("grid", fmt::format("plans more than {} trials", kMaxSweepTrials));
+  }
+  if (trials > kMaxSweepTrials) r.Fail("seeds", fmt::format("plans more than {} trials", kMaxSweepTrials));
+  return spec;
+}
+
+SweepSpec LoadSweepSpec(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": no such sweep spec file");
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (!in) throw InputError(file.string() + ": cannot read the sweep spec");
+  SweepSpec spec = ParseSweepSpec(ss.str(), file);
+  // Every scenario loads with the overrides of every variant: a bad key fails
+  // now, with the spec named, not in the middle of the sweep.
+  for (const auto& sc : spec.scenarios) {
+    std::vector<Override> o = spec.set;
+    for (const auto& axis : spec.grid) {
+      for (const auto& v : axis.values) {
+        std::vector<Override> with = o;
+        with.push_back({axis.dotted_key, v});
+        try {
+          LoadScenario(sc, with);
+        } catch (const InputError& e) {
+          throw InputError(file.string() + ": grid." + axis.dotted_key + "=" + v + ": " + e.what());
+        }
+      }
+    }
+    try {
+      LoadScenario(sc, o);
+    } catch (const InputError& e) {
+      throw InputError(file.string() + ": " + e.what());
+    }
+  }
+  return spec;
+}
+
+}  // namespace salsa::harness
