@@ -15,10 +15,13 @@ CommandResult RunSalsa(const std::string& args, const std::filesystem::path& cwd
 
 CommandResult RunSalsaWithPrefix(const std::string& prefix, const std::string& args,
                                  const std::filesystem::path& cwd) {
-  const std::string cmd = "cd '" + cwd.string() + "' && CI=1 " + prefix + " '" SALSA_BINARY_DIR
-                          "/harness/salsa' " + args + " 2>&1";
+  return RunShell("cd '" + cwd.string() + "' && CI=1 " + prefix + " '" SALSA_BINARY_DIR
+                  "/harness/salsa' " + args + " 2>&1");
+}
+
+CommandResult RunShell(const std::string& command) {
   CommandResult r;
-  FILE* p = popen(cmd.c_str(), "r");
+  FILE* p = popen(command.c_str(), "r");
   if (!p) return r;
   std::array<char, 4096> buf;
   while (size_t n = fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);

@@ -11,6 +11,10 @@ struct CommandResult {
   std::string out;  // stdout and stderr together
 };
 
+// Runs a shell command line; `out` is what it printed on stdout (append
+// 2>&1 to the command for stderr too).
+CommandResult RunShell(const std::string& command);
+
 // Runs `salsa <args>` (args already shell-quoted) with CI=1, in `cwd`.
 CommandResult RunSalsa(const std::string& args, const std::filesystem::path& cwd);
 // The same with a command prefix, e.g. "timeout -s INT 5".
