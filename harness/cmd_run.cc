@@ -8,6 +8,7 @@
 #include "harness/errors.h"
 #include "harness/io/junit_writer.h"
 #include "harness/io/report_json.h"
+#include "harness/run_html.h"
 #include "harness/io/summary_table.h"
 #include "harness/metrics/metric_names.h"
 #include "harness/output_dir.h"
@@ -60,6 +61,7 @@ int RunScenario(const CommonArgs& args) {
   WriteRunOutputs(out, sc, world, data, scores);
   out.WriteText("junit.xml", FormatJunitXml(sc.name, report.metrics, sc.thresholds, report.failures));
   out.WriteJson("report.json", ReportJson(report, sc, world, true));
+  WriteRunIndexHtml(out.path(), sc.thresholds);
 
   std::printf("%s", FormatSummaryTable(report.metrics, sc.thresholds, KnownMetricNames()).c_str());
   const auto& t = data.times;

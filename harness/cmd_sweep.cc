@@ -34,8 +34,12 @@ SweepPlan PlanInto(const fs::path& spec_file, const fs::path& dir) {
   return plan;
 }
 
-int Run(const fs::path& dir, const SweepPlan& plan, const SweepRunArgs& args) {
-  const TrialSelection sel = SelectTrials(static_cast<int>(plan.trials.size()), args.index, args.shard);
+// `engine_env`: whether an engine's index variables choose the trials (sweep
+// run) or not (the all-in-one local form, which runs every trial).
+int Run(const fs::path& dir, const SweepPlan& plan, const SweepRunArgs& args, bool engine_env) {
+  const EnvLookup no_env = [](const char*) -> std::optional<std::string> { return std::nullopt; };
+  const TrialSelection sel = SelectTrials(static_cast<int>(plan.trials.size()), args.index, args.shard,
+                                          engine_env ? EnvLookup(ProcessEnv) : no_env);
   if (args.jobs < 1) throw InputError(fmt::format("-j {}: must be at least 1", args.jobs));
   std::printf("sweep run: %zu of %zu trials selected (%s), -j %d\n", sel.indices.size(), plan.trials.size(),
               sel.source.c_str(), args.jobs);
@@ -58,7 +62,7 @@ int RunSweepPlan(const fs::path& spec, const fs::path& out_dir) {
   return kExitPassed;
 }
 
-int RunSweepRun(const SweepRunArgs& args) { return Run(args.dir, ReadPlan(args.dir), args); }
+int RunSweepRun(const SweepRunArgs& args) { return Run(args.dir, ReadPlan(args.dir), args, true); }
 
 int RunSweepMerge(const fs::path& dir) { return MergeSweep(dir).exit_code; }
 
@@ -75,7 +79,7 @@ int RunSweepAll(const SweepRunArgs& args, const fs::path& out_dir) {
     std::printf("sweep plan: %zu trials, plan %s; wrote %s\n", plan.trials.size(), plan.plan_hash.c_str(),
                 (dir / "plan.json").c_str());
   }
-  Run(dir, plan, args);
+  Run(dir, plan, args, false);
   return MergeSweep(dir).exit_code;
 }
 

@@ -48,7 +48,8 @@ struct SweepRunArgs {
 int RunSweepPlan(const std::filesystem::path& spec, const std::filesystem::path& out_dir);
 int RunSweepRun(const SweepRunArgs& args);
 int RunSweepMerge(const std::filesystem::path& dir);
-// SPEC --out DIR (plan, run, merge) or a planned DIR (run, merge).
+// SPEC --out DIR (plan, run, merge) or a planned DIR (run, merge): the local
+// form, so it runs every trial (or --index/--shard) whatever engine variables are set.
 int RunSweepAll(const SweepRunArgs& args, const std::filesystem::path& out_dir);
 
 struct SweepCompareArgs {

@@ -11,6 +11,8 @@
 #include "harness/io/number_format.h"
 #include "harness/metrics/metric_names.h"
 #include "harness/output_dir.h"
+#include "harness/sweep_figures.h"
+#include "harness/sweep_html.h"
 
 namespace salsa::harness {
 namespace {
@@ -146,6 +148,8 @@ MergeResult MergeSweep(const std::filesystem::path& sweep_dir, bool print) {
     }
   }
   out.WriteText("junit.xml", FormatSweepJunit(m.variants));
+  const std::vector<std::string> figures = WriteSweepFigures(out, plan, results, m.variants);
+  WriteSweepIndexHtml(out, plan, results, m.variants, figures);
   bool ok = true;
   for (const auto& v : m.variants) {
     ok = ok && v.failed == 0 && v.not_run == 0;

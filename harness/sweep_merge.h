@@ -10,6 +10,10 @@
 //                 Monte-Carlo ANEES per scenario, and each gate's result
 //                 (sweep_summary.h); deterministic bytes
 //   anees/<variant index>_<scenario>.csv   ANEES per tick with its bounds
+//   figures/      box plots of each gated metric per variant, ANEES against
+//                 time with its bounds, the metric against a numeric grid
+//                 parameter, accuracy against real-time factor (sweep_figures.h)
+//   index.html    one self-contained page: tables, figures, a link per trial
 //   junit.xml     one testcase per gate per variant (value and interval as
 //                 properties) and one per variant named `trials` that fails
 //                 when a trial failed or did not run, naming them

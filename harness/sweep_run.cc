@@ -18,6 +18,7 @@
 #include "harness/errors.h"
 #include "harness/interrupt.h"
 #include "harness/io/atomic_file.h"
+#include "harness/io/content_hash.h"
 #include "harness/progress.h"
 
 extern char** environ;
@@ -33,6 +34,27 @@ struct Running {
   fs::path staging;
   Clock::time_point start;
 };
+
+std::string HostName() {
+  char name[256] = {0};
+  if (gethostname(name, sizeof name - 1) != 0) return "host";
+  return name;
+}
+
+// A trial is a pure function of the plan: its scenario file must still be the
+// one that was planned.
+void CheckScenarioUnchanged(const SweepTrial& t) {
+  std::string now;
+  try {
+    now = FileContentHash(t.scenario);
+  } catch (const std::runtime_error& e) {
+    throw InputError(std::string(e.what()) + " (trial " + std::to_string(t.index) + " of the plan)");
+  }
+  if (now != t.scenario_hash) {
+    throw InputError(t.scenario.string() + ": changed since the sweep was planned (hash " + now + ", planned " +
+                     t.scenario_hash + "); plan again into a new folder");
+  }
+}
 
 fs::path SelfExecutable() {
   std::error_code ec;
@@ -189,6 +211,7 @@ SweepRunResult RunTrials(const fs::path& sweep_dir, const SweepPlan& plan, const
     if (TrialDone(sweep_dir, t.id)) {
       ++result.skipped;
     } else {
+      CheckScenarioUnchanged(t);
       pending.push_back(&t);
     }
   }
@@ -203,7 +226,8 @@ SweepRunResult RunTrials(const fs::path& sweep_dir, const SweepPlan& plan, const
     }
     while (next < pending.size() && static_cast<int>(running.size()) < options.jobs) {
       const SweepTrial& t = *pending[next++];
-      Running r{&t, sweep_dir / "trials" / fmt::format(".partial-{}-{}", t.id, getpid()), Clock::now()};
+      Running r{&t, sweep_dir / "trials" / fmt::format(".partial-{}-{}-{}", t.id, HostName(), getpid()),
+                Clock::now()};
       fs::remove_all(r.staging, ec);
       fs::create_directories(r.staging, ec);
       if (ec) throw EnvironmentError("cannot create " + r.staging.string() + ": " + ec.message());

@@ -2,13 +2,15 @@
 // (this executable, `run SCENARIO --out STAGING --set ...`), so a crash or a
 // bad input in one trial is counted and named, never taken for a result.
 //
-// A trial's outputs go to DIR/trials/.partial-<id>-<pid>/ and, once the child
+// A trial's outputs go to DIR/trials/.partial-<id>-<host>-<pid>/ and, once the child
 // has exited, are pruned (unless keep_all) to report.json, nees_pose.csv and
 // log.txt (the child's output), trial.json is written (the trial, its exit
 // code and status, its wall time) and the folder is renamed to
 // DIR/trials/<id>/: a trial folder exists only complete. A trial whose folder
 // holds trial.json and report.json is skipped, so a rerun resumes and an
 // engine's retry is safe. A trial that failed (no report) is run again.
+// Before a trial starts, its scenario file must hash as planned (InputError
+// otherwise: a changed scenario needs a new plan).
 //
 // Threads: the parent only waits; up to `jobs` children run at once, each with
 // LP_NUM_THREADS=1 and OPENCV_FOR_THREADS_NUM=1 when jobs > 1, and CI=1 (no

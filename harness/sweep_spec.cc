@@ -63,7 +63,9 @@ std::vector<fs::path> ReadScenarios(const YAML::Node& n, const SpecReader& r) {
     if (!n[i].IsScalar() || n[i].Scalar().empty()) {
       r.Fail(fmt::format("scenarios[{}]", i), "must be a file name");
     }
-    const fs::path p = (r.file().parent_path() / n[i].Scalar()).lexically_normal();
+    // Absolute: plan.json is read by workers started anywhere (a Slurm task,
+    // a pod), so its paths must not depend on where `sweep plan` ran.
+    const fs::path p = fs::absolute(r.file().parent_path() / n[i].Scalar()).lexically_normal();
     if (std::find(out.begin(), out.end(), p) != out.end()) {
       r.Fail(fmt::format("scenarios[{}]", i), "'" + n[i].Scalar() + "' is listed twice");
     }

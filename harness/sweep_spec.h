@@ -41,7 +41,7 @@ struct SweepAxis {
 
 struct SweepSpec {
   std::filesystem::path file;
-  std::vector<std::filesystem::path> scenarios;  // resolved against the spec's folder, normalised
+  std::vector<std::filesystem::path> scenarios;  // resolved against the spec's folder: absolute, normalised
   std::vector<std::uint64_t> seeds;              // in the spec's order, no duplicates
   std::vector<SweepAxis> grid;                   // in the spec's order; the last varies fastest
   std::vector<Override> set;                     // in the spec's order

@@ -10,6 +10,8 @@ pkgs=(
   libegl-dev libgl1-mesa-dri libegl-mesa0 libgl-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libboost-math-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  slurm-wlm munge   # tests/cluster/slurm_sweep_test.sh (a private one-node Slurm cluster)
+  chromium fonts-liberation python3   # tests/harness/html_chromium_test.sh
 )
 missing=()
 for p in "${pkgs[@]}"; do

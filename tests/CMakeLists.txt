@@ -20,6 +20,12 @@ if(TARGET test_harness)
   add_dependencies(test_harness salsa)
 endif()
 
+# The HTML pages of a sweep and of a run load in headless Chromium with every
+# image present and a non-blank screenshot.
+add_test(NAME html_chromium
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/harness/html_chromium_test.sh $<TARGET_FILE:salsa> ${CMAKE_BINARY_DIR}/html_chromium)
+set_tests_properties(html_chromium PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "CI=1")
+
 # Accuracy: every shipped scenario is a test that runs `salsa run` and passes on
 # exit 0 (every threshold met). Outputs go to build/accuracy/<scenario>/.
 # A scenario listed in SALSA_ACCURACY_PENDING does not meet its thresholds yet:
@@ -43,3 +49,10 @@ foreach(scenario ${salsa_scenarios})
     set_tests_properties(accuracy.${scene}.${name} PROPERTIES DISABLED TRUE)
   endif()
 endforeach()
+
+# Cluster: a private one-node Slurm cluster runs a 4-trial sweep through
+# deploy/slurm/sweep.sbatch; summary.json and trials.csv must equal a local run's.
+# Needs root, slurm-wlm and munge; skips (77) when not root.
+add_test(NAME cluster.slurm_sweep
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cluster/slurm_sweep_test.sh $<TARGET_FILE:salsa> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cluster.slurm_sweep PROPERTIES LABELS cluster TIMEOUT 300 SKIP_RETURN_CODE 77 PROCESSORS 2)

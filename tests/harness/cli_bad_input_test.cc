@@ -59,6 +59,17 @@ TEST_F(CliBadInput, MissingSceneFile) {
   ExpectBadInput(std::string(kScenario).replace(7, 8, "gone.xml"), "gone.xml");
 }
 
+// A scenario copied to another folder keeps its relative `scene:`: the message
+// prints the absolute path it tried and says how to fix it.
+TEST_F(CliBadInput, CopiedScenarioNamesTheAbsoluteScenePathItTried) {
+  dir_.Write("elsewhere/copy.yaml", kScenario);
+  const auto r = RunSalsa("render elsewhere/copy.yaml --at 1,1,0 --out out", dir_.path());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find((dir_ / "elsewhere" / "room.xml").string()), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("relative to the scenario file"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+}
+
 TEST_F(CliBadInput, MalformedYaml) { ExpectBadInput("scene: [room.xml\n", "malformed YAML"); }
 
 TEST_F(CliBadInput, UnknownKey) { ExpectBadInput(std::string(kScenario) + "lazer: {beams: 3}\n", "lazer"); }
@@ -136,6 +147,28 @@ TEST(Cli, HelpListsEveryCommandAndVersionPrints) {
   EXPECT_NE(run_help.out.find("ate_rmse_m"), std::string::npos);
   EXPECT_EQ(RunSalsa("frobnicate", dir.path()).exit_code, 2);
   EXPECT_EQ(RunSalsa("", dir.path()).exit_code, 2);
+}
+
+TEST(CliUsage, UsageErrorsAreOneLineWithThePrefixAndNameTheProblem) {
+  TempDir dir;
+  for (const std::string args : {"bogus", "run", "run --nope x.yaml", "sweep plan"}) {
+    SCOPED_TRACE(args);
+    const auto r = RunSalsa(args, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << r.out;
+    EXPECT_EQ(r.out.rfind("salsa: ", 0), 0u) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  }
+  EXPECT_NE(RunSalsa("bogus", dir.path()).out.find("unknown command 'bogus'"), std::string::npos);
+  EXPECT_NE(RunSalsa("run --nope x.yaml", dir.path()).out.find("--nope"), std::string::npos);
+}
+
+TEST(CliUsage, RunHelpExplainsEveryMetricAndShowsNoEmptyDefaults) {
+  TempDir dir;
+  const auto r = RunSalsa("run --help", dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(r.out.find("=[]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ate_rmse_m"), std::string::npos);
+  EXPECT_NE(r.out.find("RMS position error over the whole run"), std::string::npos) << r.out;
 }
 
 }  // namespace

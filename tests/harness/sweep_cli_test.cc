@@ -152,5 +152,24 @@ TEST_F(SweepCli, CtrlCStopsCleanlyAndKeepsFinishedTrials) {
   }
 }
 
+TEST_F(SweepCli, APlanRunsFromAnyFolderAndRefusesAChangedScenario) {
+  ASSERT_EQ(RunSalsa("sweep plan spec.yaml --out sw", dir_.path()).exit_code, 0);
+  // Scenario paths in plan.json are absolute: a worker started elsewhere finds them.
+  testing::TempDir elsewhere;
+  const auto r = RunSalsa("sweep run '" + (dir_ / "sw").string() + "' --index 0", elsewhere.path());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  // An edited scenario no longer matches the plan: refused before any trial runs.
+  dir_.Write("s.yaml", std::string(kScenario) + "description: edited\n");
+  const auto c = RunSalsa("sweep run sw --index 1", dir_.path());
+  EXPECT_EQ(c.exit_code, 2) << c.out;
+  EXPECT_NE(c.out.find("changed since the sweep was planned"), std::string::npos) << c.out;
+}
+
+TEST_F(SweepCli, TheAllInOneFormRunsEveryTrialWhateverEngineVariablesSay) {
+  const auto r = RunSalsaWithPrefix("CI_NODE_INDEX=1 CI_NODE_TOTAL=3", "sweep spec.yaml --out sw", dir_.path());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("3 of 3 trials selected (all)"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace salsa::harness

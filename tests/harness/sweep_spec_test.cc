@@ -54,7 +54,7 @@ gates:
 )",
                                      "dir/spec.yaml");
   ASSERT_EQ(s.scenarios.size(), 2u);
-  EXPECT_EQ(s.scenarios[1], std::filesystem::path("dir/sub/b.yaml"));
+  EXPECT_EQ(s.scenarios[1], std::filesystem::absolute("dir/sub/b.yaml").lexically_normal());
   EXPECT_EQ(s.seeds.size(), 3u);
   ASSERT_EQ(s.grid.size(), 2u);
   EXPECT_EQ(s.grid[0].dotted_key, "slam.min_descriptor_matches");
