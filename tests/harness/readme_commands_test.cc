@@ -109,12 +109,15 @@ TEST(Readme, MakeRunRunsTheFirstByHandCommandWithTheBuiltExecutable) {
   const auto by_hand = InSection(ShownCommands(ReadReadme()), "Running by hand");
   ASSERT_FALSE(by_hand.empty());
   const std::string bin = SALSA_BINARY_DIR;
-  const auto r = Shell("make -n run BUILD='" + bin + "'", SALSA_SOURCE_DIR);
+  // Under `make test` the environment carries make's own variables; a clean
+  // sub-make prints only its commands.
+  const std::string make = "env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make --no-print-directory -n ";
+  const auto r = Shell(make + "run BUILD='" + bin + "'", SALSA_SOURCE_DIR);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   std::string last;
   std::istringstream in(r.out);
   for (std::string l; std::getline(in, l);) {
-    if (!Trim(l).empty()) last = Trim(l);
+    if (!Trim(l).empty() && Trim(l).rfind("make", 0) != 0) last = Trim(l);
   }
   std::string expected = by_hand[0].command;
   expected.replace(0, std::string("build").size(), bin);
@@ -123,7 +126,7 @@ TEST(Readme, MakeRunRunsTheFirstByHandCommandWithTheBuiltExecutable) {
   EXPECT_TRUE(fs::is_regular_file(exe)) << exe << " does not exist: `make run` would fail";
   EXPECT_EQ(exe, bin + "/harness/salsa");
 
-  const auto t = Shell("make -n test BUILD='" + bin + "'", SALSA_SOURCE_DIR);
+  const auto t = Shell(make + "test BUILD='" + bin + "'", SALSA_SOURCE_DIR);
   ASSERT_EQ(t.exit_code, 0) << t.out;
   EXPECT_NE(t.out.find("ctest"), std::string::npos) << t.out;
 }
