@@ -111,29 +111,35 @@ SweepPlan MakePlan(const SweepSpec& spec) {
   return plan;
 }
 
-ordered_json PlanToJson(const SweepPlan& plan) {
+std::string FormatPlanJson(const SweepPlan& plan) {
   ordered_json variants = ordered_json::array();
   for (const auto& v : plan.variants) variants.push_back({{"name", v.name}, {"overrides", OverridesJson(v.overrides)}});
   ordered_json gates = ordered_json::array();
   for (const auto& g : plan.gates) gates.push_back(GateJson(g));
-  ordered_json trials = ordered_json::array();
-  for (const auto& t : plan.trials) {
-    trials.push_back({{"index", t.index},
-                      {"id", t.id},
-                      {"variant", t.variant},
-                      {"scenario", t.scenario.string()},
-                      {"scenario_name", t.scenario_name},
-                      {"scenario_hash", t.scenario_hash},
-                      {"seed", t.seed},
-                      {"overrides", OverridesJson(t.overrides)}});
+  const ordered_json head = {{"format", kPlanFormat},
+                             {"spec", plan.spec_file.string()},
+                             {"plan_hash", plan.plan_hash},
+                             {"trial_count", plan.trials.size()},
+                             {"variants", variants},
+                             {"gates", gates}};
+  std::string out = head.dump(2);
+  out.pop_back();  // the closing brace: the trials follow, one per line
+  out += ",\n  \"trials\": [";
+  // Written by hand, a trial per line: 100 000 trials in well under a second.
+  for (std::size_t i = 0; i < plan.trials.size(); ++i) {
+    const SweepTrial& t = plan.trials[i];
+    out += i ? ",\n    " : "\n    ";
+    out += "{\"index\": " + std::to_string(t.index) + ", \"id\": \"" + t.id + "\", \"variant\": " +
+           std::to_string(t.variant) + ", \"scenario\": " + json(t.scenario.string()).dump() +
+           ", \"scenario_name\": " + json(t.scenario_name).dump() + ", \"scenario_hash\": \"" +
+           t.scenario_hash + "\", \"seed\": " + std::to_string(t.seed) + ", \"overrides\": [";
+    for (std::size_t k = 0; k < t.overrides.size(); ++k) {
+      out += (k ? ", " : "") + json(t.overrides[k].dotted_key + "=" + t.overrides[k].value).dump();
+    }
+    out += "]}";
   }
-  return {{"format", kPlanFormat},
-          {"spec", plan.spec_file.string()},
-          {"plan_hash", plan.plan_hash},
-          {"trial_count", plan.trials.size()},
-          {"variants", variants},
-          {"gates", gates},
-          {"trials", trials}};
+  out += plan.trials.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  return out;
 }
 
 SweepPlan PlanFromJson(const json& j, const std::string& where) {
@@ -176,7 +182,7 @@ SweepPlan PlanFromJson(const json& j, const std::string& where) {
 
 void WritePlan(const fs::path& dir, const SweepPlan& plan) {
   const OutputDir out(dir);
-  out.WriteJson("plan.json", PlanToJson(plan));
+  out.WriteText("plan.json", FormatPlanJson(plan));
 }
 
 SweepPlan ReadPlan(const fs::path& dir) {

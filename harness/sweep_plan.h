@@ -53,7 +53,8 @@ SweepPlan MakePlan(const SweepSpec& spec);
 std::string TrialId(const std::string& scenario_hash, const std::string& scenario_name,
                     std::uint64_t seed, const std::vector<Override>& overrides);
 
-nlohmann::ordered_json PlanToJson(const SweepPlan& plan);
+// plan.json's text: a JSON object, one trial per line.
+std::string FormatPlanJson(const SweepPlan& plan);
 // Throws InputError naming `where` for a plan.json that is not one.
 SweepPlan PlanFromJson(const nlohmann::json& json, const std::string& where);
 

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
+#include <optional>
+#include <thread>
 #include <cmath>
 
 #include "harness/io/number_format.h"
@@ -18,7 +21,8 @@ using nlohmann::ordered_json;
 
 bool Completed(const TrialResult& r) { return r.ran && r.has_report && r.status != TrialStatus::kFailed; }
 
-MetricStats StatsOf(const std::vector<double>& all) {
+// `draws`: shared bootstrap draws per number of finite values (filled on demand by the caller).
+MetricStats StatsOf(const std::vector<double>& all, const stats::BootstrapIndices* draws) {
   MetricStats m;
   std::vector<double> v;
   for (const double x : all) {
@@ -29,9 +33,39 @@ MetricStats StatsOf(const std::vector<double>& all) {
     }
   }
   m.summary = stats::Summarise(v);
-  m.mean_ci = stats::BootstrapMeanCi(v);
-  m.median_ci = stats::BootstrapMedianCi(v);
+  const stats::MeanMedianCi ci =
+      draws && draws->n() == v.size() ? stats::BootstrapMeanMedianCi(v, *draws) : stats::BootstrapMeanMedianCi(v);
+  m.mean_ci = ci.mean;
+  m.median_ci = ci.median;
   return m;
+}
+
+// Every metric's statistics, on up to two threads (the bootstraps dominate a
+// merge); each metric is independent and seeded alike, so the result does not
+// depend on the threads.
+std::map<std::string, MetricStats> StatsOfAll(const std::map<std::string, std::vector<double>>& values) {
+  std::vector<const std::pair<const std::string, std::vector<double>>*> items;
+  for (const auto& kv : values) items.push_back(&kv);
+  std::vector<MetricStats> out(items.size());
+  // Most metrics are finite in every trial: their resamples share one set of draws.
+  std::size_t n = 0;
+  for (const auto* kv : items) n = std::max(n, kv->second.size());
+  std::optional<stats::BootstrapIndices> draws;
+  if (n > 0 && n * stats::kDefaultResamples <= 50'000'000) draws.emplace(n);
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < items.size();) {
+      std::size_t finite = 0;
+      for (const double x : items[i]->second) finite += std::isfinite(x) ? 1 : 0;
+      out[i] = StatsOf(items[i]->second, draws && finite == n ? &*draws : nullptr);
+    }
+  };
+  std::thread helper(work);
+  work();
+  helper.join();
+  std::map<std::string, MetricStats> result;
+  for (std::size_t i = 0; i < items.size(); ++i) result[items[i]->first] = out[i];
+  return result;
 }
 
 AneesGroup Anees(const std::string& scenario, const std::vector<const TrialResult*>& runs) {
@@ -174,7 +208,7 @@ std::vector<VariantSummary> SummariseSweep(const SweepPlan& plan, const std::vec
     }
     s.pass_rate = s.planned > 0 ? static_cast<double>(s.passed) / s.planned : std::nan("");
     if (s.planned > 0) s.pass_rate_ci = stats::WilsonInterval(s.passed, s.planned);
-    for (const auto& [name, vals] : values) s.metrics[name] = StatsOf(vals);
+    s.metrics = StatsOfAll(values);
     for (const auto& sc : scenarios) s.anees.push_back(Anees(sc, by_scenario[sc]));
     for (const auto& g : plan.gates) s.gates.push_back(Evaluate(g, s));
   }

@@ -42,4 +42,40 @@ Interval BootstrapMedianCi(const std::vector<double>& values, double confidence 
                            int resamples = kDefaultResamples,
                            std::uint64_t seed = kDefaultBootstrapSeed);
 
+// The index draws of B resamples of n values, as BootstrapCi makes them for a
+// seed (row b holds the b-th resample's n indices, in order), kept so that
+// many statistics of the same n share one set of draws: every metric of a
+// sweep variant has the same n and the same seed, so drawing once changes no
+// result and saves the draws.
+class BootstrapIndices {
+ public:
+  BootstrapIndices(std::size_t n, int resamples = kDefaultResamples,
+                   std::uint64_t seed = kDefaultBootstrapSeed);
+  std::size_t n() const { return n_; }
+  int resamples() const { return resamples_; }
+  const std::uint32_t* Row(int b) const { return idx_.data() + static_cast<std::size_t>(b) * n_; }
+
+ private:
+  std::size_t n_;
+  int resamples_;
+  std::vector<std::uint32_t> idx_;
+};
+
+// Both intervals from one set of resamples. The median interval equals
+// BootstrapMedianCi's with the same seed, bit for bit (a selection instead of
+// a sort, the same interpolation). The mean of a resample is computed as
+// x_0 + Σ (x_i − x_0) / n (x_0 its first value): exact for a constant input,
+// and equal to BootstrapMeanCi's Welford mean up to rounding (~1e-15
+// relative), at a fraction of its cost. `draws.n()` must equal values.size()
+// (std::invalid_argument otherwise).
+struct MeanMedianCi {
+  Interval mean;
+  Interval median;
+};
+MeanMedianCi BootstrapMeanMedianCi(const std::vector<double>& values, const BootstrapIndices& draws,
+                                   double confidence = 0.95);
+MeanMedianCi BootstrapMeanMedianCi(const std::vector<double>& values, double confidence = 0.95,
+                                   int resamples = kDefaultResamples,
+                                   std::uint64_t seed = kDefaultBootstrapSeed);
+
 }  // namespace salsa::harness::stats

@@ -38,7 +38,7 @@ void BM_PlanTrials(benchmark::State& state) {
   const SweepSpec spec = ParseSweepSpec("scenarios: [a.yaml]\nseeds: 1-" + std::to_string(n) + "\n", dir / "spec.yaml");
   for (auto _ : state) {
     const SweepPlan plan = MakePlan(spec);
-    const std::string json = PlanToJson(plan).dump();
+    const std::string json = FormatPlanJson(plan);
     benchmark::DoNotOptimize(json.size());
   }
   state.SetItemsProcessed(state.iterations() * n);

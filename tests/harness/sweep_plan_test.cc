@@ -65,7 +65,7 @@ TEST_F(SweepPlanTest, IdsAreStableAndFollowTheContent) {
 TEST_F(SweepPlanTest, JsonRoundTripsAndRejectsTampering) {
   const SweepPlan p = MakePlan(Spec("scenarios: [a.yaml, b.yaml]\nseeds: 1-3\n"
                                     "grid: {camera.width_px: [320, 640]}\ngates: {pass_rate: {min: 0.5}}\n"));
-  const nlohmann::json j = nlohmann::json::parse(PlanToJson(p).dump());
+  const nlohmann::json j = nlohmann::json::parse(FormatPlanJson(p));
   const SweepPlan q = PlanFromJson(j, "plan.json");
   ASSERT_EQ(q.trials.size(), p.trials.size());
   EXPECT_EQ(q.plan_hash, p.plan_hash);

@@ -25,6 +25,31 @@ TEST(BootstrapCi, MatchesAnIndependentImplementationBitForBit) {
   EXPECT_EQ(median.hi, 5.375);
 }
 
+TEST(BootstrapCi, MeanAndMedianTogetherEqualTheSeparateIntervals) {
+  std::vector<double> odd = kValues;
+  odd.push_back(2.0);  // 9 values, with a tie
+  for (const auto& v : {kValues, odd, std::vector<double>{3.0}, std::vector<double>{1.0, 2.0}}) {
+    const MeanMedianCi both = BootstrapMeanMedianCi(v, 0.9, 300, 7);
+    const Interval mean = BootstrapMeanCi(v, 0.9, 300, 7), median = BootstrapMedianCi(v, 0.9, 300, 7);
+    EXPECT_NEAR(both.mean.lo, mean.lo, 1e-13 * std::abs(mean.lo));
+    EXPECT_NEAR(both.mean.hi, mean.hi, 1e-13 * std::abs(mean.hi));
+    EXPECT_EQ(both.median.lo, median.lo);
+    EXPECT_EQ(both.median.hi, median.hi);
+  }
+  EXPECT_TRUE(std::isnan(BootstrapMeanMedianCi({}).median.lo));
+  const MeanMedianCi constant = BootstrapMeanMedianCi({0.1, 0.1, 0.1}, 0.95, 100, 3);
+  EXPECT_EQ(constant.mean.lo, 0.1);
+  EXPECT_EQ(constant.mean.hi, 0.1);
+  // Shared draws give the same intervals as drawing per call.
+  const BootstrapIndices draws(kValues.size(), 300, 7);
+  const MeanMedianCi shared = BootstrapMeanMedianCi(kValues, draws, 0.9);
+  const MeanMedianCi own = BootstrapMeanMedianCi(kValues, 0.9, 300, 7);
+  EXPECT_EQ(shared.mean.lo, own.mean.lo);
+  EXPECT_EQ(shared.median.hi, own.median.hi);
+  EXPECT_THROW(BootstrapMeanMedianCi({1.0, 2.0}, draws), std::invalid_argument);
+  EXPECT_THROW(BootstrapMeanMedianCi(kValues, 1.5), std::invalid_argument);
+}
+
 TEST(BootstrapCi, IsDeterministicForASeedAndVariesWithIt) {
   const Interval a = BootstrapMeanCi(kValues, 0.95, 500, 11);
   const Interval b = BootstrapMeanCi(kValues, 0.95, 500, 11);
