@@ -20,6 +20,7 @@
 #include "harness/io/atomic_file.h"
 #include "harness/io/content_hash.h"
 #include "harness/progress.h"
+#include "harness/version.h"
 
 extern char** environ;
 
@@ -145,6 +146,7 @@ void Finish(const fs::path& sweep_dir, const SweepPlan& plan, const Running& r, 
       {"seed", t.seed},      {"overrides", overrides},
       {"exit_code", exit_code},
       {"status", TrialStatusName(status)},
+      {"salsa_version", Version()},
       {"wall_s", std::chrono::duration<double>(Clock::now() - r.start).count()}};
   if (status == TrialStatus::kFailed) j["log_tail"] = LogTail(r.staging / "log.txt", 5);
   try {

@@ -50,6 +50,14 @@ foreach(scenario ${salsa_scenarios})
   endif()
 endforeach()
 
+# Accuracy as a statistic: the default loop over a few seeds (scenes/sweeps/ci_loop.yaml),
+# gated on medians and a p90. The folder is removed first: a trial's id does not
+# depend on the build, so an old result must not stand in for this build's.
+set(salsa_ci_sweep ${CMAKE_BINARY_DIR}/accuracy/sweeps/ci_loop)
+add_test(NAME accuracy.sweep.ci_loop
+         COMMAND sh -c "rm -rf '${salsa_ci_sweep}' && exec '$<TARGET_FILE:salsa>' sweep '${CMAKE_SOURCE_DIR}/scenes/sweeps/ci_loop.yaml' --out '${salsa_ci_sweep}' -j 2")
+set_tests_properties(accuracy.sweep.ci_loop PROPERTIES LABELS accuracy TIMEOUT 1800 PROCESSORS 2 ENVIRONMENT "CI=1")
+
 # Cluster: a private one-node Slurm cluster runs a 4-trial sweep through
 # deploy/slurm/sweep.sbatch; summary.json and trials.csv must equal a local run's.
 # Needs root, slurm-wlm and munge; skips (77) when not root.
