@@ -69,12 +69,9 @@ Axis LinearAxis(Range r, double headroom, bool allow_zero = true) {
   const double span = r.hi - r.lo;
   r.hi += headroom * span;
   if (r.lo != 0.0) r.lo -= headroom * span;
-  const double step = figure::NiceTicks(r.lo, r.hi).step;
+  const figure::TickRange t = figure::WholeTicks(r.lo, r.hi);
   Axis a;
-  a.lo = std::floor(r.lo / step + 1e-9) * step;
-  a.hi = std::ceil(r.hi / step - 1e-9) * step;
-  a.ticks.step = step;
-  for (long k = std::lround(a.lo / step); k <= std::lround(a.hi / step); ++k) a.ticks.values.push_back(k * step);
+  a.lo = t.lo, a.hi = t.hi, a.ticks = t.ticks;
   return a;
 }
 

@@ -40,13 +40,8 @@ Axis MakeAxis(Range r, bool include_zero, double headroom) {
   if (include_zero) r.lo = std::min(r.lo, 0.0), r.hi = std::max(r.hi, 0.0);
   if (!(r.hi - r.lo > 1e-12 * std::max(1.0, std::abs(r.hi)))) r.hi = r.lo + 1.0;
   r.hi += headroom * (r.hi - r.lo);
-  const double step = figure::NiceTicks(r.lo, r.hi).step;
-  Axis a;
-  a.lo = std::floor(r.lo / step + 1e-9) * step;
-  a.hi = std::ceil(r.hi / step - 1e-9) * step;
-  a.ticks.step = step;
-  for (long k = std::lround(a.lo / step); k <= std::lround(a.hi / step); ++k) a.ticks.values.push_back(k * step);
-  return a;
+  const figure::TickRange t = figure::WholeTicks(r.lo, r.hi);
+  return {t.lo, t.hi, t.ticks};
 }
 
 double At(const std::vector<double>& v, size_t i) {

@@ -75,6 +75,16 @@ Ticks NiceTicks(double lo, double hi, int target_count) {
   return ticks;
 }
 
+TickRange WholeTicks(double lo, double hi) {
+  const double step = NiceTicks(lo, hi).step;
+  TickRange r;
+  r.lo = std::floor(lo / step + 1e-9) * step;
+  r.hi = std::ceil(hi / step - 1e-9) * step;
+  r.ticks.step = step;
+  for (long k = std::lround(r.lo / step); k <= std::lround(r.hi / step); ++k) r.ticks.values.push_back(k * step);
+  return r;
+}
+
 std::string FormatTick(double value, double step) {
   const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
   if (std::abs(value) < step * 1e-6) value = 0.0;  // never "-0"

@@ -50,6 +50,14 @@ struct Ticks {
 };
 Ticks NiceTicks(double lo, double hi, int target_count = 5);
 
+// [lo, hi] widened outwards to whole multiples of NiceTicks(lo, hi).step, with
+// every tick of that step from the new lo to the new hi. lo < hi, both finite.
+struct TickRange {
+  double lo = 0.0, hi = 1.0;
+  Ticks ticks;
+};
+TickRange WholeTicks(double lo, double hi);
+
 // A tick label with as many decimals as the step needs ("0.25", "10", "-2").
 std::string FormatTick(double value, double step);
 
