@@ -1,7 +1,8 @@
-# `cmake --build build --target salsa_make_textures` builds the texture recipe;
-# the PNGs it makes are committed under assets/.
-file(GLOB recipe_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/assets/recipe/*.cc)
-if(recipe_srcs)
-  add_executable(salsa_make_textures EXCLUDE_FROM_ALL ${recipe_srcs})
-  target_link_libraries(salsa_make_textures PRIVATE ${OpenCV_LIBS})
-endif()
+# assets/recipe: the texture recipe as a library (salsa_recipe, used by
+# `salsa generate`) and `cmake --build build --target salsa_make_textures`,
+# which writes the PNGs committed under assets/.
+add_library(salsa_recipe STATIC ${CMAKE_SOURCE_DIR}/assets/recipe/textures.cc)
+target_include_directories(salsa_recipe PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(salsa_recipe PUBLIC ${OpenCV_LIBS})
+add_executable(salsa_make_textures EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/assets/recipe/make_textures.cc)
+target_link_libraries(salsa_make_textures PRIVATE salsa_recipe)
