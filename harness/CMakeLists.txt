@@ -12,7 +12,7 @@ list(FILTER harness_srcs EXCLUDE REGEX ".*/main\\.cc$")
 add_library(salsa_harness STATIC ${harness_srcs})
 target_include_directories(salsa_harness PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(salsa_harness PUBLIC
-  salsa_core salsa_sim salsa_harness_metrics salsa_harness_io salsa_harness_figures salsa_harness_stats
+  salsa_core salsa_sim salsa_sim_apartment salsa_harness_metrics salsa_harness_io salsa_harness_figures salsa_harness_stats
   yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt Threads::Threads)
 if(TARGET opencv_saliency)
   target_link_libraries(salsa_harness PUBLIC opencv_saliency)

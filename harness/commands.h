@@ -2,6 +2,7 @@
 // InputError / EnvironmentError, caught once in main.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -58,5 +59,18 @@ struct SweepCompareArgs {
   std::vector<std::string> tolerances;  // METRIC=x
 };
 int RunSweepCompare(const SweepCompareArgs& args);
+
+// `salsa generate` (cmd_generate.cc).
+struct GenerateArgs {
+  std::uint64_t seed = 0;
+  std::filesystem::path out_dir;
+  int rooms = 3;
+  std::string size_m;                // "WxH", empty: drawn
+  std::filesystem::path image_root;  // empty: /usr/share
+  std::vector<Override> sets;        // --set key=value
+};
+int RunGenerate(const GenerateArgs& args);
+// The --set keys with defaults and meanings, for `salsa generate --help`.
+std::string GenerateOptionsHelp();
 
 }  // namespace salsa::harness

@@ -49,7 +49,7 @@ int UsageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** a
   for (const CLI::App* sub : app.get_subcommands()) command = sub->get_name();
   if (command.empty() && argc > 1 && argv[1][0] != '-') {
     what = std::string("unknown command '") + argv[1] +
-           "' (commands: run, record, render, detect, detect-eval, sweep)";
+           "' (commands: run, record, render, detect, detect-eval, sweep, generate)";
   }
   const std::string help = command.empty() ? "salsa --help" : "salsa " + command + " --help";
   std::fprintf(stderr, "salsa: %s; see '%s'\n", what.c_str(), help.c_str());
@@ -150,6 +150,20 @@ int main(int argc, char** argv) {
   sweep_compare->add_option("--tolerance", cmp.tolerances, "METRIC=x: a change within x is no change (repeatable)");
   sweep_compare->add_option("--out", cmp.out_dir, "where compare.json and compare.md go (default NEW_DIR)");
 
+  h::GenerateArgs gen_args;
+  std::vector<std::string> gen_sets;
+  CLI::App* generate = app.add_subcommand(
+      "generate", "write a procedural apartment: scene.xml, assets/, loop.yaml, loop_reverse.yaml, generate.json");
+  generate->add_option("--seed", gen_args.seed, "the apartment's seed (train set 0-999, test set 1000-1049)")->required();
+  generate->add_option("--out", gen_args.out_dir, "the folder to write (replaced whole when it holds an apartment)")
+      ->required();
+  generate->add_option("--rooms", gen_args.rooms, "rooms, 2-6 (default 3)");
+  generate->add_option("--size-m", gen_args.size_m, "outer size WxH in metres, each 6-20 (default: drawn from 8-14)");
+  generate->add_option("--image-root", gen_args.image_root,
+                       "where Debian's image packages are installed (default /usr/share)");
+  generate->add_option("--set", gen_sets, "a generator option, repeatable: --set posters_max=10")->type_name("KEY=VALUE");
+  generate->footer(h::GenerateOptionsHelp());
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -192,6 +206,10 @@ int main(int argc, char** argv) {
       if (sweep_all.dir.empty()) throw h::InputError("sweep: give a spec or a sweep folder (see salsa sweep --help)");
       sweep_all.keep_all = sweep_keep == "all";
       return h::RunSweepAll(sweep_all, sweep_all_out);
+    }
+    if (*generate) {
+      gen_args.sets = ParseSets(gen_sets);
+      return h::RunGenerate(gen_args);
     }
     if (*eval) {
       eval_args.overrides = ParseSets(eval_sets);

@@ -12,6 +12,7 @@ pkgs=(
   libgtest-dev libgmock-dev libbenchmark-dev
   slurm-wlm munge   # tests/cluster/slurm_sweep_test.sh (a private one-node Slurm cluster)
   chromium fonts-liberation python3   # tests/harness/html_chromium_test.sh
+  mate-backgrounds plasma-workspace-wallpapers   # salsa generate: real photographs and artworks for posters
 )
 missing=()
 for p in "${pkgs[@]}"; do

@@ -16,3 +16,8 @@ if(_mujoco_includes)
 endif()
 
 salsa_module(salsa_sim sim mujoco::mujoco OpenGL::EGL ${OpenCV_LIBS} Eigen3::Eigen)
+
+# salsa_sim_apartment: `salsa generate`'s procedural apartments (layout,
+# furniture, images, loop path, visibility, MJCF). Pure of files apart from
+# reading Debian's image packages.
+salsa_module(salsa_sim_apartment sim/apartment salsa_sim salsa_recipe ${OpenCV_LIBS} fmt::fmt)
