@@ -7,7 +7,7 @@ SALSA ?= $(BUILD)/harness/salsa
 SCENARIO ?= scenes/three_rooms/loop.yaml
 OUT ?= runs/loop
 
-.PHONY: run test build deps configure bench clean
+.PHONY: run test build deps configure bench clean apartments
 
 run: build
 	$(SALSA) run $(SCENARIO) --out $(OUT)
@@ -24,6 +24,12 @@ configure: deps
 
 deps:
 	@scripts/install_deps.sh
+
+# Generated apartments of a named set (docs/GENERATE.md): SET=train (seeds 0-999,
+# for tuning) or SET=test (seeds 1000-1049, for reported figures); SEEDS=a-b for part of it.
+SET ?= test
+apartments: build
+	@scripts/generate_set.sh $(SET) runs/apartments/$(SET) $(SEEDS)
 
 bench: build
 	@for b in $(BUILD)/tests/bench/*_bench; do echo "== $$b"; $$b; done

@@ -137,6 +137,7 @@ nlohmann::ordered_json GenerateJson(const ap::Apartment& a) {
     lights.push_back({{"dir", R3(l.dir)}, {"intensity", R(l.intensity)}, {"kelvin", R(l.kelvin)}, {"diffuse", R3(l.diffuse)}});
   }
   j["headlight"] = {{"ambient", R(a.head_ambient)}, {"diffuse", R(a.head_diffuse)}};
+  j["bounce_light"] = R(a.bounce);
   const fs::path root = o.image_root;
   auto& objects = j["objects"] = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < a.objects.size(); ++i) {

@@ -154,7 +154,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> gen_sets;
   CLI::App* generate = app.add_subcommand(
       "generate", "write a procedural apartment: scene.xml, assets/, loop.yaml, loop_reverse.yaml, generate.json");
-  generate->add_option("--seed", gen_args.seed, "the apartment's seed (train set 0-999, test set 1000-1049)")->required();
+  generate->add_option("--seed", gen_args.seed, "the apartment's seed (train set 0-999, test set 1000-1049)")
+      ->required()
+      ->check(CLI::NonNegativeNumber);
   generate->add_option("--out", gen_args.out_dir, "the folder to write (replaced whole when it holds an apartment)")
       ->required();
   generate->add_option("--rooms", gen_args.rooms, "rooms, 2-6 (default 3)");

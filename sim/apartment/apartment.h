@@ -91,6 +91,7 @@ struct Apartment {
   std::vector<Object> objects;
   std::vector<Light> lights;
   double head_ambient = 0.4, head_diffuse = 0.34;
+  double bounce = 0.3;             // a weak light from below, for the ceiling
   std::vector<int> cycle;          // rooms of the room graph's longest cycle (empty: none)
   std::vector<int> tour;           // rooms in the order the loop visits them
   Pose2D start;

@@ -239,6 +239,7 @@ void Lights(Rng& rng, Apartment* a) {
   }
   a->head_ambient = rng.Uniform(0.30, 0.45);
   a->head_diffuse = rng.Uniform(0.24, 0.38);
+  a->bounce = rng.Uniform(0.2, 0.34);
 }
 
 // ------------------------------------------------------------------ features

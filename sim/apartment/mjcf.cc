@@ -73,6 +73,9 @@ std::string SceneXml(const Apartment& a) {
       << "\" diffuse=\"" << V3(li.diffuse) << "\"/>  <!-- " << static_cast<int>(li.kelvin) << " K -->\n";
   }
   const double W = l.width_m, H = l.height_m;
+  x << "    <light name=\"light_bounce\" directional=\"true\" pos=\"" << V(W / 2) << " " << V(H / 2)
+    << " 0.1000\" dir=\"0.1000 0.2000 1.0000\" diffuse=\"" << V(a.bounce) << " " << V(a.bounce) << " " << V(a.bounce)
+    << "\"/>  <!-- from below, for the ceiling -->\n";
   x << "    <geom name=\"floor\" pos=\"" << V(W / 2) << " " << V(H / 2) << " -0.0500\" size=\"" << V(W / 2 + 0.2) << " "
     << V(H / 2 + 0.2) << " 0.0500\" material=\"mat_floor\"/>\n";
   x << "    <geom name=\"ceiling\" pos=\"" << V(W / 2) << " " << V(H / 2) << " 2.5500\" size=\"" << V(W / 2 + 0.2)
