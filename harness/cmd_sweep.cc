@@ -8,6 +8,7 @@
 #include "harness/commands.h"
 #include "harness/errors.h"
 #include "harness/sweep_compare.h"
+#include "harness/sweep_generated.h"
 #include "harness/sweep_merge.h"
 #include "harness/sweep_plan.h"
 #include "harness/sweep_run.h"
@@ -21,7 +22,9 @@ namespace fs = std::filesystem;
 
 // Writes the plan, refusing a folder that already holds another plan.
 SweepPlan PlanInto(const fs::path& spec_file, const fs::path& dir) {
-  const SweepPlan plan = MakePlan(LoadSweepSpec(spec_file));
+  SweepSpec spec = LoadSweepSpec(spec_file);
+  AddGeneratedScenarios(&spec, dir);
+  const SweepPlan plan = MakePlan(spec);
   std::error_code ec;
   if (fs::is_regular_file(dir / "plan.json", ec)) {
     const SweepPlan old = ReadPlan(dir);

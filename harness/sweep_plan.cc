@@ -94,7 +94,7 @@ SweepPlan MakePlan(const SweepSpec& spec) {
         t.index = static_cast<int>(plan.trials.size());
         t.variant = static_cast<int>(v);
         t.scenario = spec.scenarios[s];
-        t.scenario_name = spec.scenarios[s].stem().string();
+        t.scenario_name = s < spec.scenario_names.size() ? spec.scenario_names[s] : spec.scenarios[s].stem().string();
         t.scenario_hash = hashes[s];
         t.seed = seed;
         t.overrides = spec.set;

@@ -1,5 +1,7 @@
 #include "harness/sweep_spec.h"
 
+#include "harness/apartment_folder.h"
+
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
@@ -173,6 +175,73 @@ std::vector<SweepGate> ReadGates(const YAML::Node& n, const SpecReader& r) {
   return out;
 }
 
+SweepGenerated ReadGenerated(const YAML::Node& n, const SpecReader& r) {
+  if (!n.IsMap()) r.Fail("generated", "must be a mapping: {set: test, seeds: 1000-1009, scenario: loop}");
+  SweepGenerated g;
+  for (const auto& kv : n) {
+    const std::string k = kv.first.Scalar();
+    if (k != "set" && k != "seeds" && k != "scenario" && k != "options") {
+      r.Fail("generated." + k, "unknown key (set, seeds, scenario, options)");
+    }
+  }
+  const YAML::Node set = n["set"];
+  if (!set.IsDefined() || !set.IsScalar() || (set.Scalar() != "train" && set.Scalar() != "test")) {
+    r.Fail("generated.set", "must be train (seeds 0-999) or test (seeds 1000-1049)");
+  }
+  g.set = set.Scalar();
+  const std::uint64_t lo = g.set == "train" ? 0 : 1000, hi = g.set == "train" ? 999 : 1049;
+  if (n["seeds"].IsDefined()) {
+    g.seeds = ParseSeedRange(Flow(n["seeds"]), r.file().string() + ": generated.seeds");
+    for (std::uint64_t s : g.seeds) {
+      if (s < lo || s > hi) {
+        r.Fail("generated.seeds", fmt::format("apartment {} is not in the {} set ({}-{})", s, g.set, lo, hi));
+      }
+    }
+  } else {
+    for (std::uint64_t s = lo; s <= hi; ++s) g.seeds.push_back(s);
+  }
+  const YAML::Node sc = n["scenario"];
+  if (!sc.IsDefined()) {
+    g.scenarios = {"loop"};
+  } else {
+    std::vector<std::string> names;
+    if (sc.IsScalar()) names.push_back(sc.Scalar());
+    else if (sc.IsSequence()) for (const auto& x : sc) names.push_back(x.IsScalar() ? x.Scalar() : "");
+    if (names.empty()) r.Fail("generated.scenario", "must be loop, loop_reverse or a list of them");
+    for (const auto& name : names) {
+      if (name != "loop" && name != "loop_reverse") r.Fail("generated.scenario", "'" + name + "': must be loop or loop_reverse");
+      if (std::find(g.scenarios.begin(), g.scenarios.end(), name) != g.scenarios.end()) {
+        r.Fail("generated.scenario", "'" + name + "' is listed twice");
+      }
+      g.scenarios.push_back(name);
+    }
+  }
+  const YAML::Node opts = n["options"];
+  if (opts.IsDefined()) {
+    if (!opts.IsMap()) r.Fail("generated.options", "must be a mapping of `salsa generate` options to values");
+    for (const auto& kv : opts) {
+      const std::string k = kv.first.Scalar();
+      if (!kv.second.IsScalar()) r.Fail("generated.options." + k, "must be a single value");
+      if (k == "rooms") {
+        try {
+          g.rooms = kv.second.as<int>();
+        } catch (const YAML::Exception&) {
+          r.Fail("generated.options.rooms", "must be an integer");
+        }
+      } else {
+        g.options.push_back({k, kv.second.Scalar()});
+      }
+    }
+  }
+  // The options are checked now, as `salsa generate` would check them.
+  try {
+    (void)MakeGenerateOptions(g.seeds.front(), g.rooms, "", {}, g.options);
+  } catch (const InputError& e) {
+    r.Fail("generated.options", e.what());
+  }
+  return g;
+}
+
 }  // namespace
 
 std::string SweepGate::Name() const {
@@ -233,15 +302,14 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const fs::path& file) {
   for (const auto& kv : root) {
     if (!kv.first.IsScalar() || !kKeys.count(kv.first.Scalar())) {
       r.Fail(kv.first.IsScalar() ? kv.first.Scalar() : "<key>",
-             "unknown key (scenarios, seeds, grid, set, gates)");
+             "unknown key (scenarios, seeds, grid, set, gates, generated)");
     }
-  }
-  if (root["generated"].IsDefined()) {
-    r.Fail("generated", "needs `salsa generate`, which this version does not have yet");
   }
   SweepSpec spec;
   spec.file = file;
-  spec.scenarios = ReadScenarios(root["scenarios"], r);
+  if (root["generated"].IsDefined()) spec.generated = ReadGenerated(root["generated"], r);
+  if (!spec.generated || root["scenarios"].IsDefined()) spec.scenarios = ReadScenarios(root["scenarios"], r);
+  for (const auto& sc : spec.scenarios) spec.scenario_names.push_back(sc.stem().string());
   const YAML::Node seeds = root["seeds"];
   if (!seeds.IsDefined()) r.Fail("seeds", "is required (e.g. seeds: 1-20)");
   spec.seeds = ParseSeedRange(Flow(seeds), file.string() + ": seeds");
@@ -250,12 +318,34 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const fs::path& file) {
   spec.gates = ReadGates(root["gates"], r);
 
   std::uint64_t trials = spec.scenarios.size() * spec.seeds.size();
+  if (spec.generated) trials += spec.generated->seeds.size() * spec.generated->scenarios.size() * spec.seeds.size();
   for (const auto& axis : spec.grid) {
     trials *= axis.values.size();
     if (trials > kMaxSweepTrials) r.Fail("grid", fmt::format("plans more than {} trials", kMaxSweepTrials));
   }
   if (trials > kMaxSweepTrials) r.Fail("seeds", fmt::format("plans more than {} trials", kMaxSweepTrials));
   return spec;
+}
+
+void ValidateSpecScenario(const SweepSpec& spec, const fs::path& sc) {
+  const fs::path& file = spec.file;
+  std::vector<Override> o = spec.set;
+  for (const auto& axis : spec.grid) {
+    for (const auto& v : axis.values) {
+      std::vector<Override> with = o;
+      with.push_back({axis.dotted_key, v});
+      try {
+        LoadScenario(sc, with);
+      } catch (const InputError& e) {
+        throw InputError(file.string() + ": grid." + axis.dotted_key + "=" + v + ": " + e.what());
+      }
+    }
+  }
+  try {
+    LoadScenario(sc, o);
+  } catch (const InputError& e) {
+    throw InputError(file.string() + ": " + e.what());
+  }
 }
 
 SweepSpec LoadSweepSpec(const fs::path& file) {
@@ -268,25 +358,7 @@ SweepSpec LoadSweepSpec(const fs::path& file) {
   SweepSpec spec = ParseSweepSpec(ss.str(), file);
   // Every scenario loads with the overrides of every variant: a bad key fails
   // now, with the spec named, not in the middle of the sweep.
-  for (const auto& sc : spec.scenarios) {
-    std::vector<Override> o = spec.set;
-    for (const auto& axis : spec.grid) {
-      for (const auto& v : axis.values) {
-        std::vector<Override> with = o;
-        with.push_back({axis.dotted_key, v});
-        try {
-          LoadScenario(sc, with);
-        } catch (const InputError& e) {
-          throw InputError(file.string() + ": grid." + axis.dotted_key + "=" + v + ": " + e.what());
-        }
-      }
-    }
-    try {
-      LoadScenario(sc, o);
-    } catch (const InputError& e) {
-      throw InputError(file.string() + ": " + e.what());
-    }
-  }
+  for (const auto& sc : spec.scenarios) ValidateSpecScenario(spec, sc);
   return spec;
 }
 

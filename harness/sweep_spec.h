@@ -39,9 +39,21 @@ struct SweepAxis {
   std::vector<std::string> values;  // YAML text of each value, in the spec's order
 };
 
+// `generated:`: apartments that `salsa generate` makes when the sweep is
+// planned (into <sweep>/apartments/<seed>/), each adding its scenarios.
+struct SweepGenerated {
+  std::string set;                     // "train" (0-999) or "test" (1000-1049)
+  std::vector<std::uint64_t> seeds;    // apartment seeds, all inside the set (default: the whole set)
+  std::vector<std::string> scenarios;  // "loop" and/or "loop_reverse" (default loop)
+  int rooms = 3;                       // options: {rooms: K}
+  std::vector<Override> options;       // options: any other `salsa generate --set` key
+};
+
 struct SweepSpec {
   std::filesystem::path file;
   std::vector<std::filesystem::path> scenarios;  // resolved against the spec's folder: absolute, normalised
+  std::vector<std::string> scenario_names;       // per scenario: its file stem ("loop"), or "apartment_1000/loop"
+  std::optional<SweepGenerated> generated;       // apartments to add at planning (AddGeneratedScenarios)
   std::vector<std::uint64_t> seeds;              // in the spec's order, no duplicates
   std::vector<SweepAxis> grid;                   // in the spec's order; the last varies fastest
   std::vector<Override> set;                     // in the spec's order
@@ -56,6 +68,10 @@ inline constexpr std::uint64_t kMaxSweepTrials = 1000000;
 // and grid overrides applied, so a bad key fails here, not in trial 712).
 // Throws InputError (one line: file, key, value).
 SweepSpec LoadSweepSpec(const std::filesystem::path& file);
+
+// Checks that `scenario` loads with the spec's `set:` and every grid value
+// (InputError naming the spec and the override otherwise).
+void ValidateSpecScenario(const SweepSpec& spec, const std::filesystem::path& scenario);
 
 // The same from YAML text; `file` names it in messages and anchors relative paths.
 SweepSpec ParseSweepSpec(const std::string& yaml_text, const std::filesystem::path& file);

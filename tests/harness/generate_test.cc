@@ -292,5 +292,31 @@ TEST(GenerateEndToEnd, RunAndDetectEvalOnAGeneratedApartment) {
   EXPECT_FALSE(Files(t / "e").empty());
 }
 
+// A sweep over generated apartments: the plan makes them in the sweep folder,
+// names the trials by apartment, and a second plan keeps them.
+TEST(GenerateSweep, PlanMakesTheApartmentsAndKeepsThemOnReplan) {
+  TempDir t;
+  t.Write("spec.yaml", "generated: {set: train, seeds: 20-21, scenario: [loop, loop_reverse]}\nseeds: 1-2\n");
+  const auto r = RunSalsa("sweep plan spec.yaml --out sw 2>&1", t.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("apartment 2/2 (seed 21, train set) generated"), std::string::npos) << r.out;
+  const auto plan = Json(t / "sw/plan.json");
+  ASSERT_EQ(plan["trials"].size(), 8u);
+  std::set<std::string> names;
+  for (const auto& tr : plan["trials"]) {
+    names.insert(tr["scenario_name"]);
+    EXPECT_TRUE(fs::is_regular_file(tr["scenario"].get<std::string>()));
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"apartment_20/loop", "apartment_20/loop_reverse", "apartment_21/loop",
+                                          "apartment_21/loop_reverse"}));
+  // The apartments are those `salsa generate` writes.
+  ASSERT_EQ(RunSalsa("generate --seed 20 --out g20", t.path()).exit_code, 0);
+  for (const auto& f : Files(t / "g20")) EXPECT_EQ(Read(t / "g20" / f), Read(t / "sw/apartments/20" / f)) << f;
+  const auto again = RunSalsa("sweep plan spec.yaml --out sw 2>&1", t.path());
+  ASSERT_EQ(again.exit_code, 0) << again.out;
+  EXPECT_NE(again.out.find("(seed 21, train set) kept"), std::string::npos) << again.out;
+  EXPECT_EQ(Json(t / "sw/plan.json")["plan_hash"], plan["plan_hash"]);
+}
+
 }  // namespace
 }  // namespace salsa::harness
