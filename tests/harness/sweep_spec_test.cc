@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "harness/errors.h"
+#include "harness/sweep_generated.h"
 #include "harness/sweep_plan.h"
 #include "tests/harness/cli_test_util.h"
 
@@ -139,7 +140,10 @@ TEST(SweepSpec, EveryShippedSpecLoadsAndPlans) {
   for (const auto& e : std::filesystem::directory_iterator(SALSA_SOURCE_DIR "/scenes/sweeps")) {
     if (e.path().extension() != ".yaml") continue;
     SCOPED_TRACE(e.path().string());
-    const SweepPlan plan = MakePlan(LoadSweepSpec(e.path()));
+    SweepSpec spec = LoadSweepSpec(e.path());
+    testing::TempDir sweep;  // a spec's generated apartments are made when it is planned
+    AddGeneratedScenarios(&spec, sweep.path());
+    const SweepPlan plan = MakePlan(spec);
     EXPECT_GT(plan.trials.size(), 0u);
     ++n;
   }
