@@ -93,8 +93,7 @@ nlohmann::ordered_json GenerateJson(const ap::Apartment& a) {
   j["seed"] = o.seed;
   j["set"] = ApartmentSet(o.seed);
   nlohmann::ordered_json opts = {{"rooms", o.rooms}, {"width_m", R(o.width_m)}, {"height_m", R(o.height_m)}};
-  for (const auto& info : ap::GenerateOptionTable()) opts[info.key] = info.default_text;
-  // The effective values (the table gives defaults): re-read them from the options.
+  // Every option's effective value, in GenerateOptionTable()'s order.
   opts["size_min_m"] = R(o.size_min_m), opts["size_max_m"] = R(o.size_max_m);
   opts["door_min_m"] = R(o.door_min_m), opts["door_max_m"] = R(o.door_max_m);
   opts["posters_min"] = o.posters_min, opts["posters_max"] = o.posters_max;

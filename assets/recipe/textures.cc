@@ -174,7 +174,7 @@ cv::Size PosterSize(double w_m, double h_m) {
 // 1. Travel poster: sunset, layered mountains, sea, big lettering.
 cv::Mat3b Travel(cv::Size size) {
   Rng rng(0x7261766c01ULL);
-  cv::Mat3b img(size);
+  cv::Mat3b img(size, Bgr(0, 0, 0));  // every pixel defined, whatever the design leaves undrawn
   const int w = size.width, h = size.height;
   VerticalGradient(img, {0, 0, w, h * 3 / 5}, RgbV(255, 140, 60), RgbV(120, 40, 120));
   // Sun with horizontal stripes cut out.
@@ -342,7 +342,7 @@ cv::Mat3b Chart(cv::Size size) {
 // 4. Movie-style poster: star field, ringed planet, silhouette, credits.
 cv::Mat3b Movie(cv::Size size) {
   Rng rng(0x6d6f766965ULL);
-  cv::Mat3b img(size);
+  cv::Mat3b img(size, Bgr(0, 0, 0));  // every pixel defined, whatever the design leaves undrawn
   const int w = size.width, h = size.height;
   VerticalGradient(img, {0, 0, w, h}, RgbV(5, 5, 25), RgbV(60, 15, 50));
   for (int i = 0; i < 260; ++i) {
@@ -398,7 +398,7 @@ cv::Mat3b Movie(cv::Size size) {
 // 5. An old sea chart: fractal coastlines, graticule, towns, compass rose.
 cv::Mat3b Map(cv::Size size) {
   Rng rng(0x6d6170ULL);
-  cv::Mat3b img(size);
+  cv::Mat3b img(size, Bgr(0, 0, 0));  // every pixel defined, whatever the design leaves undrawn
   const int w = size.width, h = size.height;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -534,7 +534,7 @@ cv::Mat3b Calendar(cv::Size size) {
 // 7. A procedural landscape "photograph" in a frame: clouds, mountains, lake, trees, a house.
 cv::Mat3b Landscape(cv::Size size) {
   Rng rng(0x6c616e64ULL);
-  cv::Mat3b img(size);
+  cv::Mat3b img(size, Bgr(0, 0, 0));  // every pixel defined, whatever the design leaves undrawn
   const int w = size.width, h = size.height;
   const int horizon = h * 58 / 100;
   for (int y = 0; y < horizon; ++y)
@@ -561,7 +561,8 @@ cv::Mat3b Landscape(cv::Size size) {
       const double t = Fbm(x / 14.0, y / 6.0, 51u, 4);
       if (x > lake_edge && y < horizon + h * 0.22) {
         const int my = 2 * horizon - y;
-        const Bgr refl = my >= 0 && my < h ? img(my, x) : RgbV(70, 110, 160);
+        // Rows at or below the horizon are not drawn yet: the horizon row mirrors the one above it.
+        const Bgr refl = my >= 0 && my < horizon ? img(my, x) : my >= horizon ? img(horizon - 1, x) : RgbV(70, 110, 160);
         img(y, x) = Mix(Mix(refl, RgbV(40, 80, 120), 0.45), RgbV(220, 230, 240), t > 0.7 ? 0.3 : 0.0);
       } else {
         img(y, x) = Mix(RgbV(70, 120, 40), RgbV(150, 170, 60), t);
@@ -678,7 +679,7 @@ cv::Mat3b Chess(cv::Size size) {
 // 10. A botanical plate: stem, leaves, petals, Latin script, small print.
 cv::Mat3b Botanical(cv::Size size) {
   Rng rng(0x626f74ULL);
-  cv::Mat3b img(size);
+  cv::Mat3b img(size, Bgr(0, 0, 0));  // every pixel defined, whatever the design leaves undrawn
   const int w = size.width, h = size.height;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
@@ -731,7 +732,7 @@ cv::Mat3b Botanical(cv::Size size) {
 // maker's badge and the usual magnets, notes, a photo and a child's drawing.
 cv::Mat3b FridgeFront(cv::Size size) {
   Rng rng(0x667269ULL);
-  cv::Mat3b img(size);
+  cv::Mat3b img(size, Bgr(0, 0, 0));  // every pixel defined, whatever the design leaves undrawn
   const int w = size.width, h = size.height;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
@@ -808,7 +809,7 @@ cv::Mat3b FridgeFront(cv::Size size) {
 // ---------------------------------------------------------------- materials
 // Mild oak floor boards, 2 m x 2 m per tile: low contrast on purpose.
 cv::Mat3b FloorWood(cv::Size size) {
-  cv::Mat3b img(size);
+  cv::Mat3b img(size, Bgr(0, 0, 0));  // every pixel defined, whatever the design leaves undrawn
   const int w = size.width, h = size.height;
   const int board = w / 10;  // 20 cm boards
   for (int y = 0; y < h; ++y)

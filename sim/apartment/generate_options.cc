@@ -68,7 +68,7 @@ const std::vector<Field>& Fields() {
       D("poster_z_max_m", &GenerateOptions::poster_z_max_m, "upper end of the poster centre height, m; [0.5, 2.2]"),
       D("poster_w_min_m", &GenerateOptions::poster_w_min_m, "poster width drawn from [poster_w_min_m, poster_w_max_m], m; [0.1, 2]"),
       D("poster_w_max_m", &GenerateOptions::poster_w_max_m, "upper end of the poster width, m; [0.1, 2]"),
-      D("photo_share", &GenerateOptions::photo_share, "share of posters that are photographs or artworks from Debian's packages (the rest procedural); [0, 1]"),
+      D("photo_share", &GenerateOptions::photo_share, "share of posters that are photographs or artworks from Debian's packages (the rest: the recipe's designs and procedural images); [0, 1]"),
       D("clutter_density", &GenerateOptions::clutter_density, "non-feature furniture and distractors per room, relative to the default; [0, 3]"),
       I("lights_min", &GenerateOptions::lights_min, "directional lights drawn from [lights_min, lights_max]; [1, 3]"),
       I("lights_max", &GenerateOptions::lights_max, "upper end of the light count; [1, 3]"),

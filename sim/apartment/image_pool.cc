@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -91,7 +92,49 @@ std::vector<PoolImage> Build() {
   return p;
 }
 
-// Centre crop of `img` to the aspect of `size`, then INTER_AREA (or linear when enlarging).
+// The weights of a 1-D area resampling: output pixel i averages the source
+// interval [i * scale, (i + 1) * scale), each source pixel weighted by its overlap.
+struct Tap {
+  int first = 0;
+  std::vector<double> w;
+};
+std::vector<Tap> AreaTaps(int src, int dst) {
+  const double scale = static_cast<double>(src) / dst;
+  std::vector<Tap> taps(dst);
+  for (int i = 0; i < dst; ++i) {
+    const double a = i * scale, b = (i + 1) * scale;
+    Tap& t = taps[i];
+    t.first = static_cast<int>(a);
+    for (int k = t.first; k < src && k < b; ++k) t.w.push_back((std::min(b, k + 1.0) - std::max(a, static_cast<double>(k))) / scale);
+  }
+  return taps;
+}
+
+// Area resampling in plain double arithmetic (no SIMD dispatch, so the same
+// pixels on every x86-64 machine), rounded to the nearest level.
+cv::Mat3b AreaResize(const cv::Mat3b& src, cv::Size size) {
+  const auto tx = AreaTaps(src.cols, size.width), ty = AreaTaps(src.rows, size.height);
+  std::vector<double> rows(static_cast<std::size_t>(src.rows) * size.width * 3);
+  for (int y = 0; y < src.rows; ++y)
+    for (int x = 0; x < size.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        double v = 0;
+        for (std::size_t k = 0; k < tx[x].w.size(); ++k) v += tx[x].w[k] * src(y, tx[x].first + static_cast<int>(k))[c];
+        rows[(static_cast<std::size_t>(y) * size.width + x) * 3 + c] = v;
+      }
+  cv::Mat3b out(size);
+  for (int y = 0; y < size.height; ++y)
+    for (int x = 0; x < size.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        double v = 0;
+        for (std::size_t k = 0; k < ty[y].w.size(); ++k)
+          v += ty[y].w[k] * rows[((ty[y].first + k) * size.width + x) * 3 + c];
+        out(y, x)[c] = static_cast<uchar>(std::clamp(std::floor(v + 0.5), 0.0, 255.0));
+      }
+  return out;
+}
+
+// Centre crop of `img` to the aspect of `size`, then area resampling.
 cv::Mat3b Fit(const cv::Mat3b& img, cv::Size size) {
   const double want = static_cast<double>(size.width) / size.height;
   cv::Rect roi(0, 0, img.cols, img.rows);
@@ -102,10 +145,7 @@ cv::Mat3b Fit(const cv::Mat3b& img, cv::Size size) {
     roi.height = std::max(1, static_cast<int>(img.cols / want));
     roi.y = (img.rows - roi.height) / 2;
   }
-  cv::Mat3b out;
-  const bool shrink = roi.width >= size.width;
-  cv::resize(img(roi), out, size, 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
-  return out;
+  return AreaResize(img(roi).clone(), size);
 }
 
 // A PNG's bytes without its iCCP chunk (a colour profile we do not use, and

@@ -34,7 +34,8 @@ std::vector<std::string> ImagePackages();
 void CheckImagePackages(const std::filesystem::path& image_root);
 
 // The image at `size` (BGR), cropped to the size's aspect around the centre and
-// resized (INTER_AREA); drawn images are drawn at that size. Throws
+// resized by area resampling in plain double arithmetic (the same pixels on every
+// machine); drawn images are drawn at that size. Throws
 // EnvironmentError when a real file cannot be read.
 cv::Mat3b LoadPoolImage(const PoolImage& image, const std::filesystem::path& image_root, cv::Size size);
 
