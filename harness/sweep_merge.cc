@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <set>
+
 #include <cmath>
 #include <cstdio>
 
@@ -141,10 +144,26 @@ MergeResult MergeSweep(const std::filesystem::path& sweep_dir, bool print) {
   const OutputDir out(sweep_dir);
   out.WriteText("trials.csv", FormatTrialsCsv(plan, results));
   out.WriteText("timing.csv", FormatTimingCsv(results));
-  out.WriteJson("summary.json", SummaryJson(plan, m.variants));
+  // Trials run by different builds do not measure one thing: say so, loudly.
+  std::set<std::string> versions;
+  for (const auto& r : results) {
+    if (!r.salsa_version.empty()) versions.insert(r.salsa_version);
+  }
+  nlohmann::ordered_json summary = SummaryJson(plan, m.variants);
+  summary["salsa_versions"] = versions;
+  if (versions.size() > 1 && print) {
+    std::string list;
+    for (const auto& v : versions) list += (list.empty() ? "" : ", ") + v;
+    std::fprintf(stderr, "sweep merge: warning: the trials were run by %zu different salsa builds (%s); "
+                 "rerun them with one build to compare like with like\n", versions.size(), list.c_str());
+  }
+  out.WriteJson("summary.json", summary);
   for (std::size_t v = 0; v < m.variants.size(); ++v) {
     for (const auto& a : m.variants[v].anees) {
-      if (!a.anees.empty()) out.WriteText(fmt::format("anees/{}_{}.csv", v, a.scenario), AneesCsv(a));
+      // A generated apartment's scenario is "apartment_<seed>/loop": one file name, no sub-folder.
+      std::string name = a.scenario;
+      std::replace(name.begin(), name.end(), '/', '_');
+      if (!a.anees.empty()) out.WriteText(fmt::format("anees/{}_{}.csv", v, name), AneesCsv(a));
     }
   }
   out.WriteText("junit.xml", FormatSweepJunit(m.variants));

@@ -69,6 +69,7 @@ std::vector<TrialResult> ReadTrialResults(const fs::path& sweep_dir, const Sweep
         r.exit_code = tj.at("exit_code").get<int>();
         r.status = StatusOfExit(r.exit_code);
         if (tj.contains("log_tail")) r.log_tail = tj.at("log_tail").get<std::string>();
+        if (tj.contains("salsa_version")) r.salsa_version = tj.at("salsa_version").get<std::string>();
       } catch (const json::exception& e) {
         throw InputError((dir / "trial.json").string() + ": not a trial record (" + std::string(e.what()) + ")");
       }

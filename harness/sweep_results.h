@@ -24,6 +24,7 @@ struct TrialResult {
   std::map<std::string, double> timing;   // report.json timing scalars (wall_s, real_time_factor, ...)
   std::vector<double> nees_pose;           // per tick; empty when absent
   std::string log_tail;                    // the child's last lines, for a failed trial
+  std::string salsa_version;               // the build that ran it (trial.json); "" when not recorded
 };
 
 // One result per plan trial, in plan order. Throws InputError for a trial

@@ -80,6 +80,23 @@ TEST_F(SweepCli, PlanRunMergeInOneGoThenResume) {
   EXPECT_EQ(Read(dir_ / "sw" / "summary.json"), before);
 }
 
+TEST_F(SweepCli, MergeWarnsWhenTrialsComeFromDifferentBuilds) {
+  ASSERT_EQ(RunSalsa("sweep spec.yaml --out sw", dir_.path()).exit_code, 0);
+  auto summary = nlohmann::json::parse(Read(dir_ / "sw" / "summary.json"));
+  ASSERT_EQ(summary["salsa_versions"].size(), 1u);
+  // One trial "from another build".
+  const fs::path trial = fs::directory_iterator(dir_ / "sw" / "trials")->path() / "trial.json";
+  auto tj = nlohmann::json::parse(Read(trial));
+  tj["salsa_version"] = "0.0.1+other";
+  std::ofstream(trial) << tj.dump(2);
+  const auto r = RunSalsa("sweep merge sw 2>&1", dir_.path());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("2 different salsa builds"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0.0.1+other"), std::string::npos) << r.out;
+  summary = nlohmann::json::parse(Read(dir_ / "sw" / "summary.json"));
+  EXPECT_EQ(summary["salsa_versions"].size(), 2u);
+}
+
 TEST_F(SweepCli, OneTrialAtATimeGivesTheSameSummaryAsJobsInParallel) {
   ASSERT_EQ(RunSalsa("sweep plan spec.yaml --out a", dir_.path()).exit_code, 0);
   for (int i = 0; i < 3; ++i) {
