@@ -12,10 +12,12 @@
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "core/geometry/angles.h"
 #include "harness/errors.h"
 #include "harness/interrupt.h"
+#include "harness/io/content_hash.h"
 #include "harness/output_dir.h"
 #include "sim/apartment/image_pool.h"
 #include "sim/errors.h"
@@ -45,7 +47,7 @@ namespace {
 
 std::string Num(double v) { return fmt::format("{:.3f}", v); }
 
-std::string Scenario(const ap::Apartment& a, bool reverse) {
+std::string Scenario(const ap::Apartment& a, bool reverse, const std::string& scene_hash) {
   std::vector<sim::Waypoint> path = a.path;
   if (reverse) {
     // The same loop the other way: back through the waypoints before the start, then the start and the nudge.
@@ -59,6 +61,8 @@ std::string Scenario(const ap::Apartment& a, bool reverse) {
       "# A generated apartment's loop{} (salsa generate --seed {}): every room, back to the start, facing\n"
       "# the first features again so the loop can close. Thresholds as scenes/three_rooms/loop.yaml.\n",
       reverse ? ", driven the other way round" : "", a.options.seed);
+  // The scene's own hash, so the scenario file (whose hash names a sweep's trials) changes with the scene.
+  y += "# scene.xml and assets/ content hash: " + scene_hash + "\n";
   y += "scene: scene.xml\nseed: 1\n";
   y += fmt::format("description: Generated apartment {} ({} rooms, {} x {} m), loop {} m{}.\n", a.options.seed,
                    a.layout.rooms.size(), Num(a.layout.width_m), Num(a.layout.height_m), Num(a.path_length_m),
@@ -259,10 +263,20 @@ void WriteApartmentFolder(const ap::Apartment& a, const fs::path& out_dir) {
   try {
     fs::create_directories(dir.parent_path(), ec);
     const OutputDir out(stage);
-    out.WriteText("scene.xml", ap::SceneXml(a));
-    for (const auto& t : a.textures) out.WriteImage("assets/" + t.name + ".png", t.image);
-    out.WriteText("loop.yaml", Scenario(a, false));
-    out.WriteText("loop_reverse.yaml", Scenario(a, true));
+    const std::string xml = ap::SceneXml(a);
+    std::string hashed = xml;
+    out.WriteText("scene.xml", xml);
+    for (const auto& t : a.textures) {
+      std::vector<uchar> png;
+      if (!cv::imencode(".png", t.image, png)) throw EnvironmentError(t.name + ": cannot encode the texture");
+      const std::string_view bytes(reinterpret_cast<const char*>(png.data()), png.size());
+      out.WriteText("assets/" + t.name + ".png", bytes);
+      hashed += "\n" + t.name + "\n";
+      hashed.append(bytes);
+    }
+    const std::string scene_hash = ContentHash(hashed);
+    out.WriteText("loop.yaml", Scenario(a, false, scene_hash));
+    out.WriteText("loop_reverse.yaml", Scenario(a, true, scene_hash));
     out.WriteJson("generate.json", GenerateJson(a));
     ThrowIfInterrupted();
     SwapIn(stage, dir);

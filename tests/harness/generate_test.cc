@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "harness/io/content_hash.h"
 #include "harness/scenario.h"
 #include "harness/world_loader.h"
 #include "sim/apartment/generate_options.h"
@@ -85,6 +86,13 @@ TEST(GenerateCli, WritesACompleteSelfContainedFolder) {
     EXPECT_EQ(gen.thresholds[i].min, shipped.thresholds[i].min);
     EXPECT_EQ(gen.thresholds[i].max, shipped.thresholds[i].max);
   }
+  // The scenario names the scene's content hash (scene.xml, then each texture in generate.json's order).
+  std::string hashed = xml;
+  for (const auto& tex : j["textures"]) {
+    const std::string f = tex["file"];
+    hashed += "\n" + fs::path(f).stem().string() + "\n" + Read(t / "a" / f);
+  }
+  EXPECT_NE(Read(t / "a/loop.yaml").find("content hash: " + ContentHash(hashed)), std::string::npos);
   // Nothing left beside it.
   for (const auto& e : fs::directory_iterator(t.path())) EXPECT_EQ(e.path().filename(), "a");
 }
