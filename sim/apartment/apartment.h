@@ -54,6 +54,22 @@ struct Material {
   double texrepeat = 1.0;  // both directions
   bool texuniform = false;
   double emission = 0.0;
+
+  static Material Colour(std::string name, double r, double g, double b, double emission = 0.0) {
+    Material m;
+    m.name = std::move(name);
+    m.rgba = {r, g, b, 1};
+    m.emission = emission;
+    return m;
+  }
+  static Material Textured(std::string name, std::string texture, double texrepeat, bool texuniform) {
+    Material m;
+    m.name = std::move(name);
+    m.texture = std::move(texture);
+    m.texrepeat = texrepeat;
+    m.texuniform = texuniform;
+    return m;
+  }
 };
 
 // A texture the scene uses: written to assets/<name>.png.
