@@ -18,7 +18,7 @@
 
 namespace salsa::sim::apartment {
 
-inline constexpr const char* kGeneratorVersion = "1";
+inline constexpr const char* kGeneratorVersion = "2";  // 2: counts drawn once, visibility at five points
 
 struct Geom {
   std::string type = "box";           // box, cylinder, ellipsoid or sphere

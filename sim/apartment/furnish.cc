@@ -134,15 +134,15 @@ bool Furnish(Rng& rng, Apartment* a, std::string* why) {
   const double d = o.clutter_density;
   auto some = [&](double base) { return static_cast<int>(std::lround(base * d * rng.Uniform(0.6, 1.4))); };
   // Big clutter before the posters so walls fill realistically.
-  for (int i = 0; i < some(1.0); ++i) Sofa(p, living);
-  for (int i = 0; i < some(1.0); ++i) Tv(p, living);
-  for (int i = 0; i < some(1.5); ++i) Cabinet(p, kitchen);
+  for (int i = 0, n = some(1.0); i < n; ++i) Sofa(p, living);
+  for (int i = 0, n = some(1.0); i < n; ++i) Tv(p, living);
+  for (int i = 0, n = some(1.5); i < n; ++i) Cabinet(p, kitchen);
   for (int r = 0; r < k; ++r) {
     if (a->room_roles[r] == "bedroom" || a->room_roles[r] == "study") {
-      for (int i = 0; i < some(1.0); ++i) Wardrobe(p, r);
+      for (int i = 0, n = some(1.0); i < n; ++i) Wardrobe(p, r);
     }
     if (a->room_roles[r] == "office" || a->room_roles[r] == "hall") {
-      for (int i = 0; i < some(1.0); ++i) Cabinet(p, r);
+      for (int i = 0, n = some(1.0); i < n; ++i) Cabinet(p, r);
     }
   }
 
@@ -183,16 +183,16 @@ bool Furnish(Rng& rng, Apartment* a, std::string* why) {
     return false;
   }
 
-  for (int i = 0; i < some(1.0); ++i) DiningTable(p, kitchen);
-  for (int i = 0; i < some(1.0); ++i) CoffeeTable(p, living);
+  for (int i = 0, n = some(1.0); i < n; ++i) DiningTable(p, kitchen);
+  for (int i = 0, n = some(1.0); i < n; ++i) CoffeeTable(p, living);
   for (int r = 0; r < k; ++r) {
-    for (int i = 0; i < some(0.7); ++i) Plant(p, r);
+    for (int i = 0, n = some(0.7); i < n; ++i) Plant(p, r);
   }
   int variant = 0;
-  for (int i = 0; i < some(1.0); ++i) WallpaperPanel(p, rng.Int(0, k - 1), variant++);
-  for (int i = 0; i < some(1.0); ++i) FloorTiles(p, rng.Int(0, k - 1), variant++);
-  for (int i = 0; i < some(1.5); ++i) Window(p, rng.Int(0, k - 1));
-  for (int i = 0; i < some(2.5); ++i) Panel(p, rng.Int(0, k - 1));
+  for (int i = 0, n = some(1.0); i < n; ++i) WallpaperPanel(p, rng.Int(0, k - 1), variant++);
+  for (int i = 0, n = some(1.0); i < n; ++i) FloorTiles(p, rng.Int(0, k - 1), variant++);
+  for (int i = 0, n = some(1.5); i < n; ++i) Window(p, rng.Int(0, k - 1));
+  for (int i = 0, n = some(2.5); i < n; ++i) Panel(p, rng.Int(0, k - 1));
   return true;
 }
 

@@ -34,9 +34,20 @@ double Wrap(double a) {
 
 }  // namespace
 
+// ViewAngle for a camera at `pose` (defined below).
+double ViewAngleFrom(const Apartment& a, std::size_t i, const Pose2D& pose);
+
 double ViewAngle(const Apartment& a, std::size_t i, const Pose2D& pose) {
   const Object& o = a.objects[i];
   if (!o.feature) return -1;
+  // The left camera (whose image is scored) sits baseline/2 to the robot's left.
+  const Pose2D cam_pose{pose.x_m - std::sin(pose.theta_rad) * kCameraBaselineM / 2,
+                        pose.y_m + std::cos(pose.theta_rad) * kCameraBaselineM / 2, pose.theta_rad};
+  return ViewAngleFrom(a, i, cam_pose);
+}
+
+double ViewAngleFrom(const Apartment& a, std::size_t i, const Pose2D& pose) {
+  const Object& o = a.objects[i];
   const std::array<double, 3> target{o.pos[0] + 0.03 * o.facing[0], o.pos[1] + 0.03 * o.facing[1], o.pos[2]};
   const double dx = target[0] - pose.x_m, dy = target[1] - pose.y_m, dz = target[2] - kCameraHeightM;
   const double range = std::hypot(dx, dy);
@@ -51,14 +62,30 @@ double ViewAngle(const Apartment& a, std::size_t i, const Pose2D& pose) {
   const double fx = 240.0 / std::tan(vfov / 2);
   const double cos_face = (-dx * o.facing[0] - dy * o.facing[1]) / range;
   if (o.width_m * cos_face * fx / range < kMinApparentPx) return -1;
+  // Occlusion at five points of the face (its centre and 35 % of the way to
+  // each edge): at least three must be in plain view, so a feature counts as
+  // seen only when most of it is.
   const std::array<double, 3> cam{pose.x_m, pose.y_m, kCameraHeightM};
-  for (const WallBox& w : a.layout.walls) {
-    if (SegmentHits(cam, target, w.box)) return -1;
+  const std::array<double, 2> along{-o.facing[1], o.facing[0]};
+  const double du = 0.35 * o.width_m, dh = 0.35 * o.height_m;
+  const std::array<std::array<double, 3>, 5> points = {{
+      target,
+      {target[0] + du * along[0], target[1] + du * along[1], target[2]},
+      {target[0] - du * along[0], target[1] - du * along[1], target[2]},
+      {target[0], target[1], target[2] + dh},
+      {target[0], target[1], target[2] - dh},
+  }};
+  int clear = 0;
+  for (const auto& q : points) {
+    bool hit = false;
+    for (const WallBox& w : a.layout.walls) hit = hit || SegmentHits(cam, q, w.box);
+    for (std::size_t j = 0; j < a.objects.size() && !hit; ++j) {
+      if (j == i || a.objects[j].kind == "floor_tiles") continue;
+      hit = SegmentHits(cam, q, a.objects[j].bounds);
+    }
+    clear += !hit;
   }
-  for (std::size_t j = 0; j < a.objects.size(); ++j) {
-    if (j == i || a.objects[j].kind == "floor_tiles") continue;
-    if (SegmentHits(cam, target, a.objects[j].bounds)) return -1;
-  }
+  if (clear < 3) return -1;
   return std::abs(bearing);
 }
 

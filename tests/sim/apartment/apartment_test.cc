@@ -174,7 +174,9 @@ TEST(ApartmentTest, ThePoolHasSixtyImagesOfEveryHardKind) {
       if (p.tags.find(t) != std::string::npos) tags.insert(t);
     }
     EXPECT_FALSE(p.licence.empty()) << p.id;
-    if (p.Real()) EXPECT_FALSE(p.package.empty());
+    if (p.Real()) {
+      EXPECT_FALSE(p.package.empty());
+    }
   }
   EXPECT_GE(pool.size(), 60u);
   EXPECT_GE(real, 30);
@@ -188,7 +190,9 @@ TEST(ApartmentTest, PhotoShareZeroNeedsNoPackage) {
   o.image_root = "/nonexistent";
   const Apartment a = Generate(o);
   for (const Object& p : a.objects) {
-    if (p.kind == "poster") EXPECT_FALSE(ImagePool()[p.image].Real());
+    if (p.kind == "poster") {
+      EXPECT_FALSE(ImagePool()[p.image].Real());
+    }
   }
   o.photo_share = 0.5;
   EXPECT_THROW(Generate(o), EnvironmentError);
