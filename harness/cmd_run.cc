@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <opencv2/core/utility.hpp>
 
 #include "harness/commands.h"
 #include "harness/errors.h"
@@ -31,6 +33,7 @@ Report BuildReport(const Scenario& sc, const RunData& data, const RunScores& sco
   r.timing.wall_s = data.wall_s;
   r.timing.simulated_s = data.t_s.empty() ? 0.0 : data.t_s.back();
   r.timing.real_time_factor = r.metrics["real_time_factor"];
+  r.timing.threads = data.threads;
   r.timing.stage_ms = {{"render", data.times.render_ms},
                        {"detect", data.times.detect_ms},
                        {"stereo", data.times.stereo_ms},
@@ -50,11 +53,18 @@ nlohmann::ordered_json ReportJson(const Report& r, const Scenario& sc, const sim
 
 int RunScenario(const CommonArgs& args) {
   const Scenario sc = LoadScenario(args.scenario, args.overrides);
+  if (args.threads == 1) {
+    // One thread for everything: OpenCV's pool off, and Mesa rasterizing on the
+    // calling thread unless LP_NUM_THREADS says otherwise (read when the EGL
+    // display opens, below).
+    cv::setNumThreads(1);
+    setenv("LP_NUM_THREADS", "0", 0);
+  }
   sim::World world = LoadWorld(sc);
   const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "run") : args.out_dir);
 
   slam::EkfSlam ekf(sc.slam, ToCore(sc.robot.start));
-  const RunData data = RunPipeline(sc, world, ekf, {.detection_panels = 3, .panel_dir = out.path() / "detection"});
+  const RunData data = RunPipeline(sc, world, ekf, {.detection_panels = 3, .panel_dir = out.path() / "detection", .threads = args.threads});
   const RunScores scores = ScoreRun(world, ekf, data);
   const Report report = BuildReport(sc, data, scores);
 

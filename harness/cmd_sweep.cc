@@ -44,10 +44,14 @@ int Run(const fs::path& dir, const SweepPlan& plan, const SweepRunArgs& args, bo
   const TrialSelection sel = SelectTrials(static_cast<int>(plan.trials.size()), args.index, args.shard,
                                           engine_env ? EnvLookup(ProcessEnv) : no_env);
   if (args.jobs < 1) throw InputError(fmt::format("-j {}: must be at least 1", args.jobs));
-  std::printf("sweep run: %zu of %zu trials selected (%s), -j %d\n", sel.indices.size(), plan.trials.size(),
-              sel.source.c_str(), args.jobs);
+  SweepRunOptions options;
+  options.jobs = args.jobs;
+  options.keep_all = args.keep_all;
+  options.trial_threads = args.trial_threads;
+  std::printf("sweep run: %zu of %zu trials selected (%s), -j %d, %d thread(s) per trial\n", sel.indices.size(),
+              plan.trials.size(), sel.source.c_str(), args.jobs, TrialThreads(options));
   std::fflush(stdout);
-  const SweepRunResult r = RunTrials(dir, plan, sel.indices, {args.jobs, args.keep_all, {}});
+  const SweepRunResult r = RunTrials(dir, plan, sel.indices, options);
   if (!sel.status_file.empty()) std::ofstream(sel.status_file).flush();
   std::printf("sweep run: %d run (%d passed, %d missed their thresholds, %d failed), %d skipped (done before)\n",
               r.passed + r.missed + r.failed, r.passed, r.missed, r.failed, r.skipped);

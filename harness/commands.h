@@ -16,6 +16,7 @@ struct CommonArgs {
   std::filesystem::path scenario;   // the scenario file
   std::filesystem::path out_dir;    // where outputs go (created; reused if it exists)
   std::vector<Override> overrides;  // --set key=value, in order
+  int threads = 2;                  // run --threads: 1 simulates and processes on one thread
 };
 
 struct RenderArgs {
@@ -44,6 +45,7 @@ struct SweepRunArgs {
   std::optional<int> index;           // --index I
   std::optional<std::string> shard;   // --shard K/N
   int jobs = 1;                       // -j J
+  int trial_threads = 0;              // --trial-threads T (0: 1 with -j > 1, else 2)
   bool keep_all = false;              // --keep all
 };
 int RunSweepPlan(const std::filesystem::path& spec, const std::filesystem::path& out_dir);

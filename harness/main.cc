@@ -83,6 +83,9 @@ int main(int argc, char** argv) {
       "run", "run a scenario end to end and score it; writes report.json, junit.xml, trajectories (TUM),\n"
       "measurement CSVs, occupancy maps and figures");
   AddCommon(run, &run_args, &run_sets, "run");
+  run->add_option("--threads", run_args.threads,
+                  "2 (default): the simulation renders ahead on its own thread; 1: one thread, same results")
+      ->check(CLI::Range(1, 2));
   run->footer(MetricList());
 
   CLI::App* record = app.add_subcommand(
@@ -116,6 +119,9 @@ int main(int argc, char** argv) {
     c->add_option("--index", a->index, "run only trial I (0-based)");
     c->add_option("--shard", a->shard, "run trials i with i mod N == K (K/N, 0-based)");
     c->add_option("-j,--jobs", a->jobs, "trial processes at once (default 1)");
+    c->add_option("--trial-threads", a->trial_threads,
+                  "threads per trial, 1 or 2 (default: 1 with -j above 1, else 2); results do not change")
+        ->check(CLI::Range(1, 2));
     c->add_option("--keep", *keep, "report (default: report.json, nees_pose.csv, log.txt) or all (every output)")
         ->check(CLI::IsMember({"report", "all"}));
   };

@@ -75,6 +75,7 @@ struct RunData {
 
   StageTimes times;
   double wall_s = 0.0;
+  int threads = 2;       // the pipeline's threads (PipelineOptions::threads)
   int camera_frames = 0;
 };
 

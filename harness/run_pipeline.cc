@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <exception>
+#include <stdexcept>
 #include <thread>
 
 #include "core/geometry/odometry_increment.h"
@@ -226,11 +227,32 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
                                data_.loop_closures.size()));
 }
 
+// The simulator's part of one tick: the robot placed at its true pose, the
+// stereo pair rendered and the laser cast on the ticks that have them.
+TickEvent Simulate(sim::World& world, SensorLoop& loop, const Tick& t, StageTimes& times) {
+  TickEvent ev{t, std::nullopt, std::nullopt};
+  world.SetRobotPose(t.truth_pose);
+  const auto t0 = Clock::now();
+  if (t.camera) ev.frame = world.RenderStereo();
+  if (t.laser) ev.scan = world.CastLaser(loop.laser_noise());
+  times.render_ms += MsSince(t0);
+  return ev;
+}
+
+RunData Finish(TickProcessor& processor, RunData& data, Clock::time_point start) {
+  processor.Finish();
+  data.camera_frames = data.times.frames;
+  data.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return std::move(data);
+}
+
 }  // namespace
 
 RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf, const PipelineOptions& opt) {
   const auto start = Clock::now();
+  if (opt.threads != 1 && opt.threads != 2) throw std::invalid_argument("RunPipeline: threads must be 1 or 2");
   RunData data;
+  data.threads = opt.threads;
   SensorLoop loop(sc);
   data.truth_grid = world.RasterizeTruthGrid(sc.grid.cell_m);
   data.grid_options = sc.grid;
@@ -246,6 +268,15 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf, c
   // The simulation (which owns the GL context) stays on this thread and runs
   // ahead by up to a few ticks; a second thread processes the ticks in order.
   TickProcessor processor(sc, world, ekf, data, opt, loop.total_camera_frames());
+  if (opt.threads == 1) {
+    Tick t;
+    while (loop.Next(&t)) {
+      ThrowIfInterrupted();
+      TickEvent ev = Simulate(world, loop, t, data.times);
+      processor.Process(ev);
+    }
+    return Finish(processor, data, start);
+  }
   BoundedQueue<TickEvent> queue(static_cast<std::size_t>(3 * *sim::TicksPerSample(sc.drive.tick_hz, sc.camera.rate_hz)));
   std::exception_ptr failure;
   std::thread worker([&] {
@@ -260,13 +291,7 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf, c
     Tick t;
     while (loop.Next(&t)) {
       ThrowIfInterrupted();
-      TickEvent ev{t, std::nullopt, std::nullopt};
-      world.SetRobotPose(t.truth_pose);
-      const auto t0 = Clock::now();
-      if (t.camera) ev.frame = world.RenderStereo();
-      if (t.laser) ev.scan = world.CastLaser(loop.laser_noise());
-      data.times.render_ms += MsSince(t0);
-      if (!queue.Push(std::move(ev))) break;  // the worker failed
+      if (!queue.Push(Simulate(world, loop, t, data.times))) break;  // the worker failed
     }
   } catch (...) {
     queue.Close();
@@ -276,10 +301,7 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf, c
   queue.Close();
   worker.join();
   if (failure) std::rethrow_exception(failure);
-  processor.Finish();
-  data.camera_frames = data.times.frames;
-  data.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  return data;
+  return Finish(processor, data, start);
 }
 
 }  // namespace salsa::harness

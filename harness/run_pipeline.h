@@ -1,9 +1,16 @@
 // RunPipeline: the whole loop of `salsa run` (DESIGN.md "Data flow"). Per tick:
 // predict with odometry (and dead-reckon with the same increment); on camera
-// ticks render, detect (left) while the right image's SIFT runs on the other
-// core, measure with stereo, update; on laser ticks integrate the grids at the
-// estimated and the dead-reckoned pose. The results are identical to a
-// single-threaded run: the two parallel tasks share no state.
+// ticks render, detect (left), SIFT on the right image's search region,
+// measure with stereo, update; on laser ticks integrate the grids at the
+// estimated and the dead-reckoned pose.
+//
+// Threads (PipelineOptions::threads): with 2 (the default) the simulation,
+// which owns the GL context, stays on the calling thread and renders up to a
+// few ticks ahead while a second thread processes the ticks in order; with 1
+// every tick is simulated and processed on the calling thread, in the same
+// order (what `salsa sweep run -j J` asks of each trial when J > 1, so J
+// trials keep J cores busy without contending). The processing consumes the
+// simulation's output and never feeds back, so the results are identical.
 #pragma once
 
 #include <filesystem>
@@ -18,6 +25,7 @@ namespace salsa::harness {
 struct PipelineOptions {
   int detection_panels = 3;                 // frames whose detector stages are written
   std::filesystem::path panel_dir;          // where (empty: none written)
+  int threads = 2;                          // 1: simulate and process on one thread; 2: on two
 };
 
 // Runs the scenario; `ekf` receives every prediction and update and is left

@@ -68,7 +68,7 @@ void PrintSummary(const std::vector<VariantSummary>& variants) {
 }  // namespace
 
 std::string FormatTimingCsv(const std::vector<TrialResult>& results) {
-  std::string out = "id,index,wall_s,simulated_s,real_time_factor\n";
+  std::string out = "id,index,wall_s,simulated_s,real_time_factor,threads\n";
   for (const auto& r : results) {
     if (!r.has_report) continue;
     auto get = [&](const char* k) {
@@ -76,7 +76,7 @@ std::string FormatTimingCsv(const std::vector<TrialResult>& results) {
       return it == r.timing.end() ? std::string("nan") : FormatNumber(it->second);
     };
     out += r.trial->id + "," + std::to_string(r.trial->index) + "," + get("wall_s") + "," + get("simulated_s") +
-           "," + get("real_time_factor") + "\n";
+           "," + get("real_time_factor") + "," + get("threads") + "\n";
   }
   return out;
 }

@@ -64,20 +64,22 @@ fs::path SelfExecutable() {
   return p;
 }
 
-std::vector<std::string> ChildEnv(int jobs) {
+// The environment of every trial: this one's, with CI=1 (no progress lines).
+// A one-thread trial also gets LP_NUM_THREADS=0 (Mesa rasterizes on the
+// calling thread) in place of any LP_NUM_THREADS or OPENCV_FOR_THREADS_NUM
+// here; `run --threads 1` keeps OpenCV on one thread itself (Debian's OpenCV
+// runs on TBB, which does not read OPENCV_FOR_THREADS_NUM).
+std::vector<std::string> ChildEnv(int trial_threads) {
   std::vector<std::string> env;
   for (char** e = environ; *e; ++e) {
     const std::string s = *e;
     const bool replaced = s.rfind("CI=", 0) == 0 ||
-                          (jobs > 1 && (s.rfind("LP_NUM_THREADS=", 0) == 0 ||
-                                        s.rfind("OPENCV_FOR_THREADS_NUM=", 0) == 0));
+                          (trial_threads == 1 && (s.rfind("LP_NUM_THREADS=", 0) == 0 ||
+                                                  s.rfind("OPENCV_FOR_THREADS_NUM=", 0) == 0));
     if (!replaced) env.push_back(s);
   }
   env.push_back("CI=1");
-  if (jobs > 1) {
-    env.push_back("LP_NUM_THREADS=1");
-    env.push_back("OPENCV_FOR_THREADS_NUM=1");
-  }
+  if (trial_threads == 1) env.push_back("LP_NUM_THREADS=0");
   return env;
 }
 
@@ -88,9 +90,10 @@ std::vector<char*> CStrings(std::vector<std::string>& v) {
   return out;
 }
 
-pid_t Spawn(const fs::path& exe, const SweepTrial& t, const fs::path& staging,
+pid_t Spawn(const fs::path& exe, const SweepTrial& t, const fs::path& staging, int trial_threads,
             std::vector<std::string> env) {
-  std::vector<std::string> args = {exe.string(), "run", t.scenario.string(), "--out", (staging / "run").string()};
+  std::vector<std::string> args = {exe.string(), "run", t.scenario.string(), "--out", (staging / "run").string(),
+                                   "--threads", std::to_string(trial_threads)};
   for (const auto& o : t.overrides) {
     args.push_back("--set");
     args.push_back(o.dotted_key + "=" + o.value);
@@ -196,11 +199,20 @@ bool TrialDone(const fs::path& sweep_dir, const std::string& id) {
   return fs::is_regular_file(d / "trial.json", ec) && fs::is_regular_file(d / "report.json", ec);
 }
 
+int TrialThreads(const SweepRunOptions& o) {
+  if (o.trial_threads != 0) return o.trial_threads;
+  return o.jobs > 1 ? 1 : 2;
+}
+
 SweepRunResult RunTrials(const fs::path& sweep_dir, const SweepPlan& plan, const std::vector<int>& indices,
                          const SweepRunOptions& options) {
   if (options.jobs < 1) throw InputError("-j " + std::to_string(options.jobs) + ": must be at least 1");
   const fs::path exe = options.salsa_executable.empty() ? SelfExecutable() : options.salsa_executable;
-  const std::vector<std::string> env = ChildEnv(options.jobs);
+  if (options.trial_threads < 0 || options.trial_threads > 2) {
+    throw InputError("--trial-threads " + std::to_string(options.trial_threads) + ": must be 1 or 2");
+  }
+  const int trial_threads = TrialThreads(options);
+  const std::vector<std::string> env = ChildEnv(trial_threads);
   std::error_code ec;
   fs::create_directories(sweep_dir / "trials", ec);
   if (ec) throw EnvironmentError("cannot create " + (sweep_dir / "trials").string() + ": " + ec.message());
@@ -233,7 +245,7 @@ SweepRunResult RunTrials(const fs::path& sweep_dir, const SweepPlan& plan, const
       fs::remove_all(r.staging, ec);
       fs::create_directories(r.staging, ec);
       if (ec) throw EnvironmentError("cannot create " + r.staging.string() + ": " + ec.message());
-      running[Spawn(exe, t, r.staging, env)] = r;
+      running[Spawn(exe, t, r.staging, trial_threads, env)] = r;
     }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, WNOHANG);

@@ -12,9 +12,11 @@
 // Before a trial starts, its scenario file must hash as planned (InputError
 // otherwise: a changed scenario needs a new plan).
 //
-// Threads: the parent only waits; up to `jobs` children run at once, each with
-// LP_NUM_THREADS=1 and OPENCV_FOR_THREADS_NUM=1 when jobs > 1, and CI=1 (no
-// child progress lines). On Ctrl-C or SIGTERM the children are interrupted,
+// Threads: the parent only waits; up to `jobs` children run at once, each
+// with CI=1 (no child progress lines) and `run --threads T` (TrialThreads): with
+// T = 1 a trial simulates, processes and rasterizes on one thread
+// (LP_NUM_THREADS=0, OpenCV on one thread), so J trials keep J cores busy
+// without contending; T = 2 lets one trial at a time use two cores. On Ctrl-C or SIGTERM the children are interrupted,
 // their staging folders removed, finished trials kept, and InterruptedError
 // thrown.
 #pragma once
@@ -37,6 +39,7 @@ TrialStatus StatusOfExit(int exit_code);
 struct SweepRunOptions {
   int jobs = 1;           // child processes at once, >= 1
   bool keep_all = false;  // keep every output of each run, not only the report
+  int trial_threads = 0;  // threads per trial, 1 or 2; 0: 1 when jobs > 1, else 2
   std::filesystem::path salsa_executable;  // the `salsa` to run trials with; empty: this process's
 };
 
@@ -44,6 +47,9 @@ struct SweepRunResult {
   int selected = 0, skipped = 0, passed = 0, missed = 0, failed = 0;
   std::vector<std::string> failed_ids;  // "<id> (exit N)" per failed trial
 };
+
+// The threads each trial runs with: trial_threads, or its default.
+int TrialThreads(const SweepRunOptions& options);
 
 // The folder of trial `id` under a sweep folder.
 std::filesystem::path TrialDir(const std::filesystem::path& sweep_dir, const std::string& id);

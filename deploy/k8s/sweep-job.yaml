@@ -63,7 +63,8 @@ spec:
       containers:
         - name: salsa
           image: registry.example.com/salsa:latest   # your image with salsa on PATH
-          command: ["salsa", "sweep", "run", "/sweep"]
+          # One thread per trial, as the one CPU requested below.
+          command: ["salsa", "sweep", "run", "/sweep", "--trial-threads", "1"]
           # JOB_COMPLETION_INDEX is set by Kubernetes; salsa reads it.
           env:
             - name: CI              # plain log lines, no progress bars

@@ -63,5 +63,11 @@ export CI="${CI:-1}"
 echo "salsa sweep: job ${SLURM_ARRAY_JOB_ID:-${SLURM_JOB_ID:-?}} task ${SLURM_ARRAY_TASK_ID:-?}" \
      "of ${SLURM_ARRAY_TASK_COUNT:-?} on $(hostname -s), dir $DIR"
 
+# One core per task (the default): each trial simulates, processes and
+# rasterizes on one thread (--trial-threads 1); with --cpus-per-task=2 or more
+# a trial renders ahead on a second thread. The results are the same.
+TRIAL_THREADS=1
+if [[ "${SLURM_CPUS_PER_TASK:-1}" =~ ^[0-9]+$ ]] && (( SLURM_CPUS_PER_TASK > 1 )); then TRIAL_THREADS=2; fi
+
 # The trial index comes from SLURM_ARRAY_TASK_ID (and SLURM_ARRAY_TASK_COUNT/MIN).
-exec "$SALSA" sweep run "$DIR" -j "${SALSA_SWEEP_JOBS:-1}"
+exec "$SALSA" sweep run "$DIR" -j "${SALSA_SWEEP_JOBS:-1}" --trial-threads "$TRIAL_THREADS"

@@ -1,6 +1,6 @@
 // report.json, the result of `salsa run` (DESIGN.md, "report.json"):
 //   { scenario, seed, passed, failures: [ {metric, value, bound} ],
-//     metrics: {...}, timing: {wall_s, simulated_s, real_time_factor, stage_ms: {...}},
+//     metrics: {...}, timing: {wall_s, simulated_s, real_time_factor, stage_ms: {...}, threads},
 //     provenance: {version, renderer, seed_streams: {...}} }
 // Keys in that fixed order (nlohmann::ordered_json); metrics in the caller's
 // order, then any others by name; stage_ms and seed_streams by name. Every
@@ -26,6 +26,7 @@ struct ReportTiming {
   double simulated_s = 0.0;                // simulated time covered
   double real_time_factor = 0.0;           // simulated_s / wall_s
   std::map<std::string, double> stage_ms;  // per stage: render, detect, stereo, ekf, grid
+  int threads = 0;                         // the pipeline's threads (run --threads); 0: not recorded
 };
 
 struct ReportProvenance {

@@ -33,13 +33,18 @@ std::string ReportWithoutTiming(const std::filesystem::path& p) {
 const std::string kSmall =
     "--set camera.width_px=320 --set camera.height_px=240 --set 'path=[[2.5, 1.6], [3.6, 1.6]]'";
 
-TEST(Reproducibility, TwoRunsWithOneSeedGiveTheSameReport) {
+// The second run simulates and processes on one thread (--threads 1, as a
+// sweep's trials with -j 2): the same numbers.
+TEST(Reproducibility, TwoRunsWithOneSeedGiveTheSameReportOnTwoThreadsOrOne) {
   TempDir dir;
   const std::string scenario = SALSA_SOURCE_DIR "/scenes/three_rooms/quick.yaml";
   const auto a = RunSalsa("run " + scenario + " --out a " + kSmall, dir.path());
-  const auto b = RunSalsa("run " + scenario + " --out b " + kSmall, dir.path());
+  const auto b = RunSalsa("run " + scenario + " --out b --threads 1 " + kSmall, dir.path());
   ASSERT_LE(a.exit_code, 1) << a.out;
   ASSERT_LE(b.exit_code, 1) << b.out;
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "a/report.json"))["timing"]["threads"], 2);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "b/report.json"))["timing"]["threads"], 1);
+  EXPECT_EQ(RunSalsa("run " + scenario + " --out d --threads 3 " + kSmall, dir.path()).exit_code, 2);
   EXPECT_EQ(ReportWithoutTiming(dir / "a/report.json"), ReportWithoutTiming(dir / "b/report.json"));
   for (const char* f : {"odometry.csv", "observations.csv", "landmarks.csv", "estimate.tum", "smoothed.tum",
                         "map_online.pgm", "map_smoothed.pgm"}) {

@@ -108,6 +108,14 @@ TEST_F(SweepCli, OneTrialAtATimeGivesTheSameSummaryAsJobsInParallel) {
   ASSERT_EQ(RunSalsa("sweep spec.yaml --out b -j 2", dir_.path()).exit_code, 0);
   EXPECT_EQ(Read(dir_ / "a" / "summary.json"), Read(dir_ / "b" / "summary.json"));
   EXPECT_EQ(Read(dir_ / "a" / "trials.csv"), Read(dir_ / "b" / "trials.csv"));
+  // One trial at a time runs it on two threads, -j 2 each on one (timing.csv's last column).
+  for (const auto& [folder, threads] : {std::pair{"a", ",2\n"}, std::pair{"b", ",1\n"}}) {
+    const std::string timing = Read(dir_ / folder / "timing.csv");
+    EXPECT_EQ(timing.rfind("id,index,wall_s,simulated_s,real_time_factor,threads\n", 0), 0u) << timing;
+    int rows = 0;
+    for (std::size_t p = timing.find('\n'); (p = timing.find(threads, p)) != std::string::npos; ++p) ++rows;
+    EXPECT_EQ(rows, 3) << folder << ": " << timing;
+  }
 
   // Compared with itself: nothing is better or worse.
   const auto c = RunSalsa("sweep compare a b --metric odometry_final_position_error_m", dir_.path());
@@ -152,6 +160,7 @@ TEST_F(SweepCli, BadInputIsExitTwoWithNothingWritten) {
   ASSERT_EQ(RunSalsa("sweep plan spec.yaml --out sw", dir_.path()).exit_code, 0);
   EXPECT_EQ(RunSalsa("sweep run sw --index 3", dir_.path()).exit_code, 2);
   EXPECT_EQ(RunSalsa("sweep run sw -j 0", dir_.path()).exit_code, 2);
+  EXPECT_EQ(RunSalsa("sweep run sw --trial-threads 3", dir_.path()).exit_code, 2);
   // Another spec into a folder that holds a plan: refused.
   dir_.Write("other.yaml", "scenarios: [s.yaml]\nseeds: 7\n");
   const auto o = RunSalsa("sweep plan other.yaml --out sw", dir_.path());
