@@ -1,6 +1,6 @@
 # The default loop over noise seeds 1-20: the distribution of its accuracy.
 # `build/harness/salsa sweep scenes/sweeps/loop_seeds.yaml --out runs/loop-seeds -j 2`
-# (about 12 minutes on 2 cores). The gates are the loop's own thresholds as
+# (about 8 minutes on 2 cores). The gates are the loop's own thresholds as
 # statistics: 90 % of trials pass, median and p90 of the final error, mean ATE,
 # and a consistent filter (Monte-Carlo ANEES inside its 95 % bounds). They are
 # the goal (issue 13), not what the defaults reach today: see the README.
