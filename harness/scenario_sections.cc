@@ -62,6 +62,17 @@ void BindDrive(YamlSection& s, sim::DriveOptions* o) {
 }
 
 void BindDetector(YamlSection& s, saliency::DetectorOptions* o) {
+  // The starting point the other keys change, wherever it stands in the
+  // section: `defaults`, or `paper` (DetectorOptions::Paper(): the paper's
+  // reading, every choice beyond it off). `parallel` is kept: it is threading.
+  enum class Preset { kDefaults, kPaper };
+  Preset preset = Preset::kDefaults;
+  EnumField<Preset>(s, "preset", &preset, {{"defaults", Preset::kDefaults}, {"paper", Preset::kPaper}});
+  if (preset == Preset::kPaper) {
+    const bool parallel = o->parallel;
+    *o = saliency::DetectorOptions::Paper();
+    o->parallel = parallel;
+  }
   s.Field("sift_nfeatures", &o->sift_nfeatures);
   s.Field("sift_octave_layers", &o->sift_octave_layers);
   s.Field("sift_contrast_threshold", &o->sift_contrast_threshold);

@@ -143,6 +143,32 @@ TEST(Scenario, EnumsAreSpelledOut) {
   EXPECT_NE(ErrorOf(std::string(kMinimal) + "detector: {entropy_mode: fancy}\n").find("weighted"), std::string::npos);
 }
 
+// detector.preset: paper starts from DetectorOptions::Paper(); the section's
+// other keys change it wherever the preset stands.
+TEST(Scenario, DetectorPresetPaperIsThePapersReadingAndOtherKeysChangeIt) {
+  const saliency::DetectorOptions paper = saliency::DetectorOptions::Paper();
+  const saliency::DetectorOptions defaults;
+  ASSERT_NE(paper.cluster_link_frac, defaults.cluster_link_frac);
+  ASSERT_NE(paper.min_contrast_ratio, defaults.min_contrast_ratio);
+  const Scenario p = ParseScenario(std::string(kMinimal) + "detector: {preset: paper}\n", "s.yaml");
+  EXPECT_EQ(p.detector.cluster_link_frac, paper.cluster_link_frac);
+  EXPECT_EQ(p.detector.cluster_core_neighbours, paper.cluster_core_neighbours);
+  EXPECT_EQ(p.detector.contour_levels, paper.contour_levels);
+  EXPECT_EQ(p.detector.candidate_form, paper.candidate_form);
+  EXPECT_EQ(p.detector.scale_large_region_entropy, paper.scale_large_region_entropy);
+  EXPECT_EQ(p.detector.min_contrast_ratio, paper.min_contrast_ratio);
+  const Scenario q = ParseScenario(std::string(kMinimal) + "detector: {ring_px: 9, preset: paper}\n", "s.yaml",
+                                   {ParseOverride("detector.min_contrast_ratio=1.7")});
+  EXPECT_EQ(q.detector.cluster_link_frac, paper.cluster_link_frac);
+  EXPECT_EQ(q.detector.ring_px, 9);
+  EXPECT_EQ(q.detector.min_contrast_ratio, 1.7);
+  const Scenario d = ParseScenario(std::string(kMinimal), "s.yaml", {ParseOverride("detector.preset=defaults")});
+  EXPECT_EQ(d.detector.cluster_link_frac, defaults.cluster_link_frac);
+  const std::string bad = ErrorOf(std::string(kMinimal) + "detector: {preset: papers}\n");
+  EXPECT_NE(bad.find("detector.preset"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("defaults, paper"), std::string::npos) << bad;
+}
+
 TEST(Scenario, EveryShippedScenarioLoads) {
   int n = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(SALSA_SOURCE_DIR "/scenes")) {
