@@ -4,6 +4,29 @@
 #include "sim/apartment/image_pool.h"
 
 namespace salsa::sim::apartment {
+namespace {
+
+// A feature object on the wall frame `f` at u along it, its centre `d` into
+// the room at height z, facing the room (x along the wall, y up), textured
+// with tex_<name>.
+Object WallFeature(Placer& p, const char* kind, int room, const WallFrame& f, double u, double d, double z,
+                   const Box& bounds) {
+  Object o;
+  o.name = "feature_" + p.Name(kind);
+  o.kind = kind;
+  o.feature = true;
+  o.room = room;
+  const auto c = f.At(u, d);
+  o.pos = {c[0], c[1], z};
+  o.facing = f.n;
+  o.xaxis = {-f.n[1], f.n[0], 0};
+  o.yaxis = {0, 0, 1};
+  o.bounds = bounds;
+  o.texture = "tex_" + o.name;
+  return o;
+}
+
+}  // namespace
 
 bool Poster(Placer& p, int room, int image, double w, double h, double zc, double p_corner) {
   Apartment& a = p.apt();
@@ -14,21 +37,10 @@ bool Poster(Placer& p, int room, int image, double w, double h, double zc, doubl
     const WallFrame f(*span);
     const Box b = f.Region(u - w / 2, u + w / 2, 0.0, 0.014, zc - h / 2, zc + h / 2);
     if (!p.Free(b)) continue;
-    Object o;
-    o.name = "feature_" + p.Name("poster");
-    o.kind = "poster";
-    o.feature = true;
-    o.room = room;
-    const auto c = f.At(u, 0.008);
-    o.pos = {c[0], c[1], zc};
-    o.facing = f.n;
-    o.xaxis = {-f.n[1], f.n[0], 0};
-    o.yaxis = {0, 0, 1};
-    o.bounds = b;
+    Object o = WallFeature(p, "poster", room, f, u, 0.008, zc, b);
     o.image = image;
     o.width_m = w;
     o.height_m = h;
-    o.texture = "tex_" + o.name;
     o.geoms.push_back({"box", {0, 0, 0}, {w / 2, h / 2, 0.006}, "mat_" + o.name, ""});
     a.textures.push_back({o.texture, ImagePool()[image].id, recipe::ImageSize(w, h), {}});
     a.materials.push_back(Material::Textured("mat_" + o.name, o.texture, 1, false));
@@ -47,21 +59,10 @@ bool Fridge(Placer& p, int room, const std::vector<int>& magnets) {
     const WallFrame f(*span);
     const Box b = f.Region(u - 0.36, u + 0.36, 0.0, 0.77, 0.0, 1.8);
     if (!p.Free(b)) continue;
-    Object o;
-    o.name = "feature_" + p.Name("fridge");
-    o.kind = "fridge";
-    o.feature = true;
-    o.room = room;
-    const auto c = f.At(u, 0.728);
-    o.pos = {c[0], c[1], 0.9};
-    o.facing = f.n;
-    o.xaxis = {-f.n[1], f.n[0], 0};
-    o.yaxis = {0, 0, 1};
-    o.bounds = b;
+    Object o = WallFeature(p, "fridge", room, f, u, 0.728, 0.9, b);
     o.width_m = 0.69;
     o.height_m = 1.79;
     o.magnet_images = magnets;
-    o.texture = "tex_" + o.name;
     o.geoms = {{"box", {0, 0, -0.358}, {0.35, 0.9, 0.35}, "mat_white_appliance", ""},
                {"box", {0, 0, -0.004}, {0.345, 0.895, 0.004}, "mat_" + o.name, ""},
                {"box", {-0.29, 0.496, 0.025}, {0.012, 0.12, 0.012}, "mat_steel", ""},
@@ -83,7 +84,6 @@ bool Books(Placer& p, int room) {
     double u = 0;
     if (!p.WallSlot(room, tw, 0.3, &span, &u)) return false;
     const WallFrame f(*span);
-    const Box table = f.Region(u - tw / 2, u + tw / 2, 0.0, td, 0.0, top);
     const Box all = f.Region(u - tw / 2, u + tw / 2, 0.0, td, 0.0, top + 0.32);
     if (!p.Free(all)) continue;
     Object t;
@@ -101,7 +101,6 @@ bool Books(Placer& p, int room) {
                                              sd - 0.025, sd + 0.025, 0.0, top - 0.04),
                                     "mat_wood_dark"));
     }
-    (void)table;
     // The row of books: spines at d = td - 0.08, standing on the top.
     const int n = rng.Int(10, 14);
     std::vector<double> thick(n), height(n), depth(n);
