@@ -239,11 +239,10 @@ TickEvent Simulate(sim::World& world, SensorLoop& loop, const Tick& t, StageTime
   return ev;
 }
 
-RunData Finish(TickProcessor& processor, RunData& data, Clock::time_point start) {
+void Finish(TickProcessor& processor, RunData& data, Clock::time_point start) {
   processor.Finish();
   data.camera_frames = data.times.frames;
   data.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  return std::move(data);
 }
 
 }  // namespace
@@ -275,7 +274,8 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf, c
       TickEvent ev = Simulate(world, loop, t, data.times);
       processor.Process(ev);
     }
-    return Finish(processor, data, start);
+    Finish(processor, data, start);
+    return data;
   }
   BoundedQueue<TickEvent> queue(static_cast<std::size_t>(3 * *sim::TicksPerSample(sc.drive.tick_hz, sc.camera.rate_hz)));
   std::exception_ptr failure;
@@ -301,7 +301,8 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf, c
   queue.Close();
   worker.join();
   if (failure) std::rethrow_exception(failure);
-  return Finish(processor, data, start);
+  Finish(processor, data, start);
+  return data;
 }
 
 }  // namespace salsa::harness
