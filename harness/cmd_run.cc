@@ -64,7 +64,8 @@ int RunScenario(const CommonArgs& args) {
   const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "run") : args.out_dir);
 
   slam::EkfSlam ekf(sc.slam, ToCore(sc.robot.start));
-  const RunData data = RunPipeline(sc, world, ekf, {.detection_panels = 3, .panel_dir = out.path() / "detection", .threads = args.threads});
+  const RunData data = RunPipeline(
+      sc, world, ekf, {.detection_panels = 3, .panel_dir = out.path() / "detection", .threads = args.threads});
   const RunScores scores = ScoreRun(world, ekf, data);
   const Report report = BuildReport(sc, data, scores);
 

@@ -65,10 +65,8 @@ fs::path SelfExecutable() {
 }
 
 // The environment of every trial: this one's, with CI=1 (no progress lines).
-// A one-thread trial also gets LP_NUM_THREADS=0 (Mesa rasterizes on the
-// calling thread) in place of any LP_NUM_THREADS or OPENCV_FOR_THREADS_NUM
-// here; `run --threads 1` keeps OpenCV on one thread itself (Debian's OpenCV
-// runs on TBB, which does not read OPENCV_FOR_THREADS_NUM).
+// A one-thread trial loses any LP_NUM_THREADS or OPENCV_FOR_THREADS_NUM set
+// here, so that `run --threads 1` keeps Mesa and OpenCV on its one thread.
 std::vector<std::string> ChildEnv(int trial_threads) {
   std::vector<std::string> env;
   for (char** e = environ; *e; ++e) {
@@ -79,7 +77,6 @@ std::vector<std::string> ChildEnv(int trial_threads) {
     if (!replaced) env.push_back(s);
   }
   env.push_back("CI=1");
-  if (trial_threads == 1) env.push_back("LP_NUM_THREADS=0");
   return env;
 }
 

@@ -16,9 +16,9 @@
 // with CI=1 (no child progress lines) and `run --threads T` (TrialThreads): with
 // T = 1 a trial simulates, processes and rasterizes on one thread
 // (LP_NUM_THREADS=0, OpenCV on one thread), so J trials keep J cores busy
-// without contending; T = 2 lets one trial at a time use two cores. On Ctrl-C or SIGTERM the children are interrupted,
-// their staging folders removed, finished trials kept, and InterruptedError
-// thrown.
+// without contending; T = 2 lets one trial at a time use two cores. On Ctrl-C
+// or SIGTERM the children are interrupted, their staging folders removed,
+// finished trials kept, and InterruptedError thrown.
 #pragma once
 
 #include <filesystem>
