@@ -3,14 +3,17 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "core/geometry/angles.h"
+#include "core/options_message.h"
 #include "harness/errors.h"
 #include "harness/metrics/metric_names.h"
 #include "harness/scenario_sections.h"
 #include "harness/yaml_binder.h"
+#include "harness/yaml_checks.h"
 
 namespace salsa::harness {
 namespace {
@@ -21,15 +24,18 @@ void BindRobot(YamlSection& s, RobotSpec* robot) {
     st.Field("x_m", &robot->start.x_m);
     st.Field("y_m", &robot->start.y_m);
     st.Field("heading_deg", &heading_deg);
+    if (std::abs(heading_deg) > 360.0) {
+      st.Fail(st.Key("heading_deg"), core::WithValue("must be in [-360, 360] degrees", heading_deg));
+    }
     robot->start.theta_rad = geometry::DegToRad(heading_deg);
   });
   s.Field("radius_m", &robot->radius_m);
-  if (!(robot->radius_m > 0.0)) s.Fail(s.Key("radius_m"), "must be > 0");
+  if (!(robot->radius_m > 0.0 && robot->radius_m <= 2.0)) s.Fail(s.Key("radius_m"), "must be in (0, 2] m");
 }
 
 double Number(const YamlSection& s, const YAML::Node& n, const std::string& key) {
   try {
-    if (n.IsScalar()) {
+    if (n.IsScalar() && !IsQuotedScalar(n)) {
       const double v = n.as<double>();
       if (std::isfinite(v)) return v;
     }
@@ -57,7 +63,7 @@ void BindThresholds(YamlSection& s, std::vector<Threshold>* out) {
     if (!n.IsMap()) s.Fail(key, "must map metric names to {max: v} or {min: v}, got " + Describe(n));
     const auto& known = KnownMetricNames();
     for (const auto& kv : n) {
-      const std::string metric = kv.first.as<std::string>();
+      const std::string metric = Printable(kv.first.Scalar());
       const std::string mk = key + "." + metric;
       if (std::find(known.begin(), known.end(), metric) == known.end()) {
         s.Fail(mk, "unknown metric (see `salsa run --help` for the metric names)");
@@ -151,6 +157,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::filesystem::path
     throw InputError(file.string() + ": malformed YAML at line " + std::to_string(e.mark.line + 1) +
                      ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
+  CheckYamlKeys(root, file);
   return ParseNode(root, file, overrides);
 }
 

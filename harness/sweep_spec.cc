@@ -14,6 +14,7 @@
 #include "harness/errors.h"
 #include "harness/metrics/metric_names.h"
 #include "harness/scenario.h"
+#include "harness/yaml_checks.h"
 
 namespace salsa::harness {
 namespace {
@@ -107,7 +108,7 @@ std::vector<Override> ReadSet(const YAML::Node& n, const SpecReader& r) {
 double Bound(const YAML::Node& n, const std::string& key, const SpecReader& r) {
   double v = 0;
   try {
-    if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+    if (!n.IsScalar() || IsQuotedScalar(n)) throw YAML::Exception(YAML::Mark(), "");
     v = n.as<double>();
   } catch (const YAML::Exception&) {
     r.Fail(key, "must be a number");
@@ -297,6 +298,7 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const fs::path& file) {
   } catch (const YAML::Exception& e) {
     throw InputError(file.string() + ": not valid YAML: " + e.what());
   }
+  CheckYamlKeys(root, file);
   if (!root.IsMap()) throw InputError(file.string() + ": a sweep spec is a mapping (scenarios:, seeds:, ...)");
   static const std::set<std::string> kKeys = {"scenarios", "seeds", "grid", "set", "gates", "generated"};
   for (const auto& kv : root) {

@@ -5,12 +5,13 @@
 #include <utility>
 
 #include "harness/errors.h"
+#include "harness/yaml_checks.h"
 
 namespace salsa::harness {
 
 std::string Describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "<empty>";
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsScalar()) return (IsQuotedScalar(node) ? "the quoted string '" : "'") + Printable(node.Scalar()) + "'";
   if (node.IsSequence()) return "<a list>";
   return "<a mapping>";
 }
@@ -51,9 +52,10 @@ YAML::Node YamlSection::Get(const char* key) {
 
 namespace {
 
+// A number or a boolean is written plain: "320" in quotes is a string.
 template <typename T>
 bool Convert(const YAML::Node& n, T* out) {
-  if (!n.IsScalar()) return false;
+  if (!n.IsScalar() || IsQuotedScalar(n)) return false;
   try {
     *out = n.as<T>();
     return true;
@@ -128,7 +130,7 @@ void YamlSection::Custom(
 void YamlSection::Finish() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "<key>";
     if (!bound_.count(k)) Fail(path_.empty() ? k : path_ + "." + k, "unknown key");
   }
 }

@@ -82,10 +82,10 @@ TEST(Scenario, RangesAreValidated) {
 // Every section's range errors name the file, the section, the key and the value.
 TEST(Scenario, RangeErrorsNameTheValue) {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"stereo: {plane_min_matches: 2}\n", "dir/s.yaml: stereo: plane_min_matches must be >= 3 (got 2)"},
-      {"stereo: {sift: {sigma: -1}}\n", "sift.sigma must be > 0 (got -1)"},
-      {"grid: {cell_m: -0.5}\n", "dir/s.yaml: grid: cell_m must be > 0 (got -0.5)"},
-      {"slam: {anchor_gate_chi2: 0}\n", "anchor_gate_chi2 must be -1 (off) or > 0 (got 0"},
+      {"stereo: {plane_min_matches: 2}\n", "dir/s.yaml: stereo: plane_min_matches must be in [3, 10000] (got 2)"},
+      {"stereo: {sift: {sigma: -1}}\n", "sift.sigma must be in [0.1, 10] (got -1)"},
+      {"grid: {cell_m: -0.5}\n", "dir/s.yaml: grid: cell_m must be in [0.01, 10] (got -0.5)"},
+      {"slam: {anchor_gate_chi2: 0}\n", "anchor_gate_chi2 must be -1 (off) or in (0, 1e6] (got 0"},
       {"detector: {sift_nfeatures: -3}\n", "-3"},
   };
   for (const auto& [yaml, expected] : cases) {
@@ -93,6 +93,83 @@ TEST(Scenario, RangeErrorsNameTheValue) {
     EXPECT_NE(error.find(expected), std::string::npos) << yaml << " -> " << error;
     EXPECT_EQ(error.find('\n'), std::string::npos) << error;  // one line
   }
+}
+
+// Values that pass a lower bound yet used to reach an assert, an OpenCV
+// exception, an allocation of gigabytes or an endless loop (the hardening
+// issue's reproductions): each is refused at load naming the key and the limit.
+TEST(Scenario, ValuesBeyondTheirDocumentedLimitsAreRejectedAtLoad) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"robot.start.heading_deg=1e308", "robot.start.heading_deg: must be in [-360, 360]"},
+      {"drive.speed_mps=1e-300", "drive.speed_mps must be in [0.001, 10]"},
+      {"drive.turn_rate_dps=1e-300", "drive.turn_rate_dps must be in [0.1, 3600]"},
+      {"slam.ekf.scale_bias_var_per_m=1e3", "ekf.scale_bias_var_per_m must be in [0, 1] (got 1000)"},
+      {"odometry.alpha2=1e308", "odometry.alpha2 must be in [0, 1]"},
+      {"stereo.spread_weight=1e308", "spread_weight must be in [0, 100]"},
+      {"stereo.covariance_scale=1e308", "covariance_scale must be in (0, 10000]"},
+      {"slam.ekf.alpha1=1e308", "ekf.alpha1 must be in [0, 1]"},
+      {"slam.ekf.alpha4=1e308", "ekf.alpha4 must be in [0, 1]"},
+      {"slam.ekf.trans_var_per_m=1e308", "ekf.trans_var_per_m must be in [0, 1]"},
+      {"slam.ekf.rot_var_per_m=1e308", "ekf.rot_var_per_m must be in [0, 1]"},
+      {"slam.ekf.rot_var_per_rad=1e308", "ekf.rot_var_per_rad must be in [0, 1]"},
+      {"slam.ekf.heading_bias_var_per_m=1e308", "ekf.heading_bias_var_per_m must be in [0, 1]"},
+      {"detector.sift_sigma=1e308", "detector: sift_sigma must be in [0.1, 10]"},
+      {"detector.sift_sigma=1e-308", "detector: sift_sigma must be in [0.1, 10]"},
+      {"stereo.sift.sigma=1e308", "stereo: sift.sigma must be in [0.1, 10]"},
+      {"grid.cell_m=0.0001", "grid: cell_m must be in [0.01, 10] (got 0.0001)"},
+      {"detector.ring_px=100000", "ring_px must be in [1, 500]"},
+      {"detector.close_kernel_px=100000", "close_kernel_px must be in [1, 255]"},
+      {"detector.sift_octave_layers=100000", "sift_octave_layers must be in [1, 10]"},
+      {"stereo.sift.octave_layers=2147483647", "sift.octave_layers must be in [1, 10]"},
+      {"detector.sigma_entropy_frac=1e-6", "sigma_entropy_frac must be in [0.001, 1]"},
+      {"camera.rate_hz=1e-308", "camera.rate_hz must be in [0.01, 1000]"},
+      {"laser.rate_hz=1e-308", "laser.rate_hz must be in [0.01, 1000]"},
+      {"robot.radius_m=1e300", "robot.radius_m: must be in (0, 2] m"},
+  };
+  for (const auto& [set, expected] : cases) {
+    std::string error;
+    try {
+      ParseScenario(kMinimal, "dir/s.yaml", {ParseOverride(set)});
+    } catch (const InputError& e) {
+      error = e.what();
+    }
+    EXPECT_NE(error.find(expected), std::string::npos) << set << " -> " << error;
+    EXPECT_EQ(error.find("dir/s.yaml"), 0u) << error;
+  }
+}
+
+// yaml-cpp keeps both entries of a repeated key and `node[key]` returns the
+// first: `seed: 5` then `seed: 6` ran seed 5, and a second section was never
+// validated. A key that is a list (`? [a, b]`) was an internal error.
+TEST(Scenario, RepeatedAndComplexKeysAreRejectedNamingThem) {
+  std::string e = ErrorOf(std::string(kMinimal) + "seed: 5\nseed: 6\n");
+  EXPECT_NE(e.find("seed: given twice"), std::string::npos) << e;
+  e = ErrorOf(std::string(kMinimal) + "camera: {width_px: 320}\ncamera: {width_px: 0}\n");
+  EXPECT_NE(e.find("camera: given twice"), std::string::npos) << e;
+  e = ErrorOf(std::string(kMinimal) + "laser: {beams: 90, beams: 100}\n");
+  EXPECT_NE(e.find("laser.beams: given twice"), std::string::npos) << e;
+  e = ErrorOf(std::string(kMinimal) + "? [a, b]\n: 1\n");
+  EXPECT_NE(e.find("a key must be a plain name"), std::string::npos) << e;
+  EXPECT_EQ(e.find("dir/s.yaml"), 0u) << e;
+}
+
+// The README's rule: numbers are written plain; "320" in quotes is a string.
+TEST(Scenario, QuotedNumbersAndBooleansAreRejected) {
+  std::string e = ErrorOf(std::string(kMinimal) + "camera: {width_px: \"320\"}\n");
+  EXPECT_NE(e.find("camera.width_px: must be an integer, got the quoted string '320'"), std::string::npos) << e;
+  e = ErrorOf(kMinimal, {ParseOverride("seed='5'")});
+  EXPECT_NE(e.find("seed: must be a non-negative integer"), std::string::npos) << e;
+  e = ErrorOf(std::string(kMinimal) + "camera: {shadows: \"true\"}\n");
+  EXPECT_NE(e.find("camera.shadows"), std::string::npos) << e;
+  e = ErrorOf(std::string(kMinimal) + "stereo: {ratio_test: '0.7'}\n");
+  EXPECT_NE(e.find("stereo.ratio_test"), std::string::npos) << e;
+}
+
+// Raw bytes in a value are shown escaped, never echoed onto the terminal.
+TEST(Scenario, BinaryValuesAreEscapedInMessages) {
+  const std::string e = ErrorOf(std::string(kMinimal) + "camera: {width_px: \"a\\x01\\x1b[2Jb\"}\n");
+  EXPECT_NE(e.find("a\\x01\\x1b[2Jb"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\x1b'), std::string::npos) << e;
 }
 
 TEST(Scenario, RequiredKeysAreNamed) {
