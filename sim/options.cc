@@ -20,7 +20,7 @@ std::string Num(double v) {
 }
 
 std::string Bad(const std::string& field, const std::string& rule, double value) {
-  return field + " must be " + rule + ", got " + Num(value);
+  return field + " must be " + rule + " (got " + Num(value) + ")";
 }
 
 bool Finite(double v) { return std::isfinite(v); }
@@ -41,9 +41,10 @@ std::optional<std::string> StereoCameraOptions::Validate() const {
   if (height_px < 1 || height_px > 4096) return Bad("camera.height_px", "in [1, 4096]", height_px);
   if (!Finite(fovy_deg) || fovy_deg <= 1.0 || fovy_deg >= 179.0)
     return Bad("camera.fovy_deg", "in (1, 179)", fovy_deg);
-  if (!Finite(baseline_m) || baseline_m <= 0.0) return Bad("camera.baseline_m", "> 0", baseline_m);
-  if (!Finite(height_m) || height_m <= 0.0) return Bad("camera.height_m", "> 0", height_m);
-  if (!Finite(rate_hz) || rate_hz <= 0.0) return Bad("camera.rate_hz", "> 0", rate_hz);
+  if (!Finite(baseline_m) || baseline_m <= 0.0 || baseline_m > 10.0)
+    return Bad("camera.baseline_m", "in (0, 10]", baseline_m);
+  if (!Finite(height_m) || height_m <= 0.0 || height_m > 10.0) return Bad("camera.height_m", "in (0, 10]", height_m);
+  if (!Finite(rate_hz) || rate_hz < 0.01 || rate_hz > 1000.0) return Bad("camera.rate_hz", "in [0.01, 1000]", rate_hz);
   return std::nullopt;
 }
 
@@ -64,11 +65,12 @@ std::optional<std::string> LaserOptions::Validate() const {
   if (beams < 1 || beams > 100000) return Bad("laser.beams", "in [1, 100000]", beams);
   if (!Finite(fov_deg) || fov_deg <= 0.0 || fov_deg > 360.0)
     return Bad("laser.fov_deg", "in (0, 360]", fov_deg);
-  if (!Finite(max_range_m) || max_range_m <= 0.0) return Bad("laser.max_range_m", "> 0", max_range_m);
-  if (!Finite(range_noise_m) || range_noise_m < 0.0)
-    return Bad("laser.range_noise_m", ">= 0", range_noise_m);
-  if (!Finite(height_m) || height_m <= 0.0) return Bad("laser.height_m", "> 0", height_m);
-  if (!Finite(rate_hz) || rate_hz <= 0.0) return Bad("laser.rate_hz", "> 0", rate_hz);
+  if (!Finite(max_range_m) || max_range_m <= 0.0 || max_range_m > 1000.0)
+    return Bad("laser.max_range_m", "in (0, 1000]", max_range_m);
+  if (!Finite(range_noise_m) || range_noise_m < 0.0 || range_noise_m > 10.0)
+    return Bad("laser.range_noise_m", "in [0, 10]", range_noise_m);
+  if (!Finite(height_m) || height_m <= 0.0 || height_m > 10.0) return Bad("laser.height_m", "in (0, 10]", height_m);
+  if (!Finite(rate_hz) || rate_hz < 0.01 || rate_hz > 1000.0) return Bad("laser.rate_hz", "in [0.01, 1000]", rate_hz);
   return std::nullopt;
 }
 
@@ -80,8 +82,8 @@ bool OdometryOptions::IsNoiseFree() const {
 std::optional<std::string> OdometryOptions::Validate() const {
   const double* alphas[] = {&alpha1, &alpha2, &alpha3, &alpha4};
   for (int i = 0; i < 4; ++i) {
-    if (!Finite(*alphas[i]) || *alphas[i] < 0.0)
-      return Bad("odometry.alpha" + std::to_string(i + 1), ">= 0", *alphas[i]);
+    if (!Finite(*alphas[i]) || *alphas[i] < 0.0 || *alphas[i] > 1.0)
+      return Bad("odometry.alpha" + std::to_string(i + 1), "in [0, 1]", *alphas[i]);
   }
   if (!Finite(scale_error) || scale_error <= -0.5 || scale_error >= 0.5)
     return Bad("odometry.scale_error", "in (-0.5, 0.5)", scale_error);
@@ -91,9 +93,10 @@ std::optional<std::string> OdometryOptions::Validate() const {
 }
 
 std::optional<std::string> DriveOptions::Validate() const {
-  if (!Finite(speed_mps) || speed_mps <= 0.0) return Bad("drive.speed_mps", "> 0", speed_mps);
-  if (!Finite(turn_rate_dps) || turn_rate_dps <= 0.0)
-    return Bad("drive.turn_rate_dps", "> 0", turn_rate_dps);
+  if (!Finite(speed_mps) || speed_mps < 0.001 || speed_mps > 10.0)
+    return Bad("drive.speed_mps", "in [0.001, 10]", speed_mps);
+  if (!Finite(turn_rate_dps) || turn_rate_dps < 0.1 || turn_rate_dps > 3600.0)
+    return Bad("drive.turn_rate_dps", "in [0.1, 3600]", turn_rate_dps);
   if (!Finite(tick_hz) || tick_hz <= 0.0 || tick_hz > 10000.0)
     return Bad("drive.tick_hz", "in (0, 10000]", tick_hz);
   return std::nullopt;
@@ -102,6 +105,7 @@ std::optional<std::string> DriveOptions::Validate() const {
 std::optional<long> TicksPerSample(double tick_hz, double rate_hz) {
   if (!(tick_hz > 0.0) || !(rate_hz > 0.0)) return std::nullopt;
   const double ratio = tick_hz / rate_hz;
+  if (!(ratio <= 1e6)) return std::nullopt;  // inf for a vanishing rate: no whole number of ticks
   const double whole = std::round(ratio);
   if (whole < 1.0 || std::abs(ratio - whole) > 1e-9 * ratio) return std::nullopt;
   return static_cast<long>(whole);

@@ -1,37 +1,33 @@
 #include "core/slam/ekf_options.h"
 
-#include <cmath>
+#include "core/options_message.h"
 
 namespace salsa::slam {
-namespace {
 
-std::optional<std::string> NonNegative(const char* name, double v) {
-  if (!std::isfinite(v) || v < 0.0) {
-    return std::string(name) + " must be finite and >= 0 (got " + std::to_string(v) + ")";
-  }
-  return std::nullopt;
-}
+using core::Closed;
+using core::OpenLow;
+using core::OutOfRange;
 
-}  // namespace
-
+// Upper limits far above any physical robot's (an alpha of 1 is a noise sigma
+// as large as the motion itself) that keep every covariance finite.
 std::optional<std::string> EkfOptions::Validate() const {
-  for (const auto& [name, v] : {std::pair{"alpha1", alpha1}, std::pair{"alpha2", alpha2},
-                                std::pair{"alpha3", alpha3}, std::pair{"alpha4", alpha4},
-                                std::pair{"min_rot_var_rad2", min_rot_var_rad2},
-                                std::pair{"min_trans_var_m2", min_trans_var_m2},
-                                std::pair{"trans_var_per_m", trans_var_per_m},
-                                std::pair{"rot_var_per_m", rot_var_per_m},
-                                std::pair{"rot_var_per_rad", rot_var_per_rad},
-                                std::pair{"scale_bias_var_per_m", scale_bias_var_per_m},
-                                std::pair{"heading_bias_var_per_m", heading_bias_var_per_m}}) {
-    if (auto e = NonNegative(name, v)) return e;
-  }
-  for (const auto& [name, v] :
-       {std::pair{"scale_bias_prior_sigma", scale_bias_prior_sigma},
-        std::pair{"heading_bias_prior_sigma_rad_per_m", heading_bias_prior_sigma_rad_per_m}}) {
-    if (!std::isfinite(v) || v <= 0.0) {
-      return std::string(name) + " must be finite and > 0 (got " + std::to_string(v) + ")";
-    }
+  const std::optional<std::string> checks[] = {
+      OutOfRange("alpha1", alpha1, Closed(0, 1)),
+      OutOfRange("alpha2", alpha2, Closed(0, 1)),
+      OutOfRange("alpha3", alpha3, Closed(0, 1)),
+      OutOfRange("alpha4", alpha4, Closed(0, 1)),
+      OutOfRange("min_rot_var_rad2", min_rot_var_rad2, Closed(0, 1)),
+      OutOfRange("min_trans_var_m2", min_trans_var_m2, Closed(0, 1)),
+      OutOfRange("trans_var_per_m", trans_var_per_m, Closed(0, 1)),
+      OutOfRange("rot_var_per_m", rot_var_per_m, Closed(0, 1)),
+      OutOfRange("rot_var_per_rad", rot_var_per_rad, Closed(0, 1)),
+      OutOfRange("scale_bias_var_per_m", scale_bias_var_per_m, Closed(0, 1)),
+      OutOfRange("heading_bias_var_per_m", heading_bias_var_per_m, Closed(0, 1)),
+      OutOfRange("scale_bias_prior_sigma", scale_bias_prior_sigma, OpenLow(0, 1)),
+      OutOfRange("heading_bias_prior_sigma_rad_per_m", heading_bias_prior_sigma_rad_per_m, OpenLow(0, 1)),
+  };
+  for (const auto& e : checks) {
+    if (e) return e;
   }
   return std::nullopt;
 }

@@ -1,25 +1,39 @@
 #include "core/slam/slam_options.h"
 
 #include <cmath>
+#include <sstream>
+
+#include "core/options_message.h"
 
 namespace salsa::slam {
 namespace {
 
-std::string Num(double v) { return std::to_string(v); }
+std::string Num(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
 
 }  // namespace
 
 std::optional<std::string> SlamOptions::Validate() const {
   if (auto e = ekf.Validate()) return "ekf." + *e;
-  if (!std::isfinite(association_gate_chi2) || association_gate_chi2 <= 0.0) {
-    return "association_gate_chi2 must be > 0 (got " + Num(association_gate_chi2) + ")";
+  using core::Closed;
+  using core::OpenLow;
+  for (const auto& e : {core::OutOfRange("association_gate_chi2", association_gate_chi2, OpenLow(0, 1e6)),
+                        core::OutOfRange("min_descriptor_matches", min_descriptor_matches, Closed(0, 10000)),
+                        core::OutOfRange("max_descriptors_per_landmark", max_descriptors_per_landmark,
+                                         Closed(1, 10000)),
+                        core::OutOfRange("min_new_landmark_descriptors", min_new_landmark_descriptors,
+                                         Closed(0, 10000)),
+                        core::OutOfRange("min_new_landmark_range_m", min_new_landmark_range_m, Closed(0, 1000)),
+                        core::OutOfRange("loop_min_travel_m", loop_min_travel_m, Closed(0, 1e6))}) {
+    if (e) return e;
   }
-  if (!std::isfinite(new_landmark_gate_chi2) || new_landmark_gate_chi2 < association_gate_chi2) {
-    return "new_landmark_gate_chi2 must be finite and >= association_gate_chi2 (got " +
+  if (!(new_landmark_gate_chi2 >= association_gate_chi2 && new_landmark_gate_chi2 <= 1e6)) {
+    return "new_landmark_gate_chi2 must be in [association_gate_chi2, 1e6] (got " +
            Num(new_landmark_gate_chi2) + ")";
-  }
-  if (min_descriptor_matches < 0) {
-    return "min_descriptor_matches must be >= 0 (got " + std::to_string(min_descriptor_matches) + ")";
   }
   if (new_landmark_max_gated_matches < -1 ||
       (min_descriptor_matches > 0 && new_landmark_max_gated_matches >= min_descriptor_matches)) {
@@ -29,31 +43,17 @@ std::optional<std::string> SlamOptions::Validate() const {
   if (!(descriptor_ratio > 0.0 && descriptor_ratio <= 1.0)) {
     return "descriptor_ratio must be in (0, 1] (got " + Num(descriptor_ratio) + ")";
   }
-  if (!(anchor_gate_chi2 == -1.0 || (std::isfinite(anchor_gate_chi2) && anchor_gate_chi2 > 0.0))) {
-    return "anchor_gate_chi2 must be -1 (off) or > 0 (got " + Num(anchor_gate_chi2) + ")";
-  }
-  if (max_descriptors_per_landmark < 1) {
-    return "max_descriptors_per_landmark must be >= 1 (got " +
-           std::to_string(max_descriptors_per_landmark) + ")";
+  if (!(anchor_gate_chi2 == -1.0 || (anchor_gate_chi2 > 0.0 && anchor_gate_chi2 <= 1e6))) {
+    return "anchor_gate_chi2 must be -1 (off) or in (0, 1e6] (got " + Num(anchor_gate_chi2) + ")";
   }
   if (anchor_descriptors_per_landmark < 0 ||
       anchor_descriptors_per_landmark > max_descriptors_per_landmark) {
     return "anchor_descriptors_per_landmark must be in [0, max_descriptors_per_landmark] (got " +
            std::to_string(anchor_descriptors_per_landmark) + ")";
   }
-  if (min_new_landmark_descriptors < 0) {
-    return "min_new_landmark_descriptors must be >= 0 (got " +
-           std::to_string(min_new_landmark_descriptors) + ")";
-  }
-  if (!std::isfinite(min_new_landmark_range_m) || min_new_landmark_range_m < 0.0) {
-    return "min_new_landmark_range_m must be finite and >= 0 (got " + Num(min_new_landmark_range_m) + ")";
-  }
-  if (!(max_new_landmark_range_m > min_new_landmark_range_m)) {
-    return "max_new_landmark_range_m must be > min_new_landmark_range_m (got " +
+  if (!(max_new_landmark_range_m > min_new_landmark_range_m && max_new_landmark_range_m <= 1000)) {
+    return "max_new_landmark_range_m must be in (min_new_landmark_range_m, 1000] (got " +
            Num(max_new_landmark_range_m) + ")";
-  }
-  if (!std::isfinite(loop_min_travel_m) || loop_min_travel_m < 0.0) {
-    return "loop_min_travel_m must be finite and >= 0 (got " + Num(loop_min_travel_m) + ")";
   }
   return std::nullopt;
 }

@@ -24,19 +24,19 @@ TEST(SimOptions, DefaultsAreValid) {
 TEST(SimOptions, CameraValidationNamesTheBrokenField) {
   StereoCameraOptions c;
   c.width_px = 0;
-  EXPECT_EQ(c.Validate(), "camera.width_px must be in [1, 4096], got 0");
+  EXPECT_EQ(c.Validate(), "camera.width_px must be in [1, 4096] (got 0)");
   c = {};
   c.height_px = 5000;
-  EXPECT_EQ(c.Validate(), "camera.height_px must be in [1, 4096], got 5000");
+  EXPECT_EQ(c.Validate(), "camera.height_px must be in [1, 4096] (got 5000)");
   c = {};
   c.fovy_deg = 179;
-  EXPECT_EQ(c.Validate(), "camera.fovy_deg must be in (1, 179), got 179");
+  EXPECT_EQ(c.Validate(), "camera.fovy_deg must be in (1, 179) (got 179)");
   c = {};
   c.baseline_m = 0;
-  EXPECT_EQ(c.Validate(), "camera.baseline_m must be > 0, got 0");
+  EXPECT_EQ(c.Validate(), "camera.baseline_m must be in (0, 10] (got 0)");
   c = {};
   c.height_m = -1;
-  EXPECT_EQ(c.Validate(), "camera.height_m must be > 0, got -1");
+  EXPECT_EQ(c.Validate(), "camera.height_m must be in (0, 10] (got -1)");
   c = {};
   c.rate_hz = NAN;
   EXPECT_NE(c.Validate()->find("camera.rate_hz"), std::string::npos);
@@ -45,31 +45,31 @@ TEST(SimOptions, CameraValidationNamesTheBrokenField) {
 TEST(SimOptions, LaserOdometryAndDriveValidationNameTheBrokenField) {
   LaserOptions l;
   l.beams = 0;
-  EXPECT_EQ(l.Validate(), "laser.beams must be in [1, 100000], got 0");
+  EXPECT_EQ(l.Validate(), "laser.beams must be in [1, 100000] (got 0)");
   l = {};
   l.fov_deg = 361;
-  EXPECT_EQ(l.Validate(), "laser.fov_deg must be in (0, 360], got 361");
+  EXPECT_EQ(l.Validate(), "laser.fov_deg must be in (0, 360] (got 361)");
   l = {};
   l.range_noise_m = -0.1;
-  EXPECT_EQ(l.Validate(), "laser.range_noise_m must be >= 0, got -0.1");
+  EXPECT_EQ(l.Validate(), "laser.range_noise_m must be in [0, 10] (got -0.1)");
   l = {};
   l.max_range_m = 0;
-  EXPECT_EQ(l.Validate(), "laser.max_range_m must be > 0, got 0");
+  EXPECT_EQ(l.Validate(), "laser.max_range_m must be in (0, 1000] (got 0)");
   OdometryOptions o;
   o.alpha3 = -1;
-  EXPECT_EQ(o.Validate(), "odometry.alpha3 must be >= 0, got -1");
+  EXPECT_EQ(o.Validate(), "odometry.alpha3 must be in [0, 1] (got -1)");
   o = {};
   o.scale_error = 0.5;
-  EXPECT_EQ(o.Validate(), "odometry.scale_error must be in (-0.5, 0.5), got 0.5");
+  EXPECT_EQ(o.Validate(), "odometry.scale_error must be in (-0.5, 0.5) (got 0.5)");
   DriveOptions d;
   d.tick_hz = 0;
-  EXPECT_EQ(d.Validate(), "drive.tick_hz must be in (0, 10000], got 0");
+  EXPECT_EQ(d.Validate(), "drive.tick_hz must be in (0, 10000] (got 0)");
   d = {};
   d.speed_mps = -0.4;
-  EXPECT_EQ(d.Validate(), "drive.speed_mps must be > 0, got -0.4");
+  EXPECT_EQ(d.Validate(), "drive.speed_mps must be in [0.001, 10] (got -0.4)");
   WorldOptions w;
   w.laser.height_m = 0;
-  EXPECT_EQ(w.Validate(), "laser.height_m must be > 0, got 0");
+  EXPECT_EQ(w.Validate(), "laser.height_m must be in (0, 10] (got 0)");
 }
 
 TEST(SimOptions, IntrinsicsFollowFromFieldOfView) {

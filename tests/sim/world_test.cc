@@ -102,7 +102,7 @@ TEST_F(WorldTest, InvalidOptionsAreAnInputErrorNamingTheField) {
     World::Load(WriteScene("badopt", kBoxRoom), o);
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "camera.width_px must be in [1, 4096], got 0");
+    EXPECT_EQ(std::string(e.what()), "camera.width_px must be in [1, 4096] (got 0)");
   }
 }
 

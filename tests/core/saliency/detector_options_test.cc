@@ -91,8 +91,31 @@ TEST(DetectorOptions, EachBrokenFieldIsNamedWithItsValue) {
     c.breaks(o);
     const auto error = o.Validate();
     ASSERT_TRUE(error.has_value()) << c.field;
-    EXPECT_NE(error->find("DetectorOptions." + c.field + " = "), std::string::npos)
+    EXPECT_EQ(error->find(c.field + " must be"), 0u)
         << c.field << ": " << *error;
+  }
+}
+
+// Values that pass a lower bound but ask for unbounded work: OpenCV asserts on
+// a sigma of 1e308, a 100000 px ring or closing kernel does not fit in memory,
+// a vanishing entropy sigma asks for a grid of 1e12 cells.
+TEST(DetectorOptions, ValuesBeyondTheirLimitsAreRejectedNamingTheLimit) {
+  const std::vector<Broken> cases = {
+      {"sift_sigma", [](DetectorOptions& o) { o.sift_sigma = 1e308; }},
+      {"sift_sigma", [](DetectorOptions& o) { o.sift_sigma = 1e-308; }},
+      {"ring_px", [](DetectorOptions& o) { o.ring_px = 100000; }},
+      {"close_kernel_px", [](DetectorOptions& o) { o.close_kernel_px = 100000; }},
+      {"sift_octave_layers", [](DetectorOptions& o) { o.sift_octave_layers = 100000; }},
+      {"sigma_entropy_frac", [](DetectorOptions& o) { o.sigma_entropy_frac = 1e-6; }},
+      {"canny_high", [](DetectorOptions& o) { o.canny_high = 1e300; }},
+  };
+  for (const Broken& c : cases) {
+    DetectorOptions o;
+    c.breaks(o);
+    const auto error = o.Validate();
+    ASSERT_TRUE(error.has_value()) << c.field;
+    EXPECT_EQ(error->find(c.field + " must be in ["), 0u) << *error;
+    EXPECT_NE(error->find("(got "), std::string::npos) << *error;
   }
 }
 
