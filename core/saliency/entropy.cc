@@ -60,11 +60,15 @@ std::vector<double> CentreEntropies(const std::vector<cv::Point2d>& centres, dou
     max_x = std::max(max_x, p.x);
     max_y = std::max(max_y, p.y);
   }
-  const int nx = static_cast<int>((max_x - min_x) / radius) + 1;
-  const int ny = static_cast<int>((max_y - min_y) / radius) + 1;
+  // Cells no smaller than the radius keep every neighbour in the 3x3 block; a
+  // radius far below the image's extent would ask for billions of cells, so
+  // the grid is capped at 2048 x 2048 (cells then larger than the radius).
+  const double side = std::max(radius, std::max(max_x - min_x, max_y - min_y) / 2048.0);
+  const int nx = static_cast<int>((max_x - min_x) / side) + 1;
+  const int ny = static_cast<int>((max_y - min_y) / side) + 1;
   auto cell_of = [&](const cv::Point2d& p, int& cx, int& cy) {
-    cx = std::min(nx - 1, static_cast<int>((p.x - min_x) / radius));
-    cy = std::min(ny - 1, static_cast<int>((p.y - min_y) / radius));
+    cx = std::min(nx - 1, static_cast<int>((p.x - min_x) / side));
+    cy = std::min(ny - 1, static_cast<int>((p.y - min_y) / side));
   };
   // Counting sort of the centres by cell.
   std::vector<int> start(static_cast<size_t>(nx) * ny + 1, 0);

@@ -1,5 +1,7 @@
 #include "core/slam/ekf_state.h"
 
+#include <algorithm>
+
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cassert>
@@ -9,6 +11,12 @@
 #include "core/slam/observation_model.h"
 
 namespace salsa::slam {
+namespace {
+
+constexpr double kMaxScaleBias = 0.5;
+constexpr double kMaxHeadingBiasRadPerM = 1.0;
+
+}  // namespace
 
 using geometry::Pose2;
 
@@ -142,6 +150,14 @@ EkfState::Innovation EkfState::Update(int index, const Eigen::Vector2d& z,
   const Eigen::MatrixXd K = M * S_inv;
   X_.noalias() += K * in.nu;
   X_(2) = geometry::WrapAngle(X_(2));
+  if (estimates_odometry_bias()) {
+    // The biases' physical range (an odometry that reads 1.5x or 0.5x the
+    // distance; 1 rad of drift per metre): an update beyond it, possible only
+    // with process noise far above any odometry's, is projected back onto it,
+    // so the scale correction 1 / (1 + s) stays defined.
+    X_(3) = std::clamp(X_(3), -kMaxScaleBias, kMaxScaleBias);
+    X_(4) = std::clamp(X_(4), -kMaxHeadingBiasRadPerM, kMaxHeadingBiasRadPerM);
+  }
 
   const Eigen::MatrixXd W = 0.5 * K * in.S - M;
   for (int c = 0; c < 2; ++c) P_.selfadjointView<Eigen::Lower>().rankUpdate(W.col(c), K.col(c));
