@@ -101,9 +101,11 @@ EglContext::EglContext() : impl_(std::make_unique<Impl>()) {
       char* end = nullptr;
       const long id = std::strtol(env, &end, 10);
       if (*end != '\0' || id < 0 || id >= count) {
-        attempts.push_back("device platform: MUJOCO_EGL_DEVICE_ID=" + std::string(env) +
-                           " is not a device index in [0, " + std::to_string(count) + ")");
-        first = last = 0;
+        // A typo must not quietly give software rendering on a GPU machine.
+        throw EnvironmentError("MUJOCO_EGL_DEVICE_ID=" + std::string(env) + " is not an EGL device index" +
+                               (count > 0 ? " in [0, " + std::to_string(count - 1) + "]"
+                                          : std::string(" (this machine has no EGL devices)")) +
+                               "; unset it to let salsa choose the display");
       } else {
         first = static_cast<int>(id);
         last = first + 1;
@@ -113,6 +115,10 @@ EglContext::EglContext() : impl_(std::make_unique<Impl>()) {
     for (int i = first; i < last; ++i) {
       EGLDisplay dpy = platform_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
       if (auto err = impl_->TryDisplay(dpy)) {
+        if (last - first == 1 && std::getenv("MUJOCO_EGL_DEVICE_ID")) {
+          throw EnvironmentError("MUJOCO_EGL_DEVICE_ID=" + std::to_string(i) + ": the device cannot render: " +
+                                 *err + "; unset it to let salsa choose the display");
+        }
         attempts.push_back("device " + std::to_string(i) + ": " + *err);
         continue;
       }
@@ -121,6 +127,11 @@ EglContext::EglContext() : impl_(std::make_unique<Impl>()) {
       return;
     }
   } else {
+    if (const char* env = std::getenv("MUJOCO_EGL_DEVICE_ID"); env && *env) {
+      throw EnvironmentError("MUJOCO_EGL_DEVICE_ID=" + std::string(env) +
+                             " names an EGL device, but this EGL has no device platform "
+                             "(EGL_EXT_device_enumeration); unset it");
+    }
     attempts.push_back("device platform: EGL_EXT_device_enumeration/EGL_EXT_platform_base unavailable");
   }
 

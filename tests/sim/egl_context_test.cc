@@ -1,5 +1,6 @@
 // The EGL context: which platform it chose, and the strings it reports.
 #include "sim/egl_context.h"
+#include "sim/errors.h"
 
 #include <gtest/gtest.h>
 
@@ -39,17 +40,27 @@ TEST(EglContext, ReportsPlatformVendorAndRenderer) {
   ctx.MakeCurrent();
 }
 
-TEST(EglContext, HonoursTheDeviceIdAndFallsBackWhenItIsInvalid) {
+TEST(EglContext, HonoursTheDeviceIdAndRefusesAnInvalidOne) {
   {
     ScopedEnv env("MUJOCO_EGL_DEVICE_ID", "0");
-    EglContext ctx;
-    // Device 0 exists wherever the device platform exists.
-    if (ctx.info().egl_platform.starts_with("device:")) EXPECT_EQ(ctx.info().egl_platform, "device:0");
+    try {
+      EglContext ctx;
+      // Device 0 exists wherever the device platform exists.
+      if (ctx.info().egl_platform.starts_with("device:")) EXPECT_EQ(ctx.info().egl_platform, "device:0");
+    } catch (const EnvironmentError& e) {  // a device 0 that cannot render is named, not skipped
+      EXPECT_NE(std::string(e.what()).find("MUJOCO_EGL_DEVICE_ID=0"), std::string::npos) << e.what();
+    }
   }
-  {
-    ScopedEnv env("MUJOCO_EGL_DEVICE_ID", "99");
-    EglContext ctx;  // no such device: the next platform serves
-    EXPECT_FALSE(ctx.info().egl_platform.starts_with("device:")) << ctx.info().egl_platform;
+  // A typo must not quietly fall back to software rendering: an environment error naming it.
+  for (const char* bad : {"99", "abc", "-1", "1x"}) {
+    ScopedEnv env("MUJOCO_EGL_DEVICE_ID", bad);
+    try {
+      EglContext ctx;
+      ADD_FAILURE() << "MUJOCO_EGL_DEVICE_ID=" << bad << " gave " << ctx.info().egl_platform;
+    } catch (const EnvironmentError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("MUJOCO_EGL_DEVICE_ID=") + bad), std::string::npos)
+          << e.what();
+    }
   }
 }
 
