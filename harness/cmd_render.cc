@@ -2,6 +2,7 @@
 // the truth grid at a given pose, with every ground-truth picture.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -10,6 +11,7 @@
 #include "harness/errors.h"
 #include "harness/io/ros_map_writer.h"
 #include "harness/output_dir.h"
+#include "harness/path_check.h"
 #include "harness/provenance.h"
 #include "harness/scenario.h"
 #include "harness/sensor_loop.h"
@@ -34,6 +36,9 @@ sim::Pose2D ParseAt(const std::string& at) {
     }
   }
   if (v.size() != 3) throw InputError(fmt::format("--at '{}': expected x,y,heading_deg", at));
+  if (std::abs(v[2]) > 360.0) {
+    throw InputError(fmt::format("--at '{}': heading_deg must be in [-360, 360], got {}", at, v[2]));
+  }
   return {v[0], v[1], geometry::DegToRad(v[2])};
 }
 
@@ -43,6 +48,7 @@ int RunRender(const RenderArgs& args) {
   const sim::Pose2D pose = ParseAt(args.at);
   const Scenario sc = LoadScenario(args.common.scenario, args.common.overrides);
   sim::World world = LoadWorld(sc);
+  ValidatePoseInWorld(sc, world, pose, "--at");
   world.SetRobotPose(pose);
   const sim::StereoFrame frame = world.RenderStereo();
   sim::GaussianStream noise(SeedsFor(sc.seed).laser_range);

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "harness/errors.h"
 
 namespace salsa::harness {
@@ -9,12 +11,58 @@ namespace {
 
 std::string Where(const sim::Waypoint& w) { return fmt::format("({:.3f}, {:.3f})", w.x_m, w.y_m); }
 
+sim::PlaneExtent ExtentOf(const Scenario& sc, const sim::World& world) {
+  const auto extent = world.LaserPlaneExtent();
+  if (!extent) {
+    throw InputError(fmt::format(
+        "{}: laser.height_m = {}: no geometry of the scene {} crosses the laser plane; the laser and the "
+        "occupancy grids need walls there (a scene of only a floor, or walls lower than the laser?)",
+        sc.file.string(), sc.laser.height_m, sc.scene_path.string()));
+  }
+  return *extent;
+}
+
+void CheckInside(const Scenario& sc, const sim::PlaneExtent& e, const sim::Waypoint& w, const std::string& name) {
+  if (e.Contains(w.x_m, w.y_m)) return;
+  throw InputError(fmt::format(
+      "{}: {} {} is outside the scene, whose walls span x [{:.2f}, {:.2f}] m, y [{:.2f}, {:.2f}] m at laser height",
+      sc.file.string(), name, Where(w), e.min_x_m, e.max_x_m, e.min_y_m, e.max_y_m));
+}
+
 }  // namespace
+
+void ValidatePoseInWorld(const Scenario& sc, const sim::World& world, const sim::Pose2D& pose,
+                         const std::string& what) {
+  const sim::PlaneExtent e = ExtentOf(sc, world);
+  if (!std::isfinite(pose.theta_rad)) {
+    throw InputError(fmt::format("{}: the heading must be a finite number of degrees", what));
+  }
+  const sim::Waypoint w{pose.x_m, pose.y_m};
+  if (!e.Contains(w.x_m, w.y_m)) {
+    throw InputError(fmt::format(
+        "{} {} is outside the scene {}, whose walls span x [{:.2f}, {:.2f}] m, y [{:.2f}, {:.2f}] m", what,
+        Where(w), sc.scene_path.string(), e.min_x_m, e.max_x_m, e.min_y_m, e.max_y_m));
+  }
+  if (auto b = world.FindBlocker(pose, pose, sc.robot.radius_m)) {
+    throw InputError(fmt::format("{} {} is inside or within robot.radius_m = {} of {}", what, Where(w),
+                                 sc.robot.radius_m, b->Describe()));
+  }
+}
 
 void ValidatePathInWorld(const Scenario& sc, const sim::World& world) {
   const double r = sc.robot.radius_m;
   const std::string file = sc.file.string();
   const sim::Pose2D start = sc.robot.start;
+  const sim::PlaneExtent extent = ExtentOf(sc, world);
+  const double cells = sim::TruthGridCells(extent, sc.grid.cell_m);
+  if (!(cells <= sim::kMaxTruthGridCells)) {
+    throw InputError(fmt::format("{}: grid.cell_m = {}: the scene's {:.1f} m x {:.1f} m need {:.0f} cells, more "
+                                 "than the limit of {:.0f}",
+                                 file, sc.grid.cell_m, extent.max_x_m - extent.min_x_m,
+                                 extent.max_y_m - extent.min_y_m, cells, sim::kMaxTruthGridCells));
+  }
+  CheckInside(sc, extent, {start.x_m, start.y_m}, "robot.start");
+  for (std::size_t i = 0; i < sc.path.size(); ++i) CheckInside(sc, extent, sc.path[i], fmt::format("path[{}]", i));
   if (auto b = world.FindBlocker(start, start, r)) {
     throw InputError(fmt::format("{}: robot.start {} is within robot.radius_m = {} of {}", file,
                                  Where({start.x_m, start.y_m}), r, b->Describe()));

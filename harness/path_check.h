@@ -9,7 +9,15 @@
 namespace salsa::harness {
 
 // Throws InputError naming the scenario file, the waypoint (path[i]) and what
-// blocks it.
+// blocks it. Before the path: the scene must have geometry at laser height
+// (walls, for the laser and the grids), the truth grid at grid.cell_m must fit
+// sim::kMaxTruthGridCells, and the start and every waypoint must lie inside
+// the walls' extent.
 void ValidatePathInWorld(const Scenario& scenario, const sim::World& world);
+
+// A single pose (`render --at`): inside the walls' extent and clear of every
+// obstacle by the robot's radius. `what` names it in the message ("--at").
+void ValidatePoseInWorld(const Scenario& scenario, const sim::World& world, const sim::Pose2D& pose,
+                         const std::string& what);
 
 }  // namespace salsa::harness

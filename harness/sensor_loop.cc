@@ -1,12 +1,36 @@
 #include "harness/sensor_loop.h"
 
+#include <fmt/format.h>
+
 #include <cassert>
+
+#include "harness/errors.h"
+#include "harness/interrupt.h"
 
 namespace salsa::harness {
 
 StreamSeeds SeedsFor(std::uint64_t scenario_seed) {
   return {sim::OdometrySeeds::FromScenarioSeed(scenario_seed),
           sim::DeriveSeed(scenario_seed, "laser.range")};
+}
+
+std::int64_t SensorLoop::CountTicks(const Scenario& scenario, double* path_length_m) {
+  // The dry run is bounded (and stops on Ctrl-C): a vanishing speed or turn
+  // rate would make it endless and the run's logs unbounded.
+  sim::PathDriver dry(scenario.robot.start, scenario.path, scenario.drive);
+  while (!dry.Done()) {
+    dry.Step();
+    if (dry.tick() % 65536 == 0) ThrowIfInterrupted();
+    if (dry.tick() > kMaxTicks) {
+      throw InputError(fmt::format(
+          "{}: driving the path at drive.speed_mps = {} and drive.turn_rate_dps = {} takes more than {} ticks "
+          "of drive.tick_hz = {} ({:.0f} s); the limit keeps a run's logs bounded",
+          scenario.file.string(), scenario.drive.speed_mps, scenario.drive.turn_rate_dps, kMaxTicks,
+          scenario.drive.tick_hz, kMaxTicks / scenario.drive.tick_hz));
+    }
+  }
+  if (path_length_m) *path_length_m = dry.distance_travelled_m();
+  return dry.tick() + 1;
 }
 
 SensorLoop::SensorLoop(const Scenario& scenario)
@@ -17,11 +41,8 @@ SensorLoop::SensorLoop(const Scenario& scenario)
       laser_noise_(seeds_.laser_range) {
   camera_every_ = *sim::TicksPerSample(scenario.drive.tick_hz, scenario.camera.rate_hz);
   laser_every_ = *sim::TicksPerSample(scenario.drive.tick_hz, scenario.laser.rate_hz);
-  sim::PathDriver dry(scenario.robot.start, scenario.path, scenario.drive);
-  while (!dry.Done()) dry.Step();
-  total_ticks_ = dry.tick() + 1;
+  total_ticks_ = CountTicks(scenario, &path_length_m_);
   total_frames_ = static_cast<int>((total_ticks_ - 1) / camera_every_) + 1;
-  path_length_m_ = dry.distance_travelled_m();
 }
 
 bool SensorLoop::Next(Tick* tick) {

@@ -33,9 +33,18 @@ struct StreamSeeds {
 };
 StreamSeeds SeedsFor(std::uint64_t scenario_seed);
 
+// The most drive ticks a run may take: 3 000 000 (16.7 h at 50 Hz). The
+// constructor's dry run throws InputError beyond it.
+inline constexpr std::int64_t kMaxTicks = 3'000'000;
+
 class SensorLoop {
  public:
   explicit SensorLoop(const Scenario& scenario);
+
+  // The ticks the scenario's drive takes (a dry run of the path), index 0
+  // included, and the path's length. InputError beyond kMaxTicks;
+  // InterruptedError on Ctrl-C.
+  static std::int64_t CountTicks(const Scenario& scenario, double* path_length_m = nullptr);
 
   // The next tick; false once the path is done (after the final tick).
   bool Next(Tick* tick);

@@ -4,6 +4,7 @@
 
 #include "harness/errors.h"
 #include "harness/path_check.h"
+#include "harness/sensor_loop.h"
 #include "sim/errors.h"
 
 namespace salsa::harness {
@@ -22,7 +23,10 @@ sim::World LoadWorld(const Scenario& sc, bool check_path) {
   try {
     sim::World world = sim::World::Load(sc.scene_path, {sc.camera, sc.laser});
     for (const auto& w : world.warnings()) std::fprintf(stderr, "salsa: warning: %s\n", w.c_str());
-    if (check_path) ValidatePathInWorld(sc, world);
+    if (check_path) {
+      ValidatePathInWorld(sc, world);
+      SensorLoop::CountTicks(sc);  // a drive beyond the tick limit is refused before anything is written
+    }
     return world;
   } catch (const sim::InputError& e) {
     throw InputError(sc.file.string() + ": " + e.what());

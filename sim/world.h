@@ -3,6 +3,7 @@
 // only state is the robot pose.
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -37,6 +38,22 @@ struct Blocker {
   // "geom 'wall_a' of body 'world'" or "unnamed geom 12 of body 'feature_fridge'".
   std::string Describe() const;
 };
+
+// An axis-aligned rectangle in the world's x-y plane, metres.
+struct PlaneExtent {
+  double min_x_m, min_y_m, max_x_m, max_y_m;
+  bool Contains(double x_m, double y_m) const {
+    return x_m >= min_x_m && x_m <= max_x_m && y_m >= min_y_m && y_m <= max_y_m;
+  }
+};
+
+// The largest truth grid a scene and a cell size may ask for: 25 million cells
+// (a 50 m x 50 m scene at 1 cm, 500 m x 500 m at 10 cm), 25 MB.
+inline constexpr double kMaxTruthGridCells = 25e6;
+// The cells of the truth grid over `e` at `cell_m` (one free cell of margin each side).
+inline double TruthGridCells(const PlaneExtent& e, double cell_m) {
+  return (std::ceil((e.max_x_m - e.min_x_m) / cell_m) + 3) * (std::ceil((e.max_y_m - e.min_y_m) / cell_m) + 3);
+}
 
 class World {
  public:
@@ -77,11 +94,18 @@ class World {
   // scene convention (DESIGN.md, scene contract).
   Eigen::Matrix3d BodyRotationWorld(int body_id) const;
 
-  // Occupancy of the scene geometry at the laser height. cell_m > 0, else
-  // InputError.
+  // The bounds of the scene's cross-sections with the laser plane (robot
+  // excluded), or nullopt when nothing crosses it (a scene of only a floor, a
+  // laser above the walls).
+  std::optional<PlaneExtent> LaserPlaneExtent() const;
+
+  // Occupancy of the scene geometry at the laser height. InputError when
+  // cell_m is not > 0, when nothing crosses the laser plane, or when the grid
+  // would have more than kMaxTruthGridCells cells.
   TruthGrid RasterizeTruthGrid(double cell_m = 0.1) const;
 
-  // The first geom (at laser height, robot excluded) that a disc of radius
+  // The first geom (robot excluded, at any height from 5 cm above the floor
+  // to the camera's: a table top blocks as its legs do) that a disc of radius
   // clearance_m swept from a to b would touch, or nullopt when the way is
   // clear. A point inside an obstacle counts as blocked (a == b allowed).
   std::optional<Blocker> FindBlocker(const Pose2D& a, const Pose2D& b, double clearance_m) const;

@@ -2,6 +2,8 @@
 // and blocked-path checks.
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <iterator>
 #include <numbers>
 
 #include "sim/errors.h"
@@ -165,7 +167,6 @@ double SegmentPolygonDistance(const Vec2& a, const Vec2& b, const std::vector<Ve
 }  // namespace
 
 void World::Impl::BuildGeometry() {
-  const double height = options.laser.height_m;
   geom_box.assign(m->ngeom, LocalBox{});
   for (int g = 0; g < m->ngeom; ++g) {
     const double* s = m->geom_size + 3 * g;
@@ -190,7 +191,24 @@ void World::Impl::BuildGeometry() {
       default: box.half = Vec3::Constant(m->geom_rbound[g]);  // planes, height fields: not used
     }
   }
-  sections.clear();
+  sections = SectionsAt(options.laser.height_m);
+  // The robot is a body from the floor up to its camera: a table top above the
+  // laser plane blocks it as much as the table's legs do. Clearance checks use
+  // the cross-sections at heights from 5 cm (a rug or a floor box is driven
+  // over) to the camera, no more than 0.2 m apart, and at the laser.
+  const double top = std::max(options.camera.height_m, options.laser.height_m);
+  constexpr double kLow = 0.05;
+  const int steps = std::max(1, static_cast<int>(std::ceil((top - kLow) / 0.2)));
+  body_sections = sections;
+  for (int k = 0; k <= steps; ++k) {
+    std::vector<CrossSection> more = SectionsAt(kLow + (top - kLow) * k / steps);
+    body_sections.insert(body_sections.end(), std::make_move_iterator(more.begin()),
+                         std::make_move_iterator(more.end()));
+  }
+}
+
+std::vector<CrossSection> World::Impl::SectionsAt(double height) const {
+  std::vector<CrossSection> out;
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_bodyid[g] == robot_body) continue;
     const int type = m->geom_type[g];
@@ -207,8 +225,22 @@ void World::Impl::BuildGeometry() {
     } else {
       cs.polygon = RoundSection(type, m->geom_size + 3 * g, m->geom_rbound[g], p, R, height);
     }
-    if (cs.polygon.size() >= 3) sections.push_back(std::move(cs));
+    if (cs.polygon.size() >= 3) out.push_back(std::move(cs));
   }
+  return out;
+}
+
+std::optional<PlaneExtent> World::LaserPlaneExtent() const {
+  const Impl& w = *impl_;
+  if (w.sections.empty()) return std::nullopt;
+  PlaneExtent e{1e300, 1e300, -1e300, -1e300};
+  for (const auto& cs : w.sections) {
+    for (const Vec2& v : cs.polygon) {
+      e.min_x_m = std::min(e.min_x_m, v.x()), e.min_y_m = std::min(e.min_y_m, v.y());
+      e.max_x_m = std::max(e.max_x_m, v.x()), e.max_y_m = std::max(e.max_y_m, v.y());
+    }
+  }
+  return e;
 }
 
 TruthGrid World::RasterizeTruthGrid(double cell_m) const {
@@ -216,15 +248,24 @@ TruthGrid World::RasterizeTruthGrid(double cell_m) const {
     throw InputError("truth grid cell_m must be > 0, got " + std::to_string(cell_m));
   }
   const Impl& w = *impl_;
+  const std::optional<PlaneExtent> extent = LaserPlaneExtent();
+  if (!extent) {
+    std::ostringstream m;
+    m << "no scene geometry crosses the laser plane at z = " << w.options.laser.height_m
+      << " m (laser.height_m): the laser and the occupancy grids need walls there";
+    throw InputError(m.str());
+  }
+  const double x0 = extent->min_x_m, y0 = extent->min_y_m, x1 = extent->max_x_m, y1 = extent->max_y_m;
+  const double cells = TruthGridCells(*extent, cell_m);
+  if (!(cells <= kMaxTruthGridCells)) {
+    std::ostringstream m;
+    m << "a grid of " << cell_m << " m cells over the scene's " << (x1 - x0) << " m x " << (y1 - y0)
+      << " m has " << cells << " cells, more than the limit of " << kMaxTruthGridCells
+      << " (grid.cell_m)";
+    throw InputError(m.str());
+  }
   TruthGrid grid;
   grid.cell_m = cell_m;
-  if (w.sections.empty()) return grid;
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const auto& cs : w.sections) {
-    for (const Vec2& v : cs.polygon) {
-      x0 = std::min(x0, v.x()), y0 = std::min(y0, v.y()), x1 = std::max(x1, v.x()), y1 = std::max(y1, v.y());
-    }
-  }
   grid.min_x_m = x0, grid.min_y_m = y0, grid.max_x_m = x1, grid.max_y_m = y1;
   // One free cell of margin, origin on a multiple of the cell size.
   grid.origin_x_m = (std::floor(x0 / cell_m) - 1) * cell_m;
@@ -257,7 +298,7 @@ std::optional<Blocker> World::FindBlocker(const Pose2D& a, const Pose2D& b, doub
   const Vec2 pa(a.x_m, a.y_m), pb(b.x_m, b.y_m);
   std::optional<Blocker> best;
   double best_from_a = 1e300;
-  for (const auto& cs : w.sections) {
+  for (const auto& cs : w.body_sections) {
     const double dist = SegmentPolygonDistance(pa, pb, cs.polygon);
     if (dist > 0.0 && dist >= clearance_m) continue;
     // Among blockers, the one nearest to the start.

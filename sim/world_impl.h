@@ -49,6 +49,7 @@ struct World::Impl {
   std::vector<int> geom_class;      // per geom: feature index, kWall, kOther, kFloor, or kNone (robot)
   std::vector<LocalBox> geom_box;   // per geom: local bounding box
   std::vector<CrossSection> sections;  // at laser height, robot excluded
+  std::vector<CrossSection> body_sections;  // at the heights the robot's body spans (clearance checks)
   std::vector<std::string> warnings;
 
   Impl() = default;
@@ -59,8 +60,10 @@ struct World::Impl {
   // Renders camera `cam_id` into the off-screen buffer (segmentation colours
   // when `segment`).
   void Render(int cam_id, bool segment);
-  // Fills geom_box and sections (world_geometry.cc).
+  // Fills geom_box, sections and body_sections (world_geometry.cc).
   void BuildGeometry();
+  // The non-robot geoms' cross-sections with the plane z = height.
+  std::vector<CrossSection> SectionsAt(double height) const;
 };
 
 }  // namespace salsa::sim

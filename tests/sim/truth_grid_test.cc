@@ -79,8 +79,33 @@ TEST_F(TruthGridTest, SegmentThroughAWallIsBlockedAndNamesIt) {
   World world = World::Load(WriteScene("block", kBoxRoom), WorldOptions{});
   std::string what;
   EXPECT_TRUE(world.SegmentBlocked({0, 0, 0}, {3, 0, 0}, 0.0, &what));
+  // The poster hung on wall_e at camera height is the first thing the body meets.
+  EXPECT_EQ(what, "unnamed geom 7 of body 'feature_east'");
+  EXPECT_TRUE(world.SegmentBlocked({0, -0.6, 0}, {3, -0.6, 0}, 0.0, &what));
   EXPECT_EQ(what, "geom 'wall_e' of body 'world'");
   EXPECT_FALSE(world.SegmentBlocked({0, 0, 0}, {1, 0.5, 0}, 0.2, &what));
+}
+
+// The laser sees nothing of a shelf from 0.5 m up, but the robot's body (up to
+// the camera) does not fit under it: clearance is checked at every height.
+TEST_F(TruthGridTest, AnObstacleAboveTheLaserPlaneStillBlocksTheRobot) {
+  const char* scene = R"(
+<mujoco>
+  <worldbody>
+    <geom name="floor" type="plane" size="5 5 0.1"/>
+    <geom name="wall" type="box" pos="3 0 1" size="0.05 3 1"/>
+    <geom name="shelf" type="box" pos="2 -2 1" size="0.2 0.2 0.5"/>
+  </worldbody>
+</mujoco>)";
+  World world = World::Load(WriteScene("above", scene), WorldOptions{});
+  const auto blocker = world.FindBlocker({2, -2, 0}, {2, -2, 0}, 0.0);
+  ASSERT_TRUE(blocker);
+  EXPECT_EQ(blocker->geom_name, "shelf");
+  WorldOptions low;
+  low.camera.height_m = 0.4;  // a robot lower than the shelf drives under it
+  low.laser.height_m = 0.3;
+  World under = World::Load(WriteScene("under", scene), low);
+  EXPECT_FALSE(under.FindBlocker({2, -2, 0}, {2, -2, 0}, 0.0));
 }
 
 TEST_F(TruthGridTest, WaypointInsideAnObstacleIsBlocked) {
