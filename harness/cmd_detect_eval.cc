@@ -73,7 +73,7 @@ nlohmann::ordered_json Summary(const DetectionMetrics& m) {
 
 int RunDetectEval(const CommonArgs& args) {
   const Scenario sc = LoadScenario(args.scenario, args.overrides);
-  sim::World world = LoadWorld(sc);
+  sim::World world = LoadScoredWorld(sc);
   SensorLoop loop(sc);
   const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "detect-eval") : args.out_dir);
 

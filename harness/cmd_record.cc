@@ -54,7 +54,7 @@ void WriteRecordFrame(const OutputDir& out, int frame_index, const sim::StereoFr
 
 int RunRecord(const CommonArgs& args) {
   const Scenario sc = LoadScenario(args.scenario, args.overrides);
-  sim::World world = LoadWorld(sc);
+  sim::World world = LoadScoredWorld(sc);
   SensorLoop loop(sc);
   const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "record") : args.out_dir);
 

@@ -60,7 +60,7 @@ int RunScenario(const CommonArgs& args) {
     cv::setNumThreads(1);
     setenv("LP_NUM_THREADS", "0", 0);
   }
-  sim::World world = LoadWorld(sc);
+  sim::World world = LoadScoredWorld(sc);
   const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "run") : args.out_dir);
 
   slam::EkfSlam ekf(sc.slam, ToCore(sc.robot.start));

@@ -31,6 +31,30 @@ void CheckInside(const Scenario& sc, const sim::PlaneExtent& e, const sim::Waypo
 
 }  // namespace
 
+void ValidateSceneForRun(const Scenario& sc, const sim::World& world) {
+  const std::string scene = sc.scene_path.string();
+  if (world.features().empty()) {
+    throw InputError(fmt::format("{}: the scene has no feature_ body: nothing to detect, map or score (name each "
+                                 "salient object's body feature_<name>; docs/DESIGN.md, the scene contract)",
+                                 scene));
+  }
+  if (!world.HasFloor()) {
+    throw InputError(fmt::format("{}: the scene has no floor (a plane, or a geom or body named 'floor'): the "
+                                 "cameras would see the void below the walls",
+                                 scene));
+  }
+  const sim::PlaneExtent e = ExtentOf(sc, world);
+  for (const auto& f : world.features()) {
+    const Eigen::Vector3d& p = f.position_world;
+    if (!e.Contains(p.x(), p.y())) {
+      throw InputError(fmt::format(
+          "{}: body '{}' at ({:.2f}, {:.2f}) lies outside the walls, which span x [{:.2f}, {:.2f}] m, y [{:.2f}, "
+          "{:.2f}] m at laser height",
+          scene, f.body_name, p.x(), p.y(), e.min_x_m, e.max_x_m, e.min_y_m, e.max_y_m));
+    }
+  }
+}
+
 void ValidatePoseInWorld(const Scenario& sc, const sim::World& world, const sim::Pose2D& pose,
                          const std::string& what) {
   const sim::PlaneExtent e = ExtentOf(sc, world);

@@ -15,6 +15,11 @@ namespace salsa::harness {
 // the walls' extent.
 void ValidatePathInWorld(const Scenario& scenario, const sim::World& world);
 
+// What a scored run needs of the scene beyond the path: a floor, at least one
+// feature_ body, and every feature inside the walls' extent. InputError naming
+// the scene and the body. (`render` only warns: it is for looking at scenes.)
+void ValidateSceneForRun(const Scenario& scenario, const sim::World& world);
+
 // A single pose (`render --at`): inside the walls' extent and clear of every
 // obstacle by the robot's radius. `what` names it in the message ("--at").
 void ValidatePoseInWorld(const Scenario& scenario, const sim::World& world, const sim::Pose2D& pose,

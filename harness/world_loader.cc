@@ -9,7 +9,9 @@
 
 namespace salsa::harness {
 
-sim::World LoadWorld(const Scenario& sc, bool check_path) {
+namespace {
+
+sim::World Load(const Scenario& sc, bool check_path, bool scored) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(sc.scene_path, ec)) {
     // The path as tried, absolute: a scenario copied elsewhere keeps its
@@ -22,6 +24,7 @@ sim::World LoadWorld(const Scenario& sc, bool check_path) {
   }
   try {
     sim::World world = sim::World::Load(sc.scene_path, {sc.camera, sc.laser});
+    if (scored) ValidateSceneForRun(sc, world);  // its errors first, not after the warnings they explain
     for (const auto& w : world.warnings()) std::fprintf(stderr, "salsa: warning: %s\n", w.c_str());
     if (check_path) {
       ValidatePathInWorld(sc, world);
@@ -34,5 +37,11 @@ sim::World LoadWorld(const Scenario& sc, bool check_path) {
     throw EnvironmentError(e.what());
   }
 }
+
+}  // namespace
+
+sim::World LoadWorld(const Scenario& sc, bool check_path) { return Load(sc, check_path, false); }
+
+sim::World LoadScoredWorld(const Scenario& sc) { return Load(sc, true, true); }
 
 }  // namespace salsa::harness

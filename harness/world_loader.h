@@ -10,4 +10,9 @@ namespace salsa::harness {
 
 sim::World LoadWorld(const Scenario& scenario, bool check_path = true);
 
+// LoadWorld for the commands that score against truth (run, record,
+// detect-eval): the scene must also pass ValidateSceneForRun (a floor, feature_
+// bodies, all inside the walls).
+sim::World LoadScoredWorld(const Scenario& scenario);
+
 }  // namespace salsa::harness

@@ -1,6 +1,8 @@
 // World: loading the scene with the robot, names, features, pose.
 #include "sim/world.h"
 
+#include <algorithm>
+
 #include <cassert>
 #include <cmath>
 #include <cstring>
@@ -311,5 +313,9 @@ std::string World::BodyName(int body_id) const {
 }
 
 int World::GeomClass(int geom_id) const { return impl_->geom_class.at(geom_id); }
+
+bool World::HasFloor() const {
+  return std::find(impl_->geom_class.begin(), impl_->geom_class.end(), kFloor) != impl_->geom_class.end();
+}
 
 }  // namespace salsa::sim

@@ -125,6 +125,8 @@ class World {
   // The object-id class of a geom: feature index, kWall, kOther or kFloor
   // (robot geoms: kNone).
   int GeomClass(int geom_id) const;
+  // True when some geom is a floor (a plane, or a geom or body named "floor").
+  bool HasFloor() const;
 
   struct Impl;  // internal (sim/world_impl.h)
 

@@ -71,6 +71,24 @@ TEST_F(CliHostileInput, NoGeometryAtLaserHeightIsNamedNotAnAssert) {
   ExpectBadInput("run floor.yaml", "no geometry of the scene");
 }
 
+// A scored run needs something to detect, a floor to stand on, and its
+// features inside the house; `render` (for looking at scenes) only warns.
+TEST_F(CliHostileInput, ScenesARunCannotScoreAreRefusedNamingWhatIsMissing) {
+  std::string room = testing::BoxRoomScene(false);
+  dir_.Write("room.xml", room);
+  ExpectBadInput("run ok.yaml", "the scene has no feature_ body");
+  ExpectBadInput("detect-eval ok.yaml", "the scene has no feature_ body");
+  const std::string floor_line = room.substr(room.find("    <geom name=\"floor\""));
+  std::string no_floor = testing::BoxRoomScene(true);
+  no_floor.erase(no_floor.find("    <geom name=\"floor\""), floor_line.find('\n') + 1);
+  dir_.Write("room.xml", no_floor);
+  ExpectBadInput("run ok.yaml", "the scene has no floor");
+  std::string outside = testing::BoxRoomScene(true);
+  outside.replace(outside.find("pos=\"3.98 1 1.2\""), 16, "pos=\"9.00 1 1.2\"");
+  dir_.Write("room.xml", outside);
+  ExpectBadInput("record ok.yaml", "body 'feature_poster' at (9.00, 1.00) lies outside the walls");
+}
+
 TEST_F(CliHostileInput, StartAndPathOutsideTheSceneAreRejected) {
   ExpectBadInput("run ok.yaml --set robot.start.x_m=50 --set robot.start.y_m=50",
                  "robot.start (50.000, 50.000) is outside the scene");
