@@ -27,6 +27,13 @@ add_test(NAME html_chromium
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/harness/html_chromium_test.sh $<TARGET_FILE:salsa> ${CMAKE_BINARY_DIR}/html_chromium)
 set_tests_properties(html_chromium PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "CI=1")
 
+# Layering: core/ includes only core/, sim/ only sim/, core/geometry/ and
+# assets/recipe/ (tests/layering_test.sh); the negative test shows the check fails
+# on a wrong include.
+add_test(NAME layering COMMAND bash ${CMAKE_SOURCE_DIR}/tests/layering_test.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME layering_negative COMMAND bash ${CMAKE_SOURCE_DIR}/tests/layering_negative_test.sh)
+set_tests_properties(layering layering_negative PROPERTIES LABELS unit)
+
 # Accuracy: every shipped scenario is a test that runs `salsa run` and passes on
 # exit 0 (every threshold met). Outputs go to build/accuracy/<scenario>/.
 # A scenario listed in SALSA_ACCURACY_PENDING does not meet its thresholds yet:
