@@ -1,6 +1,7 @@
 // The `salsa` command line: parses arguments, dispatches to a command, and maps
 // errors to exit codes (DESIGN.md): 0 passed, 1 a threshold missed, 2 bad input
-// or usage, 3 the environment failed, 130 interrupted.
+// or usage, 3 the environment failed, 128 + the signal's number interrupted
+// (130 SIGINT, 143 SIGTERM, 129 SIGHUP), 4 an internal error.
 #include <CLI/CLI.hpp>
 #include <opencv2/core/utility.hpp>
 
@@ -58,9 +59,14 @@ int UsageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** a
   return h::kExitBadInput;
 }
 
+// Every --out: an empty folder name is a usage error, not the current folder.
+const CLI::Validator kNonEmptyOut(
+    [](const std::string& s) { return s.empty() ? std::string("must not be empty") : std::string(); }, "");
+
 void AddCommon(CLI::App* cmd, h::CommonArgs* a, std::vector<std::string>* sets, const char* what) {
   cmd->add_option("SCENARIO", a->scenario, "scenario file (YAML)")->required();
-  cmd->add_option("--out", a->out_dir, std::string("output folder (default runs/<scenario>-") + what + ")");
+  cmd->add_option("--out", a->out_dir, std::string("output folder (default runs/<scenario>-") + what + ")")
+      ->check(kNonEmptyOut);
   cmd->add_option("--set", *sets,
                   "override a scenario key, dotted path, repeatable: --set camera.width_px=320")
       ->type_name("KEY=VALUE");
@@ -88,7 +94,8 @@ int main(int argc, char** argv) {
   KeepHeapMemory();
   CLI::App app{"salsa: a simulation-in-the-loop test harness for salient-landmark visual SLAM.\n"
                "Exit codes: 0 ran and met every threshold, 1 ran and missed one, 2 bad input or\n"
-               "usage, 3 the environment failed (no EGL display, say), 130 interrupted."};
+               "usage, 3 the environment failed (no EGL display, a full disk, say), 4 an internal error;\n"
+               "interrupted by SIGINT (Ctrl-C), SIGTERM or SIGHUP: 128 + the signal's number (130, 143, 129)."};
   app.set_version_flag("--version", std::string("salsa ") + h::Version());
   app.require_subcommand(1);
   app.fallthrough(false);
@@ -119,7 +126,8 @@ int main(int argc, char** argv) {
   CLI::App* detect = app.add_subcommand(
       "detect", "run the salient-feature detector on one image and write every stage (paper Fig. 2-16)");
   detect->add_option("IMAGE", detect_args.image, "image file (PNG, JPEG, ...)")->required();
-  detect->add_option("--out", detect_args.out_dir, "output folder (default runs/<image>-detect)");
+  detect->add_option("--out", detect_args.out_dir, "output folder (default runs/<image>-detect)")
+      ->check(kNonEmptyOut);
   detect->add_option("--scenario", detect_args.scenario, "take the detector settings from this scenario");
   detect->add_option("--set", detect_sets, "override a scenario key (with --scenario): detector.ring_px=12")
       ->type_name("KEY=VALUE");
@@ -145,7 +153,8 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"report", "all"}));
   };
   sweep->add_option("SPEC_OR_DIR", sweep_all.dir, "a sweep spec (plan, run, merge) or a planned folder (run, merge)");
-  sweep->add_option("--out", sweep_all_out, "the sweep folder for a spec (default runs/<spec>-sweep)");
+  sweep->add_option("--out", sweep_all_out, "the sweep folder for a spec (default runs/<spec>-sweep)")
+      ->check(kNonEmptyOut);
   add_run_opts(sweep, &sweep_all, &sweep_keep);
   sweep->footer(
       "Without --index/--shard a run takes its trials from SALSA_TRIAL_INDEX, SLURM_ARRAY_TASK_ID,\n"
@@ -156,7 +165,8 @@ int main(int argc, char** argv) {
   std::string plan_spec, plan_out;
   CLI::App* sweep_plan = sweep->add_subcommand("plan", "write DIR/plan.json: every trial, in a fixed order, with a stable id");
   sweep_plan->add_option("SPEC", plan_spec, "sweep spec (YAML)")->required();
-  sweep_plan->add_option("--out", plan_out, "the sweep folder (default runs/<spec>-sweep)");
+  sweep_plan->add_option("--out", plan_out, "the sweep folder (default runs/<spec>-sweep)")
+      ->check(kNonEmptyOut);
   h::SweepRunArgs run_sweep;
   std::string run_keep = "report";
   CLI::App* sweep_run = sweep->add_subcommand("run", "run the plan's trials (all, one, or a shard); resumes");
@@ -173,7 +183,8 @@ int main(int argc, char** argv) {
   sweep_compare->add_option("NEW_DIR", cmp.candidate, "the new sweep folder")->required();
   sweep_compare->add_option("--metric", cmp.metrics, "a metric to compare (repeatable)");
   sweep_compare->add_option("--tolerance", cmp.tolerances, "METRIC=x: a change within x is no change (repeatable)");
-  sweep_compare->add_option("--out", cmp.out_dir, "where compare.json and compare.md go (default NEW_DIR)");
+  sweep_compare->add_option("--out", cmp.out_dir, "where compare.json and compare.md go (default NEW_DIR)")
+      ->check(kNonEmptyOut);
 
   h::GenerateArgs gen_args;
   std::vector<std::string> gen_sets;
@@ -183,7 +194,8 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::NonNegativeNumber);
   generate->add_option("--out", gen_args.out_dir, "the folder to write (replaced whole when it holds an apartment)")
-      ->required();
+      ->required()
+      ->check(kNonEmptyOut);
   generate->add_option("--rooms", gen_args.rooms, "rooms, 2-6 (default 3)");
   generate->add_option("--size-m", gen_args.size_m, "outer size WxH in metres, each 6-20 (default: drawn from 8-14)");
   generate->add_option("--image-root", gen_args.image_root,
@@ -250,10 +262,10 @@ int main(int argc, char** argv) {
     return h::kExitEnvironment;
   } catch (const h::InterruptedError&) {
     std::fprintf(stderr, "\nsalsa: interrupted; files already written are complete, nothing is half-written\n");
-    return h::kExitInterrupted;
+    return h::InterruptExitCode();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "salsa: internal error: %s\n", e.what());
-    return 4;
+    return h::kExitInternal;
   }
   return h::kExitBadInput;
 }

@@ -255,7 +255,7 @@ SweepRunResult RunTrials(const fs::path& sweep_dir, const SweepPlan& plan, const
     const Running r = it->second;
     running.erase(it);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    if (Interrupted() || code == kExitInterrupted) {
+    if (Interrupted() || IsInterruptExit(code)) {
       fs::remove_all(r.staging, ec);
       StopAll(running);
       throw InterruptedError();
