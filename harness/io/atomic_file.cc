@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "harness/errors.h"
+
 namespace salsa::harness {
 namespace {
 
@@ -26,19 +28,20 @@ fs::path TemporaryPathFor(const fs::path& path) {
 [[noreturn]] void Fail(const fs::path& path, const fs::path& tmp, const std::string& reason) {
   std::error_code ignored;
   fs::remove(tmp, ignored);
-  throw std::runtime_error("cannot write " + path.string() + ": " + reason);
+  throw EnvironmentError("cannot write " + path.string() + ": " + reason);
 }
 
 }  // namespace
 
 void WriteFileAtomically(const fs::path& path, std::string_view contents) {
   const fs::path tmp = TemporaryPathFor(path);
+  errno = 0;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) Fail(path, tmp, std::strerror(errno));
     out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
     out.close();
-    if (!out) Fail(path, tmp, "write failed");
+    if (!out) Fail(path, tmp, errno != 0 ? std::strerror(errno) : "write failed");
   }
   std::error_code ec;
   fs::rename(tmp, path, ec);

@@ -1,5 +1,7 @@
 #include "harness/io/atomic_file.h"
 
+#include "harness/errors.h"
+
 #include "tests/harness/io/temp_dir_test.h"
 
 #include <gtest/gtest.h>
@@ -29,8 +31,8 @@ TEST_F(AtomicFile, AMissingFolderIsAnErrorNamingThePath) {
   const auto path = dir_ / "no_such_dir" / "a.txt";
   try {
     WriteFileAtomically(path, "x");
-    FAIL() << "expected std::runtime_error";
-  } catch (const std::runtime_error& e) {
+    FAIL() << "expected EnvironmentError";
+  } catch (const EnvironmentError& e) {  // exit 3, not an internal error
     EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
   }
   EXPECT_EQ(Entries(), 0);
@@ -39,7 +41,7 @@ TEST_F(AtomicFile, AMissingFolderIsAnErrorNamingThePath) {
 TEST_F(AtomicFile, AFailedRenameRemovesTheTemporaryFile) {
   const auto path = dir_ / "target";
   std::filesystem::create_directories(path / "occupied");  // a non-empty folder cannot be replaced
-  EXPECT_THROW(WriteFileAtomically(path, "x"), std::runtime_error);
+  EXPECT_THROW(WriteFileAtomically(path, "x"), EnvironmentError);
   EXPECT_EQ(Entries(), 1);
 }
 
