@@ -148,7 +148,7 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
   data_.times.stereo_ms += MsSince(t0);
   if (panel) {
     WriteDetectOutputs(frame.left_bgr, detection, debug, detector_.options(),
-                       opt_.panel_dir / fmt::format("frame_{:05d}", t.camera_frame));
+                       opt_.panel_dir / fmt::format("frame_{:05d}", t.camera_frame), opt_.before_panel_file);
   }
   ScoreDetection(data_.detection, detection, frame);
 

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 
 #include "core/slam/ekf_slam.h"
 #include "harness/run_data.h"
@@ -26,6 +27,9 @@ struct PipelineOptions {
   int detection_panels = 3;                 // frames whose detector stages are written
   std::filesystem::path panel_dir;          // where (empty: none written)
   int threads = 2;                          // 1: simulate and process on one thread; 2: on two
+  // Called (on the processing thread) with each panel file's path before it is
+  // written: `salsa run` records it and polls Ctrl-C there. May throw.
+  std::function<void(const std::filesystem::path&)> before_panel_file;
 };
 
 // Runs the scenario; `ekf` receives every prediction and update and is left

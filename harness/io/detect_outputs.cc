@@ -1,5 +1,6 @@
 #include "harness/io/detect_outputs.h"
 
+#include "harness/errors.h"
 #include "harness/io/atomic_file.h"
 #include "harness/io/selection_figure.h"
 #include "harness/io/stage_captions.h"
@@ -25,9 +26,6 @@ using saliency::DetectionResult;
 
 const cv::Scalar kGreen(60, 220, 60), kYellow(0, 220, 255), kCyan(255, 220, 0);
 
-void WritePng(const fs::path& dir, const std::string& name, const cv::Mat& image) {
-  WriteImageAtomically(dir / name, image);
-}
 
 // A [0, 1] CV_32F map as grey 0–255.
 cv::Mat Grey(const cv::Mat& map01) {
@@ -151,8 +149,33 @@ cv::Mat AsBgr(const cv::Mat& image) {
 
 }  // namespace
 
+const std::vector<std::string>& DetectOutputNames() {
+  static const std::vector<std::string> names = {
+      "fig02_candidates.png",
+      "fig03_hsv_h.png",
+      "fig03_hsv_s.png",
+      "fig03_hsv_v.png",
+      "fig05_uniformity_feature_hue.png",
+      "fig06a_uniformity_feature_sat.png",
+      "fig06b_uniformity_feature_val.png",
+      "fig08_uniformity_background_hue.png",
+      "fig09a_uniformity_background_sat.png",
+      "fig09b_uniformity_background_val.png",
+      "fig10_uniformity_combined.png",
+      "fig12_entropy_h.png",
+      "fig12_entropy_s.png",
+      "fig12_entropy_v.png",
+      "fig13_entropy_combined.png",
+      "fig14_saliency.png",
+      "fig15_selected.png",
+      "fig16_panel.png",
+      "features.json"};
+  return names;
+}
+
 void WriteDetectOutputs(const cv::Mat& image, const DetectionResult& result, const DetectionDebug& debug,
-                        const saliency::DetectorOptions& options, const fs::path& out_dir) {
+                        const saliency::DetectorOptions& options, const fs::path& out_dir,
+                        const std::function<void(const fs::path&)>& before_each) {
   if (debug.saliency.empty() || debug.candidates.feature_mask.empty()) {
     throw std::invalid_argument(
         "WriteDetectOutputs: the DetectionDebug is empty; pass it to FeatureDetector::Detect");
@@ -161,11 +184,21 @@ void WriteDetectOutputs(const cv::Mat& image, const DetectionResult& result, con
   if (debug.saliency.size() != bgr.size()) {
     throw std::invalid_argument("WriteDetectOutputs: the DetectionDebug is for another image size");
   }
-  fs::create_directories(out_dir);
-  WritePng(out_dir, "fig02_candidates.png", CandidatesPanel(bgr, debug.candidates));
-  const auto stage = [&](const std::string& name, const cv::Mat& picture, const StageCaption& caption) {
-    WritePng(out_dir, name, StageFigure(picture, caption));
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec || !fs::is_directory(out_dir)) {
+    throw EnvironmentError(out_dir.string() + ": cannot create the output folder (" +
+                           (ec ? ec.message() : std::string("a file of that name is in the way")) + ")");
+  }
+  // Each picture is drawn only when its turn comes (before_each may stop the command).
+  const auto write = [&](const std::string& name, const std::function<cv::Mat()>& draw) {
+    if (before_each) before_each(out_dir / name);
+    WriteImageAtomically(out_dir / name, draw());
   };
+  const auto stage = [&](const std::string& name, const cv::Mat& picture, const StageCaption& caption) {
+    write(name, [&] { return StageFigure(picture, caption); });
+  };
+  write("fig02_candidates.png", [&] { return CandidatesPanel(bgr, debug.candidates); });
   const auto& o = options;
   stage("fig03_hsv_h.png", HueImage(debug), HsvCaption(0, o));
   stage("fig03_hsv_s.png", debug.sat, HsvCaption(1, o));
@@ -183,16 +216,18 @@ void WriteDetectOutputs(const cv::Mat& image, const DetectionResult& result, con
   }
   stage("fig13_entropy_combined.png", Grey(debug.entropy_combined), CombinedEntropyCaption());
   stage("fig14_saliency.png", Grey(debug.saliency), SaliencyCaption());
-  WritePng(out_dir, "fig15_selected.png", DrawSelectionFigure(result, debug.saliency, options));
-  cv::Mat camera = bgr.clone(), sal = Bgr(Grey(debug.saliency)), found = FeaturesImage(bgr, result);
-  Label(camera, "camera");
-  Label(sal, "saliency");
-  Label(found, "detected: " + std::to_string(result.num_selected));
-  cv::Mat panel;
-  cv::hconcat(std::vector<cv::Mat>{camera, sal, found}, panel);
-  WritePng(out_dir, "fig16_panel.png", panel);
-  const std::string json = FeaturesJson(bgr, result);
-  WriteFileAtomically(out_dir / "features.json", json);
+  write("fig15_selected.png", [&] { return DrawSelectionFigure(result, debug.saliency, options); });
+  write("fig16_panel.png", [&] {
+    cv::Mat camera = bgr.clone(), sal = Bgr(Grey(debug.saliency)), found = FeaturesImage(bgr, result);
+    Label(camera, "camera");
+    Label(sal, "saliency");
+    Label(found, "detected: " + std::to_string(result.num_selected));
+    cv::Mat panel;
+    cv::hconcat(std::vector<cv::Mat>{camera, sal, found}, panel);
+    return panel;
+  });
+  if (before_each) before_each(out_dir / "features.json");
+  WriteFileAtomically(out_dir / "features.json", FeaturesJson(bgr, result));
 }
 
 }  // namespace salsa::harness

@@ -28,7 +28,10 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <opencv2/core.hpp>
+#include <string>
+#include <vector>
 
 #include "core/saliency/detection_types.h"
 #include "core/saliency/detector_options.h"
@@ -40,10 +43,17 @@ namespace salsa::harness {
 // bgr: the image given to Detect (CV_8UC3, or CV_8UC1/CV_8UC4, converted);
 // debug: the DetectionDebug filled by that same Detect call; options: that
 // detector's options (the captions quote its thresholds).
+// before_each (when given) is called with each file's path before it is drawn
+// and written: it may throw (salsa polls Ctrl-C there, and records the file).
 // Throws std::invalid_argument when debug was not filled or does not match the
-// image's size, std::runtime_error naming the file when writing fails.
+// image's size, EnvironmentError (harness/errors.h) naming the folder or file
+// when creating or writing it fails.
 void WriteDetectOutputs(const cv::Mat& bgr, const saliency::DetectionResult& result,
                         const saliency::DetectionDebug& debug, const saliency::DetectorOptions& options,
-                        const std::filesystem::path& out_dir);
+                        const std::filesystem::path& out_dir,
+                        const std::function<void(const std::filesystem::path&)>& before_each = {});
+
+// The names of the files above, in the order they are written.
+const std::vector<std::string>& DetectOutputNames();
 
 }  // namespace salsa::harness
