@@ -75,7 +75,8 @@ int RunDetectEval(const CommonArgs& args) {
   const Scenario sc = LoadScenario(args.scenario, args.overrides);
   sim::World world = LoadWorld(sc);
   SensorLoop loop(sc);
-  const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "detect-eval") : args.out_dir);
+  const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "detect-eval") : args.out_dir,
+                      {{sc.file, sc.scene_path}, {"detection_report.json"}});
 
   const char* names[] = {"salsa", "all_candidates", "spectral_residual", "fine_grained"};
   std::vector<DetectionAccumulator> acc(4);

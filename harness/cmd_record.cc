@@ -56,7 +56,11 @@ int RunRecord(const CommonArgs& args) {
   const Scenario sc = LoadScenario(args.scenario, args.overrides);
   sim::World world = LoadWorld(sc);
   SensorLoop loop(sc);
-  const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "record") : args.out_dir);
+  // left/, right/, depth/ and object_ids/ hold the frames (recorded in the manifest).
+  const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "record") : args.out_dir,
+                      {{sc.file, sc.scene_path},
+                       {"frames.csv", "scans.csv", "scans_truth.csv", "odometry.csv", "odometry_truth.csv",
+                        "truth_poses.tum", "truth_grid.pgm", "truth_grid.yaml", "objects.csv", "index.json"}});
 
   std::string frames = "frame,tick,t_s,left,right,depth,object_ids,x_m,y_m,theta_rad\n";
   const std::string beams_header = [&] {

@@ -49,8 +49,10 @@ int RunRender(const RenderArgs& args) {
   const sim::LaserScan scan = world.CastLaser(noise);
   const sim::TruthGrid grid = world.RasterizeTruthGrid(sc.grid.cell_m);
 
-  const OutputDir out(args.common.out_dir.empty() ? DefaultOutDir(sc.file, "render")
-                                                  : args.common.out_dir);
+  const OutputDir out(args.common.out_dir.empty() ? DefaultOutDir(sc.file, "render") : args.common.out_dir,
+                      {{sc.file, sc.scene_path},
+                       {"left.png", "right.png", "depth.png", "depth_preview.png", "mask.png", "mask_ids.json",
+                        "scan.png", "truth_grid.pgm", "truth_grid.yaml", "render.json"}});
   out.WriteImage("left.png", frame.left_bgr);
   out.WriteImage("right.png", frame.right_bgr);
   out.WriteImage("depth.png", DepthMillimetres(frame.depth_m));

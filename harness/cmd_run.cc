@@ -8,12 +8,14 @@
 
 #include "harness/commands.h"
 #include "harness/errors.h"
+#include "harness/interrupt.h"
 #include "harness/io/junit_writer.h"
 #include "harness/io/report_json.h"
 #include "harness/run_html.h"
 #include "harness/io/summary_table.h"
 #include "harness/metrics/metric_names.h"
 #include "harness/output_dir.h"
+#include "harness/output_manifest.h"
 #include "harness/pose_convert.h"
 #include "harness/provenance.h"
 #include "harness/run_metrics.h"
@@ -60,18 +62,44 @@ int RunScenario(const CommonArgs& args) {
     cv::setNumThreads(1);
     setenv("LP_NUM_THREADS", "0", 0);
   }
-  sim::World world = LoadWorld(sc);
-  const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "run") : args.out_dir);
+  const std::filesystem::path out_dir = args.out_dir.empty() ? DefaultOutDir(sc.file, "run") : args.out_dir;
+  const OwnedOutputs owned{{sc.file, sc.scene_path}, RunOutputNames()};
+  // Refused before the world loads (OutputDir checks again, and clears the folder).
+  for (const auto& name : owned.names) {
+    for (const auto& input : owned.inputs) RefuseOverwritingInput(out_dir, name, input);
+  }
+  // No EGL display: the previous run's report must not stand for this one.
+  sim::World world = [&] {
+    try {
+      return LoadWorld(sc);
+    } catch (const EnvironmentError&) {
+      RemovePreviousOutputs(out_dir, owned.names, owned.inputs);
+      throw;
+    }
+  }();
+  const OutputDir out(out_dir, owned);
 
   slam::EkfSlam ekf(sc.slam, ToCore(sc.robot.start));
-  const RunData data = RunPipeline(
-      sc, world, ekf, {.detection_panels = 3, .panel_dir = out.path() / "detection", .threads = args.threads});
+  const RunData data = RunPipeline(sc, world, ekf,
+                                   {.detection_panels = 3,
+                                    .panel_dir = out.path() / "detection",
+                                    .threads = args.threads,
+                                    .before_panel_file = [&out](const std::filesystem::path& p) {
+                                      ThrowIfInterrupted();
+                                      out.Claim(p);
+                                    }});
+  ThrowIfInterrupted();
   const RunScores scores = ScoreRun(world, ekf, data);
   const Report report = BuildReport(sc, data, scores);
 
+  // report.json (and index.html, read from it) last: a folder with a
+  // report.json holds the whole run. A signal after that is too late to stop it.
   WriteRunOutputs(out, sc, world, data, scores);
+  ThrowIfInterrupted();
   out.WriteText("junit.xml", FormatJunitXml(sc.name, report.metrics, sc.thresholds, report.failures));
+  ThrowIfInterrupted();
   out.WriteJson("report.json", ReportJson(report, sc, world, true));
+  out.Claim("index.html");
   WriteRunIndexHtml(out.path(), sc.thresholds);
 
   std::printf("%s", FormatSummaryTable(report.metrics, sc.thresholds, KnownMetricNames()).c_str());

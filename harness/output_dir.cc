@@ -7,32 +7,69 @@
 
 #include "harness/errors.h"
 #include "harness/io/atomic_file.h"
+#include "harness/output_manifest.h"
 
 namespace salsa::harness {
+namespace {
 
-OutputDir::OutputDir(std::filesystem::path dir) : dir_(std::move(dir)) {
+namespace fs = std::filesystem;
+
+void CreateFolder(const fs::path& dir) {
   std::error_code ec;
-  std::filesystem::create_directories(dir_, ec);
-  if (ec || !std::filesystem::is_directory(dir_)) {
-    throw EnvironmentError(dir_.string() + ": cannot create the output folder (" + ec.message() + ")");
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw EnvironmentError(dir.string() + ": cannot create the output folder (" +
+                           (ec ? ec.message() : std::string("a file of that name is in the way")) + ")");
   }
 }
 
-std::filesystem::path OutputDir::Prepare(const std::string& name) const {
-  const std::filesystem::path p = dir_ / name;
+// Whether `file` starts with every component of `dir`.
+bool Under(const fs::path& file, const fs::path& dir) {
+  auto d = dir.begin();
+  for (auto f = file.begin(); d != dir.end() && f != file.end() && *d == *f; ++d, ++f) {
+  }
+  return d == dir.end();
+}
+
+}  // namespace
+
+void RefuseOverwritingInput(const fs::path& dir, const std::string& name, const fs::path& input) {
   std::error_code ec;
-  std::filesystem::create_directories(p.parent_path(), ec);
+  const fs::path p = dir / name;
+  if (!input.empty() && fs::exists(p, ec) && fs::equivalent(p, input, ec)) {
+    throw InputError(input.string() + ": the output " + p.string() +
+                     " would overwrite this input file; choose another --out or rename the file");
+  }
+}
+
+OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) { CreateFolder(dir_); }
+
+OutputDir::OutputDir(fs::path dir, OwnedOutputs owned) : dir_(std::move(dir)), inputs_(std::move(owned.inputs)) {
+  for (const auto& name : owned.names) {
+    for (const auto& in : inputs_) RefuseOverwritingInput(dir_, name, in);
+  }
+  CreateFolder(dir_);
+  RemovePreviousOutputs(dir_, owned.names, inputs_);
+  manifest_ = std::make_shared<OutputManifest>(dir_);
+}
+
+void OutputDir::Claim(const fs::path& file) const {
+  const fs::path rel = (Under(file, dir_) ? file.lexically_relative(dir_) : file).lexically_normal();
+  for (const auto& in : inputs_) RefuseOverwritingInput(dir_, rel.string(), in);
+  if (manifest_ && !rel.empty() && *rel.begin() != "..") manifest_->Add(rel.generic_string());
+}
+
+fs::path OutputDir::Prepare(const std::string& name) const {
+  Claim(name);
+  const fs::path p = dir_ / name;
+  std::error_code ec;
+  fs::create_directories(p.parent_path(), ec);
   if (ec) throw EnvironmentError(p.parent_path().string() + ": cannot create folder (" + ec.message() + ")");
   return p;
 }
 
 void OutputDir::WriteText(const std::string& name, std::string_view contents) const {
-  const auto p = Prepare(name);
-  try {
-    WriteFileAtomically(p, contents);
-  } catch (const std::exception& e) {
-    throw EnvironmentError(e.what());
-  }
+  WriteFileAtomically(Prepare(name), contents);
 }
 
 void OutputDir::WriteJson(const std::string& name, const nlohmann::ordered_json& json) const {
@@ -40,10 +77,9 @@ void OutputDir::WriteJson(const std::string& name, const nlohmann::ordered_json&
 }
 
 void OutputDir::WriteImage(const std::string& name, const cv::Mat& image) const {
-  const auto p = Prepare(name);
   std::vector<uchar> buf;
-  if (!cv::imencode(p.extension().string(), image, buf)) {
-    throw EnvironmentError(p.string() + ": cannot encode the image");
+  if (!cv::imencode(fs::path(name).extension().string(), image, buf)) {
+    throw EnvironmentError((dir_ / name).string() + ": cannot encode the image");
   }
   WriteText(name, std::string_view(reinterpret_cast<const char*>(buf.data()), buf.size()));
 }

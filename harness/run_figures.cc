@@ -9,6 +9,7 @@
 #include "harness/figures/error_figure.h"
 #include "harness/figures/map_figure.h"
 #include "harness/figures/match_figure.h"
+#include "harness/interrupt.h"
 
 namespace salsa::harness {
 namespace {
@@ -86,9 +87,14 @@ cv::Mat DrawLoopClosureEvidence(const LoopClosureEvidence& ev) {
 
 void WriteRunFigures(const OutputDir& out, const Scenario& sc, const sim::World& world, const RunData& data,
                      const RunScores& s) {
+  // Ctrl-C is polled before each figure (each takes a while to draw).
+  ThrowIfInterrupted();
   out.WriteImage("map.png", MapFigure(sc, world, data, s, s.smoothed_map, "smoothed SLAM"));
+  ThrowIfInterrupted();
   out.WriteImage("map_online.png", MapFigure(sc, world, data, s, s.online_map, "online SLAM"));
+  ThrowIfInterrupted();
   out.WriteImage("map_dead_reckoning.png", MapFigure(sc, world, data, s, s.dead_reckoning_map, "dead-reckoning"));
+  ThrowIfInterrupted();
   out.WriteImage("errors.png", ErrorFigure(sc, data, s));
 }
 

@@ -6,6 +6,7 @@
 #include "harness/io/csv_writer.h"
 #include "harness/io/number_format.h"
 #include "harness/io/ros_map_writer.h"
+#include "harness/interrupt.h"
 #include "harness/io/tum_writer.h"
 #include "harness/metrics/consistency.h"
 #include "harness/run_figures.h"
@@ -21,6 +22,7 @@ std::vector<TimedPose> Timed(const RunData& d, const std::vector<geometry::Pose2
 }
 
 void WriteMap(const OutputDir& out, const std::string& stem, const cv::Mat& image, const sim::TruthGrid& g) {
+  ThrowIfInterrupted();
   out.WriteText(stem + ".pgm", FormatRosPgm(image));
   out.WriteText(stem + ".yaml", FormatRosMapYaml(stem + ".pgm", {g.cell_m, g.origin_x_m, g.origin_y_m}));
 }
@@ -38,6 +40,7 @@ double PositionError(const geometry::Pose2& a, const geometry::Pose2& b) {
 void WriteLoopClosures(const OutputDir& out, const RunData& data) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < data.loop_closures.size(); ++i) {
+    ThrowIfInterrupted();
     const LoopClosureEvidence& ev = data.loop_closures[i];
     const std::string image = fmt::format("loop_closures/loop_{:03d}.png", i);
     const auto& e = ev.event;
@@ -69,8 +72,21 @@ void WriteLoopClosures(const OutputDir& out, const RunData& data) {
 
 }  // namespace
 
+const std::vector<std::string>& RunOutputNames() {
+  static const std::vector<std::string> names = {
+      "report.json", "junit.xml", "index.html",
+      "truth.tum", "estimate.tum", "smoothed.tum", "dead_reckoning.tum",
+      "map_online.pgm", "map_online.yaml", "map_smoothed.pgm", "map_smoothed.yaml",
+      "map_dead_reckoning.pgm", "map_dead_reckoning.yaml", "map_truth.pgm", "map_truth.yaml",
+      "odometry.csv", "observations.csv", "landmarks.csv", "nees_pose.csv",
+      "map.png", "map_online.png", "map_dead_reckoning.png", "errors.png",
+      "loop_closures/loop_closures.json"};
+  return names;
+}
+
 void WriteRunOutputs(const OutputDir& out, const Scenario& sc, const sim::World& world,
                      const RunData& data, const RunScores& s) {
+  ThrowIfInterrupted();
   out.WriteText("truth.tum", FormatTumTrajectory(Timed(data, data.truth)));
   out.WriteText("estimate.tum", FormatTumTrajectory(Timed(data, data.estimate)));
   out.WriteText("smoothed.tum", FormatTumTrajectory(Timed(data, s.smoothed)));
@@ -81,6 +97,7 @@ void WriteRunOutputs(const OutputDir& out, const Scenario& sc, const sim::World&
   WriteMap(out, "map_dead_reckoning", s.dead_reckoning_map, data.truth_grid);
   WriteMap(out, "map_truth", s.truth_map, data.truth_grid);
 
+  ThrowIfInterrupted();
   out.WriteText("odometry.csv", FormatOdometryCsv(data.odometry_log));
   out.WriteText("observations.csv", FormatObservationsCsv(data.observation_log));
   std::vector<LandmarkRow> rows;
@@ -99,6 +116,7 @@ void WriteRunOutputs(const OutputDir& out, const Scenario& sc, const sim::World&
   }
   out.WriteText("nees_pose.csv", FormatNeesCsv(nees));
   WriteLoopClosures(out, data);
+  ThrowIfInterrupted();
   WriteRunFigures(out, sc, world, data, s);
 }
 

@@ -12,7 +12,15 @@
 
 namespace salsa::harness {
 
+// Polls Ctrl-C (interrupt.h) before each file: a signal while the outputs are
+// written stops the run (InterruptedError) with the files so far complete.
 void WriteRunOutputs(const OutputDir& out, const Scenario& scenario, const sim::World& world,
                      const RunData& data, const RunScores& scores);
+
+// The names a run writes at the top of its folder (loop_closures/ and
+// detection/ hold the rest), report.json, junit.xml and index.html included:
+// checked against the scenario and scene files before the run, removed with
+// the previous run's outputs (output_dir.h).
+const std::vector<std::string>& RunOutputNames();
 
 }  // namespace salsa::harness
