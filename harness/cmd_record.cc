@@ -102,6 +102,7 @@ int RunRecord(const CommonArgs& args) {
   }
   progress.Finish();
 
+  ThrowIfInterrupted();
   const sim::TruthGrid grid = world.RasterizeTruthGrid(sc.grid.cell_m);
   out.WriteText("frames.csv", frames);
   out.WriteText("scans.csv", scans);
@@ -157,6 +158,7 @@ int RunRecord(const CommonArgs& args) {
         {"truth_grid.pgm, truth_grid.yaml", "truth occupancy grid at laser height, ROS map_server"},
         {"objects.csv", "the scene's feature_ bodies and their world positions"}}},
       {"provenance", ProvenanceJson(sc, world.renderer())}};
+  ThrowIfInterrupted();  // index.json last: a folder without it is incomplete
   out.WriteJson("index.json", index);
   std::printf("salsa record: wrote %d frames and %d scans to %s\n", loop.total_camera_frames(), n_scans,
               out.path().c_str());
