@@ -99,7 +99,7 @@ int RunScenario(const CommonArgs& args) {
   out.WriteText("junit.xml", FormatJunitXml(sc.name, report.metrics, sc.thresholds, report.failures));
   ThrowIfInterrupted();
   out.WriteJson("report.json", ReportJson(report, sc, world, true));
-  out.Claim("index.html");
+  out.Claim(out.path() / "index.html");
   WriteRunIndexHtml(out.path(), sc.thresholds);
 
   std::printf("%s", FormatSummaryTable(report.metrics, sc.thresholds, KnownMetricNames()).c_str());

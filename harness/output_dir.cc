@@ -2,6 +2,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <stdexcept>
 #include <system_error>
 #include <vector>
 
@@ -21,14 +22,6 @@ void CreateFolder(const fs::path& dir) {
     throw EnvironmentError(dir.string() + ": cannot create the output folder (" +
                            (ec ? ec.message() : std::string("a file of that name is in the way")) + ")");
   }
-}
-
-// Whether `file` starts with every component of `dir`.
-bool Under(const fs::path& file, const fs::path& dir) {
-  auto d = dir.begin();
-  for (auto f = file.begin(); d != dir.end() && f != file.end() && *d == *f; ++d, ++f) {
-  }
-  return d == dir.end();
 }
 
 }  // namespace
@@ -54,13 +47,20 @@ OutputDir::OutputDir(fs::path dir, OwnedOutputs owned) : dir_(std::move(dir)), i
 }
 
 void OutputDir::Claim(const fs::path& file) const {
-  const fs::path rel = (Under(file, dir_) ? file.lexically_relative(dir_) : file).lexically_normal();
-  for (const auto& in : inputs_) RefuseOverwritingInput(dir_, rel.string(), in);
-  if (manifest_ && !rel.empty() && *rel.begin() != "..") manifest_->Add(rel.generic_string());
+  const fs::path rel = file.lexically_relative(dir_).lexically_normal();
+  if (rel.empty() || *rel.begin() == "..") {
+    throw std::invalid_argument("OutputDir::Claim: " + file.string() + " is not inside " + dir_.string());
+  }
+  Record(rel.generic_string());
+}
+
+void OutputDir::Record(const std::string& name) const {
+  for (const auto& in : inputs_) RefuseOverwritingInput(dir_, name, in);
+  if (manifest_) manifest_->Add(name);
 }
 
 fs::path OutputDir::Prepare(const std::string& name) const {
-  Claim(name);
+  Record(name);
   const fs::path p = dir_ / name;
   std::error_code ec;
   fs::create_directories(p.parent_path(), ec);

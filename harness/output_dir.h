@@ -47,11 +47,13 @@ class OutputDir {
   void WriteJson(const std::string& name, const nlohmann::ordered_json& json) const;
   // Encoded by extension (.png, .pgm); throws EnvironmentError on failure.
   void WriteImage(const std::string& name, const cv::Mat& image) const;
-  // Records a file written into the folder by other code (a path relative to
-  // the folder, or inside it): throws InputError when it is one of the inputs.
+  // Records a file that other code writes at `file`, a path made from path()
+  // (out.path() / "index.html"): throws InputError when it is one of the
+  // inputs, std::invalid_argument when it is not inside the folder.
   void Claim(const std::filesystem::path& file) const;
 
  private:
+  void Record(const std::string& name) const;  // `name` relative to the folder
   std::filesystem::path Prepare(const std::string& name) const;
   std::filesystem::path dir_;
   std::vector<std::filesystem::path> inputs_;

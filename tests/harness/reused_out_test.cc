@@ -34,7 +34,7 @@ TEST(ReusedOut, ASecondRunHoldsExactlyItsOwnOutputsAndTheUsersFiles) {
   // A longer path: other frames get detection panels.
   dir.Write("long.yaml", testing::QuickBoxScenario("room.xml", "  - [1.0, 3.0]\n  - [1.0, 1.5]\n"));
   dir.Write("s.yaml", testing::QuickBoxScenario());
-  ASSERT_EQ(RunSalsa("run long.yaml --out out", dir.path()).exit_code, 0);
+  ASSERT_EQ(RunSalsa("run long.yaml --out out/", dir.path()).exit_code, 0);  // the same folder, spelt otherwise
   const auto first = FilesUnder(dir / "out");
   dir.Write("out/notes.txt", "mine\n");
   dir.Write("out/detection/mine.txt", "mine too\n");
