@@ -2,9 +2,10 @@
 // Interrupted() between ticks, stages and files and throw InterruptedError,
 // which main turns into exit code 128 + the signal's number (130, 143, 129)
 // with nothing half-written (every file is written atomically). A second
-// signal while the first is being handled exits at once with 128 + its number
-// (a temporary *.tmp.* file may then be left; the next run into that folder
-// removes it).
+// signal while the first is being handled, a quarter of a second or more
+// after it, exits at once with 128 + its number (a temporary *.tmp.* file may
+// then be left; the next run into that folder removes it); copies closer
+// together (`timeout` signals the command, then its process group) count once.
 #pragma once
 
 #include <stdexcept>

@@ -79,17 +79,32 @@ TEST(Interrupt, RunStopsWhileWritingItsOutputs) {
 }
 
 // The first signal lands while the detector works on a large image (nothing
-// polls inside it); the second exits at once, from the signal handler.
+// polls inside it); the second, 0.6 s later, exits at once, from the handler.
 TEST(Interrupt, SecondSignalExitsAtOnce) {
   testing::TempDir dir;
   testing::WriteTestImage(dir / "big.png", 4000, 4000);
   const auto r = testing::RunShell("cd '" + dir.path().string() + "' && (CI=1 '" SALSA_BINARY_DIR
                                    "/harness/salsa' detect big.png --out out & p=$!; sleep 1.5; kill -INT $p; "
-                                   "sleep 0.2; kill -INT $p; wait $p) 2>&1");
+                                   "sleep 0.6; kill -INT $p; wait $p) 2>&1");
   EXPECT_EQ(r.exit_code, 130) << r.out;
   EXPECT_NE(r.out.find("salsa: interrupted again; exiting at once"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("salsa: interrupted; "), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "out/features.json"));
+}
+
+// `timeout` signals the command and then its process group; a terminal's
+// Ctrl-C reaches a sweep's trials beside the sweep's own SIGINT: two signals
+// sent together are one request to stop, not the second that exits at once.
+TEST(Interrupt, TwoSignalsSentTogetherStopCleanly) {
+  testing::TempDir dir;
+  const auto r = testing::RunShell("cd '" + dir.path().string() + "' && (CI=1 '" SALSA_BINARY_DIR
+                                   "/harness/salsa' run " SALSA_SOURCE_DIR
+                                   "/scenes/three_rooms/loop.yaml --out out & p=$!; sleep 2; kill -TERM $p; "
+                                   "kill -HUP $p; wait $p) 2>&1");
+  EXPECT_TRUE(r.exit_code == 143 || r.exit_code == 129) << r.out;
+  EXPECT_NE(r.out.find("salsa: interrupted; "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("interrupted again"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out/report.json"));
 }
 
 }  // namespace
