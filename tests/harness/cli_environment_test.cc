@@ -30,10 +30,10 @@ void ExpectEnvironmentFailure(const testing::CommandResult& r, const fs::path& n
 
 TEST(CliEnvironment, RunIntoAFullDiskExits3AndLeavesNoEarlierReport) {
   TempDir dir;
-  testing::WriteQuickBoxRun(dir.path());
-  ASSERT_EQ(RunSalsa("run s.yaml --out prev", dir.path()).exit_code, 0);
   Tmpfs full(dir / "full", "size=64k");
   SKIP_UNLESS_MOUNTED(full);
+  testing::WriteQuickBoxRun(dir.path());
+  ASSERT_EQ(RunSalsa("run s.yaml --out prev", dir.path()).exit_code, 0);
   // The previous run's report and record of its outputs, and a file of the user's.
   fs::copy_file(dir / "prev/report.json", dir / "full/report.json");
   fs::copy_file(dir / "prev/.salsa-outputs", dir / "full/.salsa-outputs");
