@@ -56,7 +56,11 @@ int RunRecord(const CommonArgs& args) {
   const Scenario sc = LoadScenario(args.scenario, args.overrides);
   sim::World world = LoadScoredWorld(sc);
   SensorLoop loop(sc);
-  const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "record") : args.out_dir);
+  // left/, right/, depth/ and object_ids/ hold the frames (recorded in the manifest).
+  const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "record") : args.out_dir,
+                      {{sc.file, sc.scene_path},
+                       {"frames.csv", "scans.csv", "scans_truth.csv", "odometry.csv", "odometry_truth.csv",
+                        "truth_poses.tum", "truth_grid.pgm", "truth_grid.yaml", "objects.csv", "index.json"}});
 
   std::string frames = "frame,tick,t_s,left,right,depth,object_ids,x_m,y_m,theta_rad\n";
   const std::string beams_header = [&] {
@@ -98,6 +102,7 @@ int RunRecord(const CommonArgs& args) {
   }
   progress.Finish();
 
+  ThrowIfInterrupted();
   const sim::TruthGrid grid = world.RasterizeTruthGrid(sc.grid.cell_m);
   out.WriteText("frames.csv", frames);
   out.WriteText("scans.csv", scans);
@@ -153,6 +158,7 @@ int RunRecord(const CommonArgs& args) {
         {"truth_grid.pgm, truth_grid.yaml", "truth occupancy grid at laser height, ROS map_server"},
         {"objects.csv", "the scene's feature_ bodies and their world positions"}}},
       {"provenance", ProvenanceJson(sc, world.renderer())}};
+  ThrowIfInterrupted();  // index.json last: a folder without it is incomplete
   out.WriteJson("index.json", index);
   std::printf("salsa record: wrote %d frames and %d scans to %s\n", loop.total_camera_frames(), n_scans,
               out.path().c_str());
