@@ -8,6 +8,7 @@
 
 #include "harness/errors.h"
 #include "harness/io/atomic_file.h"
+#include "harness/output_lock.h"
 #include "harness/output_manifest.h"
 
 namespace salsa::harness {
@@ -42,6 +43,7 @@ OutputDir::OutputDir(fs::path dir, OwnedOutputs owned) : dir_(std::move(dir)), i
     for (const auto& in : inputs_) RefuseOverwritingInput(dir_, name, in);
   }
   CreateFolder(dir_);
+  lock_ = std::make_shared<OutputLock>(dir_);
   RemovePreviousOutputs(dir_, owned.names, inputs_);
   manifest_ = std::make_shared<OutputManifest>(dir_);
 }

@@ -20,6 +20,7 @@
 namespace salsa::harness {
 
 class OutputManifest;
+class OutputLock;
 
 struct OwnedOutputs {
   // The files the command reads (scenario, scene, image): never overwritten nor removed.
@@ -35,8 +36,10 @@ class OutputDir {
   // Files already there stay (sweep folders, which several commands share).
   explicit OutputDir(std::filesystem::path dir);
   // A command's own folder: throws InputError naming the file when one of
-  // `owned.names` in `dir` is one of `owned.inputs`; then removes the previous
-  // command's outputs and records this one's (output_manifest.h).
+  // `owned.names` in `dir` is one of `owned.inputs`; then takes the folder's
+  // lock (EnvironmentError when another command holds it, output_lock.h),
+  // removes the previous command's outputs and records this one's
+  // (output_manifest.h).
   OutputDir(std::filesystem::path dir, OwnedOutputs owned);
 
   const std::filesystem::path& path() const { return dir_; }
@@ -57,6 +60,7 @@ class OutputDir {
   std::filesystem::path Prepare(const std::string& name) const;
   std::filesystem::path dir_;
   std::vector<std::filesystem::path> inputs_;
+  std::shared_ptr<OutputLock> lock_;          // null: a shared folder, not locked
   std::shared_ptr<OutputManifest> manifest_;  // null: a shared folder, nothing recorded
 };
 
