@@ -293,7 +293,8 @@ bool ApartmentFolderMatches(const fs::path& dir, const ap::GenerateOptions& opti
     const auto j = nlohmann::json::parse(in);
     ap::Apartment probe;
     probe.options = options;
-    const auto want = GenerateJson(probe);
+    // As plain (unordered) JSON, like the file read back: keys compare whatever their order.
+    const auto want = nlohmann::json::parse(GenerateJson(probe).dump());
     return j.at("generator") == want.at("generator") && j.at("seed") == want.at("seed") &&
            j.at("options") == want.at("options");
   } catch (const std::exception&) {

@@ -103,7 +103,9 @@ const std::pair<Pose2, Eigen::Vector2d> kGeometries[] = {
 };
 
 TEST(ObservationModel, JacobiansMatchNumericDifferentiation) {
-  for (const auto& [pose, m] : kGeometries) {
+  for (const auto& geometry : kGeometries) {  // no structured binding: clang 14 cannot capture one
+    const Pose2& pose = geometry.first;
+    const Eigen::Vector2d& m = geometry.second;
     const ObservationJacobians J = ObservationJacobian(pose, m);
     const Eigen::MatrixXd num_pose = NumericJacobian(
         [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return PredictObservation(P(x), m); },
@@ -117,7 +119,9 @@ TEST(ObservationModel, JacobiansMatchNumericDifferentiation) {
 }
 
 TEST(ObservationModel, InverseJacobiansMatchNumericDifferentiation) {
-  for (const auto& [pose, m] : kGeometries) {
+  for (const auto& geometry : kGeometries) {  // no structured binding: clang 14 cannot capture one
+    const Pose2& pose = geometry.first;
+    const Eigen::Vector2d& m = geometry.second;
     const Eigen::Vector2d z = PredictObservation(pose, m);
     const InverseObservationJacobians G = InverseObservationJacobian(pose, z);
     const Eigen::MatrixXd num_pose = NumericJacobian(
@@ -132,7 +136,9 @@ TEST(ObservationModel, InverseJacobiansMatchNumericDifferentiation) {
 }
 
 TEST(ObservationModel, InverseUndoesForward) {
-  for (const auto& [pose, m] : kGeometries) {
+  for (const auto& geometry : kGeometries) {  // no structured binding: clang 14 cannot capture one
+    const Pose2& pose = geometry.first;
+    const Eigen::Vector2d& m = geometry.second;
     EXPECT_LT((InverseObservation(pose, PredictObservation(pose, m)) - m).norm(), 1e-12);
   }
 }
