@@ -13,6 +13,22 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 option(SALSA_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SALSA_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# `make sanitize`: AddressSanitizer + UndefinedBehaviorSanitizer in their own
+# build folder. Any UB report is fatal (no recovery), like an ASan report.
+option(SALSA_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(SALSA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
+# The libFuzzer targets (tests/fuzz), with the sanitizers: clang only. Every
+# library gets libFuzzer's coverage instrumentation; the unit tests still link.
+option(SALSA_FUZZ "Build the libFuzzer targets (clang, with SALSA_SANITIZE)" OFF)
+if(SALSA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SALSA_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d saliency)
@@ -36,6 +52,10 @@ if(SALSA_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(SALSA_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # The deterministic recipe that makes the scene's textures (not built by default).

@@ -7,7 +7,7 @@ SALSA ?= $(BUILD)/harness/salsa
 SCENARIO ?= scenes/three_rooms/loop.yaml
 OUT ?= runs/loop
 
-.PHONY: run test build deps configure bench clean apartments
+.PHONY: run test build deps configure bench clean apartments sanitize sanitize-build fuzz
 
 run: build
 	$(SALSA) run $(SCENARIO) --out $(OUT)
@@ -31,8 +31,36 @@ SET ?= test
 apartments: build
 	@scripts/generate_set.sh $(SET) runs/apartments/$(SET) $(SEEDS)
 
+# ASan + UBSan (SALSA_SANITIZE) in its own folder: every unit test and the
+# quick scenario. A sanitizer report fails the target (tests/sanitize/).
+SANITIZE_BUILD ?= build-sanitize
+SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$(CURDIR)/tests/sanitize/ubsan.supp
+sanitize-build: deps
+	@test -f $(SANITIZE_BUILD)/CMakeCache.txt || cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Release \
+	  -DSALSA_SANITIZE=ON -DSALSA_BUILD_BENCH=OFF
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+
+sanitize: sanitize-build
+	cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest -L unit --output-on-failure -j $(JOBS)
+	$(SANITIZE_ENV) CI=1 $(SANITIZE_BUILD)/harness/salsa run scenes/three_rooms/quick.yaml --out $(SANITIZE_BUILD)/quick
+
+# The libFuzzer targets (tests/fuzz/): clang with ASan + UBSan in $(FUZZ_BUILD),
+# only the targets and the libraries they link; each runs FUZZ_SECONDS on a copy
+# of its committed seed corpus (new inputs stay in the build folder). A crash
+# fails the target and leaves the input in $(FUZZ_BUILD)/fuzz/.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS = fuzz_scenario fuzz_sweep_spec fuzz_report fuzz_detector
+fuzz: deps
+	@test -f $(FUZZ_BUILD)/CMakeCache.txt || cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=Release \
+	  -DCMAKE_CXX_COMPILER=clang++ -DSALSA_SANITIZE=ON -DSALSA_FUZZ=ON -DSALSA_BUILD_TESTS=OFF -DSALSA_BUILD_BENCH=OFF
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(FUZZ_TARGETS)
+	@scripts/run_fuzzers.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
 bench: build
 	@for b in $(BUILD)/tests/bench/*_bench; do echo "== $$b"; $$b; done
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD)
