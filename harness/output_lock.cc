@@ -13,7 +13,7 @@
 namespace salsa::harness {
 
 OutputLock::OutputLock(const std::filesystem::path& dir) {
-  const std::filesystem::path file = dir / ".salsa-lock";
+  const std::filesystem::path file = dir / kOutputLockFile;
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) {
     throw EnvironmentError(file.string() + ": cannot open the output folder's lock (" + std::strerror(errno) + ")");

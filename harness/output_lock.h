@@ -9,6 +9,8 @@
 
 namespace salsa::harness {
 
+inline constexpr const char* kOutputLockFile = ".salsa-lock";  // in the folder; never removed (flock)
+
 class OutputLock {
  public:
   // Throws EnvironmentError naming the folder when another process holds it

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "harness/io/detect_outputs.h"
+#include "harness/output_lock.h"
 #include "harness/output_manifest.h"
 #include "harness/run_outputs.h"
 #include "tests/harness/cli_test_util.h"
@@ -86,11 +87,12 @@ TEST(ReusedOut, TheFixedNamesListEveryTopLevelOutput) {
   const std::set<std::string> run_names(RunOutputNames().begin(), RunOutputNames().end());
   for (const auto& e : fs::directory_iterator(dir / "run")) {
     const std::string name = e.path().filename().string();
-    if (e.is_directory() || name == kOutputManifest) continue;
+    if (e.is_directory() || name == kOutputManifest || name == kOutputLockFile) continue;
     EXPECT_TRUE(run_names.count(name)) << name << " is missing from RunOutputNames()";
   }
   std::set<std::string> detect_names(DetectOutputNames().begin(), DetectOutputNames().end());
   detect_names.insert(kOutputManifest);
+  detect_names.insert(kOutputLockFile);
   std::set<std::string> written;
   for (const auto& e : fs::directory_iterator(dir / "detect")) written.insert(e.path().filename().string());
   EXPECT_EQ(written, detect_names);
