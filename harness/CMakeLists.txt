@@ -16,7 +16,6 @@ target_link_libraries(salsa_harness PUBLIC
   yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt Threads::Threads)
 if(TARGET opencv_saliency)
   target_link_libraries(salsa_harness PUBLIC opencv_saliency)
-  target_compile_definitions(salsa_harness PUBLIC SALSA_HAVE_CV_SALIENCY=1)
 endif()
 target_compile_definitions(salsa_harness PUBLIC SALSA_VERSION="${SALSA_VERSION}")
 

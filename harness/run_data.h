@@ -1,7 +1,7 @@
 // RunData: everything one `salsa run` collects while it drives the scenario —
 // the tracks, the measurement logs, the grids, the scores that accumulate per
 // frame, the loop-closure evidence and the stage timings. run_pipeline.h fills
-// it; run_report.h turns it into metrics and files.
+// it; run_metrics.h scores it and run_outputs.h writes its files.
 #pragma once
 
 #include <opencv2/core.hpp>

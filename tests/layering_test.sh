@@ -15,15 +15,15 @@ check() {  # LAYER ALLOWED_REGEX
   [[ -d "$root/$layer" ]] || return 0
   while IFS= read -r hit; do
     local file=${hit%%:*} rest=${hit#*:}
-    local line=${rest%%:*} inc
-    inc=$(sed -E 's/.*#include "([^"]+)".*/\1/' <<<"${rest#*:}")
+    local line=${rest%%:*} inc=${rest#*\"}
+    inc=${inc%\"}
     # Only our own top-level folders are layers; system and third-party includes use <...>.
     [[ "$inc" =~ ^(core|sim|harness|assets|tests)/ ]] || continue
     if ! [[ "$inc" =~ $allowed ]]; then
       echo "layering: ${file#$root/}:$line includes \"$inc\", which $layer/ may not" >&2
       status=1
     fi
-  done < <(grep -rn --include='*.h' --include='*.cc' -E '^\s*#\s*include\s+"' "$root/$layer" || true)
+  done < <(grep -rnoE --include='*.h' --include='*.cc' '^\s*#\s*include\s+"[^"]+"' "$root/$layer" || true)
 }
 check core '^core/'
 check assets/recipe '^assets/recipe/'

@@ -70,7 +70,6 @@ class EkfSlam {
   std::vector<LandmarkEstimate> landmarks() const;
   const EkfState& state() const { return state_; }  // full X and P, e.g. for ellipses
   const LandmarkDatabase& database() const { return database_; }
-  void SetLandmarkTag(int id, int tag) { database_[id].user_tag = tag; }
 
   double distance_travelled_m() const { return travel_m_; }
   int frame_count() const { return frame_; }

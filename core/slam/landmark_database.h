@@ -23,7 +23,6 @@ struct Landmark {
   int last_seen_frame = -1;
   double first_seen_travel_m = 0;   // odometry distance travelled at the first sighting
   double last_seen_travel_m = 0;    // ... at the latest sighting
-  int user_tag = -1;                // free slot for the caller; the core never reads it
 };
 
 // Descriptor-set policy. A new landmark keeps the first sighting's rows (evenly

@@ -1,6 +1,5 @@
 #include "harness/io/csv_writer.h"
 
-#include "harness/io/atomic_file.h"
 #include "harness/io/number_format.h"
 
 namespace salsa::harness {
@@ -57,18 +56,6 @@ std::string FormatNeesCsv(const std::vector<NeesRow>& rows) {
   std::string out = "t_s,nees_pose\n";
   for (const NeesRow& r : rows) out += N(r.t_s) + "," + N(r.nees_pose) + "\n";
   return out;
-}
-
-void WriteOdometryCsv(const std::filesystem::path& path, const std::vector<OdometryRow>& rows) {
-  WriteFileAtomically(path, FormatOdometryCsv(rows));
-}
-
-void WriteObservationsCsv(const std::filesystem::path& path, const std::vector<ObservationRow>& rows) {
-  WriteFileAtomically(path, FormatObservationsCsv(rows));
-}
-
-void WriteLandmarksCsv(const std::filesystem::path& path, const std::vector<LandmarkRow>& rows) {
-  WriteFileAtomically(path, FormatLandmarksCsv(rows));
 }
 
 }  // namespace salsa::harness

@@ -74,9 +74,4 @@ struct NeesRow {
 };
 std::string FormatNeesCsv(const std::vector<NeesRow>& rows);
 
-// Each writes its Format* atomically; throws std::runtime_error naming `path`.
-void WriteOdometryCsv(const std::filesystem::path& path, const std::vector<OdometryRow>& rows);
-void WriteObservationsCsv(const std::filesystem::path& path, const std::vector<ObservationRow>& rows);
-void WriteLandmarksCsv(const std::filesystem::path& path, const std::vector<LandmarkRow>& rows);
-
 }  // namespace salsa::harness

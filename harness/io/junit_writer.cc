@@ -1,6 +1,5 @@
 #include "harness/io/junit_writer.h"
 
-#include "harness/io/atomic_file.h"
 #include "harness/io/number_format.h"
 
 namespace salsa::harness {
@@ -62,12 +61,6 @@ std::string FormatJunitXml(const std::string& scenario, const std::map<std::stri
   }
   out += "  </testsuite>\n</testsuites>\n";
   return out;
-}
-
-void WriteJunitXml(const std::filesystem::path& path, const std::string& scenario,
-                   const std::map<std::string, double>& metrics,
-                   const std::vector<Threshold>& thresholds, const std::vector<Failure>& failures) {
-  WriteFileAtomically(path, FormatJunitXml(scenario, metrics, thresholds, failures));
 }
 
 }  // namespace salsa::harness

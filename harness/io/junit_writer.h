@@ -28,9 +28,4 @@ std::string FormatJunitXml(const std::string& scenario, const std::map<std::stri
                            const std::vector<Threshold>& thresholds,
                            const std::vector<Failure>& failures);
 
-// Writes FormatJunitXml atomically; throws std::runtime_error naming `path`.
-void WriteJunitXml(const std::filesystem::path& path, const std::string& scenario,
-                   const std::map<std::string, double>& metrics,
-                   const std::vector<Threshold>& thresholds, const std::vector<Failure>& failures);
-
 }  // namespace salsa::harness

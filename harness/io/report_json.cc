@@ -5,7 +5,6 @@
 #include <cmath>
 #include <set>
 
-#include "harness/io/atomic_file.h"
 #include "harness/io/number_format.h"
 
 namespace salsa::harness {
@@ -82,11 +81,6 @@ ordered_json ReportToJson(const Report& report, const ReportJsonOptions& o) {
 
 std::string FormatReportJson(const Report& report, const ReportJsonOptions& options) {
   return ReportToJson(report, options).dump(2) + "\n";
-}
-
-void WriteReportJson(const std::filesystem::path& path, const Report& report,
-                     const ReportJsonOptions& options) {
-  WriteFileAtomically(path, FormatReportJson(report, options));
 }
 
 }  // namespace salsa::harness

@@ -60,8 +60,4 @@ nlohmann::ordered_json ReportToJson(const Report& report, const ReportJsonOption
 // ReportToJson(...).dump(2) and a final newline.
 std::string FormatReportJson(const Report& report, const ReportJsonOptions& options = {});
 
-// Writes FormatReportJson atomically; throws std::runtime_error naming `path`.
-void WriteReportJson(const std::filesystem::path& path, const Report& report,
-                     const ReportJsonOptions& options = {});
-
 }  // namespace salsa::harness

@@ -2,6 +2,7 @@
 #include "sim/egl_context.h"
 #include "sim/errors.h"
 
+#include <EGL/egl.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -67,11 +68,17 @@ TEST(EglContext, HonoursTheDeviceIdAndRefusesAnInvalidOne) {
 TEST(EglContext, SeveralContextsCoexistAndSwitch) {
   EglContext a, b;
   a.MakeCurrent();
+  const EGLContext ca = eglGetCurrentContext();
   b.MakeCurrent();
+  const EGLContext cb = eglGetCurrentContext();
+  EXPECT_NE(ca, EGL_NO_CONTEXT);
+  EXPECT_NE(cb, EGL_NO_CONTEXT);
+  EXPECT_NE(ca, cb);  // two contexts, not one shared
   a.MakeCurrent();
-  EglContext c = std::move(b);
+  EXPECT_EQ(eglGetCurrentContext(), ca);
+  EglContext c = std::move(b);  // the context moves with the object
   c.MakeCurrent();
-  SUCCEED();
+  EXPECT_EQ(eglGetCurrentContext(), cb);
 }
 
 }  // namespace

@@ -77,17 +77,5 @@ TEST(FormatLandmarksCsv, WritesNanForAFalseLandmarksError) {
   EXPECT_EQ(lines[1], "2,1,-2,0.01,0,0.02,none,nan");
 }
 
-TEST(WriteOdometryCsv, TheFileHoldsTheFormattedText) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("salsa_csv_writer_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::vector<OdometryRow> rows = {{0.0, 0.1, 0.2, 0.3}, {0.1, -0.1, 0.0, 0.0}};
-  WriteOdometryCsv(dir / "odometry.csv", rows);
-  std::ifstream in(dir / "odometry.csv", std::ios::binary);
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  std::filesystem::remove_all(dir);
-  EXPECT_EQ(text, FormatOdometryCsv(rows));
-}
-
 }  // namespace
 }  // namespace salsa::harness
