@@ -413,14 +413,18 @@ TEST(StereoMeasurer, RegionCentroidGivesTheBearingAndItsDisagreementWidensIt) {
   EXPECT_NEAR(std::sqrt(c.covariance(1, 1)), o.region_sigma_px / rig.fx, 0.1 * o.region_sigma_px / rig.fx);
 
   o.centroid_offset_weight = 1.0;
-  const Observation& w = *pair.Measure(StereoMeasurer(rig, o)).features[0].observation;
+  // The result must outlive the reference (ASan: a reference into a temporary
+  // StereoResult was read after its destruction).
+  const StereoResult weighted = pair.Measure(StereoMeasurer(rig, o));
+  const Observation& w = *weighted.features[0].observation;
   EXPECT_NEAR(w.bearing_rad, c.bearing_rad, 1e-12);
   const double offset_px = 0.2 * rig.fx / 4.0;  // ≈ |centroid - keypoint median|
   EXPECT_NEAR(std::sqrt(w.covariance(1, 1)) * rig.fx,
               std::hypot(o.region_sigma_px, offset_px), 0.3 * offset_px);
 
   o.feature_point = FeaturePoint::kMatchedKeypoints;
-  const Observation& k = *pair.Measure(StereoMeasurer(rig, o)).features[0].observation;
+  const StereoResult keypoints = pair.Measure(StereoMeasurer(rig, o));
+  const Observation& k = *keypoints.features[0].observation;
   EXPECT_GT(std::abs(k.bearing_rad - truth.y()), 0.03);  // the patch's side, ≈ 0.05 rad
 }
 
