@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <initializer_list>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -37,6 +38,15 @@ std::optional<std::string> OutOfRange(const std::string& field, T value, Range r
   rule.precision(10);
   rule << field << " must be in " << (r.lo_open ? "(" : "[") << r.lo << ", " << r.hi << (r.hi_open ? ")" : "]");
   return WithValue(rule.str(), value);
+}
+
+// The first message of `checks` (the first broken field in the order given),
+// nullopt when every check passed: Validate() { return FirstError({OutOfRange(...), ...}); }
+inline std::optional<std::string> FirstError(std::initializer_list<std::optional<std::string>> checks) {
+  for (const auto& e : checks) {
+    if (e) return e;
+  }
+  return std::nullopt;
 }
 
 }  // namespace salsa::core

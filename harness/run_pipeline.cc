@@ -144,7 +144,7 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
   const cv::Rect region = stereo::RightSearchRegion(boxes, frame.right_bgr.size(), sc_.stereo.max_disparity_px);
   cv::Mat right_grey;
   cv::cvtColor(frame.right_bgr, right_grey, cv::COLOR_BGR2GRAY);
-  const stereo::RightFeatures right = stereo::ComputeRightFeatures(right_grey, region, sc_.stereo.sift);
+  const stereo::RightFeatures right = stereo::ComputeRightFeatures(right_grey, region, sc_.detector.sift);
   data_.times.stereo_ms += MsSince(t0);
   if (panel) {
     WriteDetectOutputs(frame.left_bgr, detection, debug, detector_.options(),
@@ -256,6 +256,7 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf, c
   data.truth_grid = world.RasterizeTruthGrid(sc.grid.cell_m);
   data.grid_options = sc.grid;
   data.grid_options.margin_m = 0.0;  // the truth grid's own extent: one geometry for every map
+                                     // (so grid.margin_m is not a scenario key)
   data.online_grid.emplace(data.grid_options, BoundsOf(data.truth_grid));
   data.dead_reckoning_grid.emplace(data.grid_options, BoundsOf(data.truth_grid));
   data.scan_angle_min_rad = sc.laser.AngleMinRad();

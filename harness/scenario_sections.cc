@@ -73,11 +73,12 @@ void BindDetector(YamlSection& s, saliency::DetectorOptions* o) {
     *o = saliency::DetectorOptions::Paper();
     o->parallel = parallel;
   }
-  s.Field("sift_nfeatures", &o->sift_nfeatures);
-  s.Field("sift_octave_layers", &o->sift_octave_layers);
-  s.Field("sift_contrast_threshold", &o->sift_contrast_threshold);
-  s.Field("sift_edge_threshold", &o->sift_edge_threshold);
-  s.Field("sift_sigma", &o->sift_sigma);
+  // SIFT for both images of the pair (the stereo matcher's right image too).
+  s.Field("sift_nfeatures", &o->sift.nfeatures);
+  s.Field("sift_octave_layers", &o->sift.octave_layers);
+  s.Field("sift_contrast_threshold", &o->sift.contrast_threshold);
+  s.Field("sift_edge_threshold", &o->sift.edge_threshold);
+  s.Field("sift_sigma", &o->sift.sigma);
   s.Field("cluster_link_frac", &o->cluster_link_frac);
   s.Field("min_cluster_keypoints", &o->min_cluster_keypoints);
   s.Field("cluster_core_neighbours", &o->cluster_core_neighbours);
@@ -146,13 +147,10 @@ void BindStereo(YamlSection& s, stereo::StereoOptions* o) {
   s.Field("covariance_scale", &o->covariance_scale);
   s.Field("range_sigma_floor_m", &o->range_sigma_floor_m);
   s.Field("bearing_sigma_floor_rad", &o->bearing_sigma_floor_rad);
-  s.Section("sift", [&](YamlSection& t) {
-    t.Field("max_features", &o->sift.max_features);
-    t.Field("octave_layers", &o->sift.octave_layers);
-    t.Field("contrast_threshold", &o->sift.contrast_threshold);
-    t.Field("edge_threshold", &o->sift.edge_threshold);
-    t.Field("sigma", &o->sift.sigma);
-  });
+  if (s.Has("sift"))
+    s.Fail(s.Key("sift"),
+           "SIFT is set once, for both images, by detector.sift_* (sift_nfeatures, sift_octave_layers, "
+           "sift_contrast_threshold, sift_edge_threshold, sift_sigma)");
 }
 
 void BindSlam(YamlSection& s, slam::SlamOptions* o) {
@@ -192,7 +190,10 @@ void BindSlam(YamlSection& s, slam::SlamOptions* o) {
 
 void BindGrid(YamlSection& s, mapping::GridOptions* o) {
   s.Field("cell_m", &o->cell_m);
-  s.Field("margin_m", &o->margin_m);
+  if (s.Has("margin_m"))
+    s.Fail(s.Key("margin_m"),
+           "not a scenario key: a run's maps cover the truth grid's extent (the scene at the laser "
+           "plane), so that every map is scored cell for cell against it");
   s.Field("log_odds_hit", &o->log_odds_hit);
   s.Field("log_odds_miss", &o->log_odds_miss);
   s.Field("log_odds_min", &o->log_odds_min);

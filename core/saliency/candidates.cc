@@ -5,9 +5,9 @@
 #include <chrono>
 #include <climits>
 #include <cmath>
-#include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/features/sift.h"
 #include "core/saliency/contour_regions.h"
 #include "core/saliency/keypoint_clusters.h"
 
@@ -82,11 +82,7 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
 
   auto t0 = Clock::now();
   if (std::min(grey.rows, grey.cols) >= kMinSiftSide) {
-    cv::Ptr<cv::SIFT> sift =
-        cv::SIFT::create(options.sift_nfeatures, options.sift_octave_layers,
-                         options.sift_contrast_threshold, options.sift_edge_threshold,
-                         options.sift_sigma);
-    sift->detectAndCompute(grey, cv::noArray(), out.keypoints, out.descriptors);
+    features::DetectSift(grey, options.sift, &out.keypoints, &out.descriptors);
   }
   if (out.descriptors.empty()) out.descriptors.create(0, 128, CV_32F);
   out.sift_ms = MsSince(t0);

@@ -14,12 +14,8 @@ using core::WithValue;
 std::optional<std::string> DetectorOptions::Validate() const {
   const DetectorOptions& o = *this;
   constexpr double kMaxImagePx = 4096.0 * 4096.0;
-  const std::optional<std::string> checks[] = {
-      OutOfRange("sift_nfeatures", o.sift_nfeatures, Closed(0, 100000)),
-      OutOfRange("sift_octave_layers", o.sift_octave_layers, Closed(1, 10)),
-      OutOfRange("sift_contrast_threshold", o.sift_contrast_threshold, Closed(0, 10)),
-      OutOfRange("sift_edge_threshold", o.sift_edge_threshold, OpenLow(0, 1000)),
-      OutOfRange("sift_sigma", o.sift_sigma, Closed(0.1, 10)),
+  if (auto e = core::FirstError({
+      o.sift.Validate("sift_"),
       OutOfRange("cluster_link_frac", o.cluster_link_frac, OpenLow(0, 1)),
       OutOfRange("min_cluster_keypoints", o.min_cluster_keypoints, Closed(1, 100000)),
       OutOfRange("cluster_core_neighbours", o.cluster_core_neighbours, Closed(1, 1000)),
@@ -39,10 +35,8 @@ std::optional<std::string> DetectorOptions::Validate() const {
       OutOfRange("ring_px", o.ring_px, Closed(1, 500)),
       OutOfRange("min_contrast_ratio", o.min_contrast_ratio, Closed(0, 1e6)),
       OutOfRange("min_saliency", o.min_saliency, Closed(0, 1)),
-  };
-  for (const auto& error : checks) {
-    if (error) return error;
-  }
+      }))
+    return e;
   if (!(o.canny_high >= o.canny_low && o.canny_high <= 100000))
     return WithValue("canny_high must be in [canny_low, 100000]", o.canny_high);
   if (o.contour_levels != ContourLevels::kOuter && o.contour_levels != ContourLevels::kAll)

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "core/features/sift.h"
+
 namespace salsa::saliency {
 
 // How E_i is computed from the neighbouring centre points (PAPER_NOTES §3.1).
@@ -30,15 +32,12 @@ enum class CandidateForm {
 };
 
 struct DetectorOptions {
-  // --- SIFT (cv::SIFT::create arguments), on the grey image. ---
-  int sift_nfeatures = 0;                 // count; keep the n best keypoints, 0 = all
-  int sift_octave_layers = 3;             // layers per octave
-  double sift_contrast_threshold = 0.04;  // DoG contrast threshold (OpenCV's scale)
-  double sift_edge_threshold = 10.0;      // principal-curvature ratio to reject edge responses
-  double sift_sigma = 1.6;                // px; Gaussian sigma of octave 0
+  // --- SIFT on the grey image; the stereo matcher uses the same settings on the right image. ---
+  features::SiftOptions sift;
 
   // --- Keypoint clusters (§2.1). ---
-  // cluster_link_frac: tuned on the three-room loop with cluster_core_neighbours (0.04 before).
+  // cluster_link_frac: the paper's reading is 0.04; with core points (below) a shorter link
+  // keeps a poster's keypoints one cluster without reaching its neighbours (docs/TUNING.md).
   double cluster_link_frac = 0.03;  // × image width = px; keypoints closer than this are linked
   int min_cluster_keypoints = 6;    // count; smaller linked groups are not clusters
   // A choice beyond the paper (DBSCAN's core points): only keypoints with at least this
@@ -86,8 +85,8 @@ struct DetectorOptions {
 
   // --- Selection (§4.2). ---
   int ring_px = 10;                 // px; the surround is dilate(R, ring_px) \ R (elliptic kernel)
-  // min_contrast_ratio: the paper's 2, tuned to 1.5 on the three-room loop once candidates
-  // no longer merge objects with walls (a poster on a bright side wall reached 1.5–2).
+  // min_contrast_ratio: the paper's 2. Once candidates no longer merge objects with walls
+  // (kSplit), a poster on a bright side wall stands out by 1.5–2 only (docs/TUNING.md).
   double min_contrast_ratio = 1.5;  // keep R when s_in >= this × s_out
   double min_saliency = 0.05;       // saliency (0–1); and when s_in >= this
 

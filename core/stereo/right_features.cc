@@ -2,19 +2,12 @@
 
 #include <cassert>
 #include <cmath>
-#include <opencv2/features2d.hpp>
 
 namespace salsa::stereo {
 
-RightFeatures ComputeRightFeatures(const cv::Mat& right_grey, const SiftOptions& sift) {
-  assert(!right_grey.empty() && right_grey.type() == CV_8UC1);
-  assert(!sift.Validate());
-  const cv::Ptr<cv::SIFT> detector =
-      cv::SIFT::create(sift.max_features, sift.octave_layers, sift.contrast_threshold,
-                       sift.edge_threshold, sift.sigma);
+RightFeatures ComputeRightFeatures(const cv::Mat& right_grey, const features::SiftOptions& sift) {
   RightFeatures out;
-  detector->detectAndCompute(right_grey, cv::noArray(), out.keypoints, out.descriptors);
-  if (out.descriptors.empty()) out.descriptors.create(0, 128, CV_32F);
+  features::DetectSift(right_grey, sift, &out.keypoints, &out.descriptors);
   return out;
 }
 
@@ -28,7 +21,8 @@ cv::Rect RightSearchRegion(const std::vector<cv::Rect>& left_boxes, cv::Size ima
   return r & cv::Rect(0, 0, image.width, image.height);
 }
 
-RightFeatures ComputeRightFeatures(const cv::Mat& right_grey, const cv::Rect& region, const SiftOptions& sift) {
+RightFeatures ComputeRightFeatures(const cv::Mat& right_grey, const cv::Rect& region,
+                                   const features::SiftOptions& sift) {
   assert(!right_grey.empty() && right_grey.type() == CV_8UC1);
   const cv::Rect r = region & cv::Rect(0, 0, right_grey.cols, right_grey.rows);
   if (r.width < 16 || r.height < 16) {

@@ -4,7 +4,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "core/stereo/stereo_options.h"
+#include "core/features/sift.h"
 
 namespace salsa::stereo {
 
@@ -13,10 +13,11 @@ struct RightFeatures {
   cv::Mat descriptors;                  // CV_32F, one 128-float row per keypoint
 };
 
-// SIFT (cv::SIFT) on the whole right image, with `sift`'s settings. Independent
-// of the left detection, so a caller may run it in parallel with it. Asserts a
-// non-empty CV_8UC1 image and valid options.
-RightFeatures ComputeRightFeatures(const cv::Mat& right_grey, const SiftOptions& sift = {});
+// SIFT on the whole right image, with `sift`'s settings (the detector's, so
+// both images find the same points). Independent of the left detection, so a
+// caller may run it in parallel with it. Asserts a non-empty CV_8UC1 image and
+// valid options.
+RightFeatures ComputeRightFeatures(const cv::Mat& right_grey, const features::SiftOptions& sift = {});
 
 // The right image's search region for a set of left features: the union of
 // their bounding boxes, widened to the left by max_disparity_px (a right match
@@ -29,6 +30,6 @@ cv::Rect RightSearchRegion(const std::vector<cv::Rect>& left_boxes, cv::Size ima
 // the stereo measurement never looks elsewhere, and it costs a fraction of a
 // full-image SIFT. An empty region gives no keypoints.
 RightFeatures ComputeRightFeatures(const cv::Mat& right_grey, const cv::Rect& region,
-                                   const SiftOptions& sift = {});
+                                   const features::SiftOptions& sift = {});
 
 }  // namespace salsa::stereo

@@ -6,18 +6,6 @@
 
 namespace salsa::stereo {
 
-// SIFT settings for the right image (cv::SIFT::create's arguments). Use the
-// detector's settings for the left image, so both sides find the same points.
-struct SiftOptions {
-  int max_features = 0;             // keep the N strongest keypoints; 0 keeps all
-  int octave_layers = 3;            // layers per octave
-  double contrast_threshold = 0.04; // DoG contrast threshold (image intensities in [0, 1])
-  double edge_threshold = 10.0;     // principal-curvature ratio bound
-  double sigma = 1.6;               // Gaussian sigma of octave 0, pixels
-
-  std::optional<std::string> Validate() const;
-};
-
 // How the covariance of a feature's median point is modelled (see
 // measurement_covariance.h).
 enum class PointCovarianceModel {
@@ -50,9 +38,8 @@ enum class MedianSpace {
 // turn in place); its mean viewing direction does not (-1.9 to -1.8 deg there).
 // An object seen obliquely still fills more solid angle on its near side; laying
 // the region on the plane fitted to the matches' disparities and taking its area
-// centroid removes that as well, for flat objects (region_point.h). Default loop
-// (with SlamOptions::anchor_gate_chi2): ate_rmse_m 0.074 with the ray centroid,
-// 0.057 with the plane centroid; 0.29 with the pixel centroid before the gate.
+// centroid removes that as well, for flat objects (region_point.h), hence the
+// default kRegionPlaneCentroid (what each choice gave: docs/TUNING.md).
 enum class FeaturePoint {
   kMatchedKeypoints,     // median (u, v) of the stereo-matched keypoints (see MedianSpace)
   kRegionCentroid,       // pixel centroid (u, v) of the region's mask, median disparity of the matches
@@ -104,8 +91,6 @@ struct StereoOptions {
   double covariance_scale = 1.0;     // multiplies the (range, bearing) covariance, unitless
   double range_sigma_floor_m = 0.01;         // lower bound on σ_range, metres
   double bearing_sigma_floor_rad = 0.002;    // lower bound on σ_bearing, radians (≈ 0.11°)
-
-  SiftOptions sift;                  // for ComputeRightFeatures
 
   // nullopt when valid, otherwise a message naming the first broken field.
   std::optional<std::string> Validate() const;

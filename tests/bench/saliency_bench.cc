@@ -77,8 +77,8 @@ DetectorOptions Options(const benchmark::State& state) {
 }
 
 cv::Ptr<cv::SIFT> MakeSift(const DetectorOptions& o) {
-  return cv::SIFT::create(o.sift_nfeatures, o.sift_octave_layers, o.sift_contrast_threshold,
-                          o.sift_edge_threshold, o.sift_sigma);
+  return cv::SIFT::create(o.sift.nfeatures, o.sift.octave_layers, o.sift.contrast_threshold,
+                          o.sift.edge_threshold, o.sift.sigma);
 }
 
 void BM_Sift(benchmark::State& state) {

@@ -83,7 +83,7 @@ TEST(Scenario, RangesAreValidated) {
 TEST(Scenario, RangeErrorsNameTheValue) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"stereo: {plane_min_matches: 2}\n", "dir/s.yaml: stereo: plane_min_matches must be in [3, 10000] (got 2)"},
-      {"stereo: {sift: {sigma: -1}}\n", "sift.sigma must be in [0.1, 10] (got -1)"},
+      {"stereo: {sift: {sigma: 2}}\n", "stereo.sift: SIFT is set once, for both images, by detector.sift_*"},
       {"grid: {cell_m: -0.5}\n", "dir/s.yaml: grid: cell_m must be in [0.01, 10] (got -0.5)"},
       {"slam: {anchor_gate_chi2: 0}\n", "anchor_gate_chi2 must be -1 (off) or in (0, 1e6] (got 0"},
       {"detector: {sift_nfeatures: -3}\n", "-3"},
@@ -115,12 +115,12 @@ TEST(Scenario, ValuesBeyondTheirDocumentedLimitsAreRejectedAtLoad) {
       {"slam.ekf.heading_bias_var_per_m=1e308", "ekf.heading_bias_var_per_m must be in [0, 1]"},
       {"detector.sift_sigma=1e308", "detector: sift_sigma must be in [0.1, 10]"},
       {"detector.sift_sigma=1e-308", "detector: sift_sigma must be in [0.1, 10]"},
-      {"stereo.sift.sigma=1e308", "stereo: sift.sigma must be in [0.1, 10]"},
+      {"stereo.sift.sigma=2", "stereo.sift: SIFT is set once, for both images, by detector.sift_*"},
+      {"grid.margin_m=1", "grid.margin_m: not a scenario key"},
       {"grid.cell_m=0.0001", "grid: cell_m must be in [0.01, 10] (got 0.0001)"},
       {"detector.ring_px=100000", "ring_px must be in [1, 500]"},
       {"detector.close_kernel_px=100000", "close_kernel_px must be in [1, 255]"},
       {"detector.sift_octave_layers=100000", "sift_octave_layers must be in [1, 10]"},
-      {"stereo.sift.octave_layers=2147483647", "sift.octave_layers must be in [1, 10]"},
       {"detector.sigma_entropy_frac=1e-6", "sigma_entropy_frac must be in [0.001, 1]"},
       {"camera.rate_hz=1e-308", "camera.rate_hz must be in [0.01, 1000]"},
       {"laser.rate_hz=1e-308", "laser.rate_hz must be in [0.01, 1000]"},

@@ -33,7 +33,7 @@ TEST(DetectorOptions, DefaultsMatchThePaperNotes) {
   EXPECT_EQ(o.entropy_levels, 16);
   EXPECT_DOUBLE_EQ(o.sigma_entropy_frac, 0.03);
   EXPECT_EQ(o.entropy_mode, EntropyMode::kWeighted);
-  EXPECT_EQ(o.sift_nfeatures, 0);
+  EXPECT_EQ(o.sift.nfeatures, 0);
 }
 
 // The defaults that differ from the paper's reading (PAPER_NOTES), each documented in
@@ -57,11 +57,11 @@ struct Broken {
 
 TEST(DetectorOptions, EachBrokenFieldIsNamedWithItsValue) {
   const std::vector<Broken> cases = {
-      {"sift_nfeatures", [](DetectorOptions& o) { o.sift_nfeatures = -1; }},
-      {"sift_octave_layers", [](DetectorOptions& o) { o.sift_octave_layers = 0; }},
-      {"sift_contrast_threshold", [](DetectorOptions& o) { o.sift_contrast_threshold = -0.1; }},
-      {"sift_edge_threshold", [](DetectorOptions& o) { o.sift_edge_threshold = 0.0; }},
-      {"sift_sigma", [](DetectorOptions& o) { o.sift_sigma = -1.0; }},
+      {"sift_nfeatures", [](DetectorOptions& o) { o.sift.nfeatures = -1; }},
+      {"sift_octave_layers", [](DetectorOptions& o) { o.sift.octave_layers = 0; }},
+      {"sift_contrast_threshold", [](DetectorOptions& o) { o.sift.contrast_threshold = -0.1; }},
+      {"sift_edge_threshold", [](DetectorOptions& o) { o.sift.edge_threshold = 0.0; }},
+      {"sift_sigma", [](DetectorOptions& o) { o.sift.sigma = -1.0; }},
       {"cluster_link_frac", [](DetectorOptions& o) { o.cluster_link_frac = 0.0; }},
       {"min_cluster_keypoints", [](DetectorOptions& o) { o.min_cluster_keypoints = 0; }},
       {"cluster_core_neighbours", [](DetectorOptions& o) { o.cluster_core_neighbours = 0; }},
@@ -101,11 +101,11 @@ TEST(DetectorOptions, EachBrokenFieldIsNamedWithItsValue) {
 // a vanishing entropy sigma asks for a grid of 1e12 cells.
 TEST(DetectorOptions, ValuesBeyondTheirLimitsAreRejectedNamingTheLimit) {
   const std::vector<Broken> cases = {
-      {"sift_sigma", [](DetectorOptions& o) { o.sift_sigma = 1e308; }},
-      {"sift_sigma", [](DetectorOptions& o) { o.sift_sigma = 1e-308; }},
+      {"sift_sigma", [](DetectorOptions& o) { o.sift.sigma = 1e308; }},
+      {"sift_sigma", [](DetectorOptions& o) { o.sift.sigma = 1e-308; }},
       {"ring_px", [](DetectorOptions& o) { o.ring_px = 100000; }},
       {"close_kernel_px", [](DetectorOptions& o) { o.close_kernel_px = 100000; }},
-      {"sift_octave_layers", [](DetectorOptions& o) { o.sift_octave_layers = 100000; }},
+      {"sift_octave_layers", [](DetectorOptions& o) { o.sift.octave_layers = 100000; }},
       {"sigma_entropy_frac", [](DetectorOptions& o) { o.sigma_entropy_frac = 1e-6; }},
       {"canny_high", [](DetectorOptions& o) { o.canny_high = 1e300; }},
   };

@@ -44,8 +44,8 @@ TEST(ComputeRightFeatures, GivesOne128FloatRowPerKeypoint) {
   EXPECT_EQ(f.descriptors.cols, 128);
   EXPECT_EQ(f.descriptors.type(), CV_32F);
 
-  SiftOptions few;
-  few.max_features = 50;
+  features::SiftOptions few;
+  few.nfeatures = 50;
   EXPECT_LE(ComputeRightFeatures(Texture(1), few).keypoints.size(), 60u);  // ties may add a few
 
   const RightFeatures none = ComputeRightFeatures(cv::Mat(100, 100, CV_8UC1, cv::Scalar(90)));

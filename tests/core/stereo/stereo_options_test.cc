@@ -15,7 +15,6 @@ bool Names(const std::optional<std::string>& error, const std::string& field) {
 
 TEST(StereoOptions, DefaultsAreValid) {
   EXPECT_FALSE(StereoOptions{}.Validate().has_value());
-  EXPECT_FALSE(SiftOptions{}.Validate().has_value());
   EXPECT_FALSE(StereoRig{}.Validate().has_value());
 }
 
@@ -61,9 +60,6 @@ TEST(StereoOptions, ValidateNamesTheBrokenField) {
   o = {};
   o.centroid_offset_weight = std::nan("");
   EXPECT_TRUE(Names(o.Validate(), "centroid_offset_weight"));
-  o = {};
-  o.sift.octave_layers = 0;
-  EXPECT_TRUE(Names(o.Validate(), "sift.octave_layers"));
 }
 
 TEST(StereoRig, ValidateNamesTheBrokenField) {
