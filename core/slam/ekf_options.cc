@@ -11,7 +11,7 @@ using core::OutOfRange;
 // Upper limits far above any physical robot's (an alpha of 1 is a noise sigma
 // as large as the motion itself) that keep every covariance finite.
 std::optional<std::string> EkfOptions::Validate() const {
-  const std::optional<std::string> checks[] = {
+  return core::FirstError({
       OutOfRange("alpha1", alpha1, Closed(0, 1)),
       OutOfRange("alpha2", alpha2, Closed(0, 1)),
       OutOfRange("alpha3", alpha3, Closed(0, 1)),
@@ -25,11 +25,7 @@ std::optional<std::string> EkfOptions::Validate() const {
       OutOfRange("heading_bias_var_per_m", heading_bias_var_per_m, Closed(0, 1)),
       OutOfRange("scale_bias_prior_sigma", scale_bias_prior_sigma, OpenLow(0, 1)),
       OutOfRange("heading_bias_prior_sigma_rad_per_m", heading_bias_prior_sigma_rad_per_m, OpenLow(0, 1)),
-  };
-  for (const auto& e : checks) {
-    if (e) return e;
-  }
-  return std::nullopt;
+  });
 }
 
 }  // namespace salsa::slam
