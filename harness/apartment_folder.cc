@@ -223,25 +223,13 @@ ap::GenerateOptions MakeGenerateOptions(std::uint64_t seed, int rooms, const std
     }
   }
   if (!image_root.empty()) o.image_root = image_root;
-  try {
-    for (const Override& s : sets) ap::SetGenerateOption(&o, s.dotted_key, s.value);
-    if (o.rooms < 2 || o.rooms > 6) throw InputError(fmt::format("--rooms must be in [2, 6], got {}", o.rooms));
-    if (auto e = o.Validate()) throw InputError("--set " + *e);
-  } catch (const sim::InputError& e) {
-    throw InputError(e.what());
-  }
+  for (const Override& s : sets) ap::SetGenerateOption(&o, s.dotted_key, s.value);
+  if (o.rooms < 2 || o.rooms > 6) throw InputError(fmt::format("--rooms must be in [2, 6], got {}", o.rooms));
+  if (auto e = o.Validate()) throw InputError("--set " + *e);
   return o;
 }
 
-ap::Apartment GenerateApartment(const ap::GenerateOptions& o) {
-  try {
-    return ap::Generate(o);
-  } catch (const sim::InputError& e) {
-    throw InputError(e.what());
-  } catch (const sim::EnvironmentError& e) {
-    throw EnvironmentError(e.what());
-  }
-}
+ap::Apartment GenerateApartment(const ap::GenerateOptions& o) { return ap::Generate(o); }
 
 void CheckApartmentOut(const fs::path& dir) {
   std::error_code ec;

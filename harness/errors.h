@@ -1,11 +1,14 @@
-// The harness's two kinds of user-facing failure, each with its exit code
-// (DESIGN.md): bad input or usage (2) and a failed environment (3). A command
-// stopped by SIGINT, SIGTERM or SIGHUP exits 128 + the signal's number (130,
-// 143, 129), as a shell reports a process the signal killed.
+// salsa's error taxonomy and its exit codes (docs/DESIGN.md, "Exit codes"):
+// bad input or usage (InputError, 2) and a failed environment
+// (EnvironmentError, 3), each defined once in sim/errors.h, the lowest layer
+// that raises them (core raises neither: it reports bad options through
+// Validate() and guards its invariants with asserts). A command stopped by
+// SIGINT, SIGTERM or SIGHUP exits 128 + the signal's number (130, 143, 129),
+// as a shell reports a process the signal killed; anything else that escapes a
+// command is a bug: "internal error", 4.
 #pragma once
 
-#include <stdexcept>
-#include <string>
+#include "sim/errors.h"
 
 namespace salsa::harness {
 
@@ -21,15 +24,9 @@ inline constexpr int kExitInternal = 4;
 inline constexpr bool IsInterruptExit(int code) { return code == 130 || code == 143 || code == 129; }
 
 // Bad input: a file, a key, a value. The message is one line naming them.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// The environment failed (no EGL display, an unwritable folder), with the reason.
-class EnvironmentError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using InputError = sim::InputError;
+// The environment failed (no EGL display, an unwritable folder, a full disk),
+// naming what failed.
+using EnvironmentError = sim::EnvironmentError;
 
 }  // namespace salsa::harness

@@ -17,7 +17,6 @@
 #include "harness/interrupt.h"
 #include "harness/metrics/metric_names.h"
 #include "harness/version.h"
-#include "sim/errors.h"
 
 namespace h = salsa::harness;
 
@@ -259,12 +258,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "salsa: %s\n", OneLine(e.what()).c_str());
     return h::kExitBadInput;
   } catch (const h::EnvironmentError& e) {
-    std::fprintf(stderr, "salsa: environment: %s\n", OneLine(e.what()).c_str());
-    return h::kExitEnvironment;
-  } catch (const salsa::sim::InputError& e) {  // the simulator's, where no harness call wrapped it
-    std::fprintf(stderr, "salsa: %s\n", OneLine(e.what()).c_str());
-    return h::kExitBadInput;
-  } catch (const salsa::sim::EnvironmentError& e) {
     std::fprintf(stderr, "salsa: environment: %s\n", OneLine(e.what()).c_str());
     return h::kExitEnvironment;
   } catch (const h::InterruptedError&) {

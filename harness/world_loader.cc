@@ -5,7 +5,6 @@
 #include "harness/errors.h"
 #include "harness/path_check.h"
 #include "harness/sensor_loop.h"
-#include "sim/errors.h"
 
 namespace salsa::harness {
 
@@ -22,20 +21,22 @@ sim::World Load(const Scenario& sc, bool check_path, bool scored) {
                      " (`scene:` is relative to the scenario file; a copied scenario must point "
                      "at its scene, e.g. with an absolute path)");
   }
-  try {
-    sim::World world = sim::World::Load(sc.scene_path, {sc.camera, sc.laser});
+  sim::World world = [&] {
+    try {
+      return sim::World::Load(sc.scene_path, {sc.camera, sc.laser});
+    } catch (const InputError& e) {  // the scene's errors, prefixed with the scenario naming it
+      throw InputError(sc.file.string() + ": " + e.what());
+    }
+  }();
+  {
     if (scored) ValidateSceneForRun(sc, world);  // its errors first, not after the warnings they explain
     for (const auto& w : world.warnings()) std::fprintf(stderr, "salsa: warning: %s\n", w.c_str());
     if (check_path) {
       ValidatePathInWorld(sc, world);
       SensorLoop::CountTicks(sc);  // a drive beyond the tick limit is refused before anything is written
     }
-    return world;
-  } catch (const sim::InputError& e) {
-    throw InputError(sc.file.string() + ": " + e.what());
-  } catch (const sim::EnvironmentError& e) {
-    throw EnvironmentError(e.what());
   }
+  return world;
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// The two kinds of error salsa_sim raises (DESIGN.md "Conventions").
+// salsa's two kinds of user-facing error, defined once for every layer above
+// core (harness/errors.h maps them to exit codes 2 and 3; docs/DESIGN.md).
 #pragma once
 
 #include <stdexcept>
@@ -15,7 +16,8 @@ class InputError : public std::runtime_error {
 };
 
 // The environment failed: no EGL display or context, OpenGL could not be
-// loaded. The message lists what was tried. The CLI maps it to exit code 3.
+// loaded, a file could not be written. The message names what failed (for EGL,
+// what was tried). The CLI maps it to exit code 3.
 class EnvironmentError : public std::runtime_error {
  public:
   explicit EnvironmentError(const std::string& what) : std::runtime_error(what) {}
