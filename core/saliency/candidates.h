@@ -8,11 +8,18 @@
 
 namespace salsa::saliency {
 
-// SIFT keypoints and descriptors on grey; keypoint clusters (link distance
-// cluster_link_frac × width, >= min_cluster_keypoints) as convex hulls grown by
-// hull_margin_px; filled outer Canny contours inside the area bounds. The
-// visual-feature candidates are the 8-connected components of (cluster regions ∪
-// filled contours); the background candidate is every other pixel.
+// SIFT keypoints and descriptors on grey (options.sift); keypoint clusters
+// (link distance cluster_link_frac × width, core points with at least
+// cluster_core_neighbours neighbours, >= min_cluster_keypoints) as convex hulls
+// grown by hull_margin_px; filled Canny contours (every outline by default, the
+// outer ones with ContourLevels::kOuter) inside the area bounds. With the
+// default CandidateForm::kSplit a filled contour joins the cluster regions that
+// cover at least contour_attach_frac of it, and the visual-feature candidates
+// are the 8-connected components of those; a contour that joins none is a
+// candidate of its own (clusters cut out) only with contour_only_candidates,
+// background otherwise. With kUnion (the paper) the candidates are the
+// components of (cluster regions ∪ filled contours). The background candidate
+// is every other pixel.
 // grey: CV_8UC1, not empty (asserted; FeatureDetector::Detect checks its input).
 // options must be valid. Images smaller than kMinSiftSide on a side get no keypoints.
 Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options);

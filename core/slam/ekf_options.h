@@ -11,8 +11,11 @@ namespace salsa::slam {
 //   var(drot1)  = alpha1 * drot1^2 + alpha2 * dtrans^2 + min_rot_var_rad2
 //   var(dtrans) = alpha3 * dtrans^2 + alpha4 * (drot1^2 + drot2^2) + min_trans_var_m2
 //   var(drot2)  = alpha1 * drot2^2 + alpha2 * dtrans^2 + min_rot_var_rad2
-// The alphas have the same meaning as the simulator's odometry noise, so the
-// harness can hand the simulator's values straight to the filter.
+// The alphas have the same meaning as the simulator's odometry noise
+// (sim/odometry_options.h), but the filter keeps its own values: the harness
+// never copies the simulator's, because the filter's model must also cover
+// errors that the simulator's random part does not have (its biases, and the
+// front end's systematic errors that reach the filter through the map).
 //
 // The alpha terms are per increment and quadratic in it, so they vanish as the
 // odometry rate grows (N increments of d/N sum to alpha d^2 / N), and they model
@@ -35,18 +38,14 @@ namespace salsa::slam {
 // The defaults estimate the biases as states instead (estimate_odometry_bias), so
 // the per-metre terms cover the random part and what the bias model misses:
 // trans_var_per_m = 1e-3 m^2/m (3 cm after a metre, 10 cm after ten) and
-// rot_var_per_m = 3e-4 rad^2/m (1 deg after a metre). Measured on the five
-// three-room scenarios (tests/CMakeLists.txt runs them): the filtered ATE falls by
-// 25-45 % against the random-walk model (loop 0.41 -> 0.30 m).
-// These are well above the simulator's own random part (its alpha2, alpha3 at
-// 50 Hz give about 8e-5 m^2/m and 8e-6 rad^2/m): since the feature point became
-// the region's plane centroid the filter is conservative on the default loop
-// (mean pose NEES 0.21, 34 % of steps inside the two-sided 95 % bounds). With
-// 1e-4 / 3e-5 / rot_var_per_rad 3e-4 it is consistent (NEES 0.58, 89 %; two_laps
-// 0.94, 93 %) but less accurate: loop ATE 0.073 against 0.056 m, loop_reverse
-// final heading 1.21 against 0.96 deg. Kept for accuracy.
-//   alpha1 0.02 per 50 Hz tick of a 45 deg/s turn (0.0157 rad) -> 0.02 * 0.0157
-//                          ~ 3e-4 rad^2/rad, doubled: rot_var_per_rad = 6e-4
+// rot_var_per_m = 3e-4 rad^2/m (1 deg after a metre). They are deliberately well
+// above the simulator's own random part (its alpha2, alpha3 at 50 Hz give about
+// 8e-5 m^2/m and 8e-6 rad^2/m): a filter that trusts its odometry less lets the
+// landmarks pull harder, which is what keeps the loop tight while the map has
+// biased landmarks. The cost is a cautious filter (a pose NEES well below its
+// bounds). What each value gave, and what was tried instead: docs/TUNING.md.
+//   rot_var_per_rad: the simulator's alpha1 0.02 per 50 Hz tick of a 45 deg/s turn
+//   (0.0157 rad) -> 0.02 * 0.0157 ~ 3e-4 rad^2/rad, doubled: 6e-4
 struct EkfOptions {
   double alpha1 = 0.01;    // rad^2/rad^2: rotation noise from rotation
   double alpha2 = 0.0005;  // rad^2/m^2: rotation noise from translation
