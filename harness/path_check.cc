@@ -11,6 +11,13 @@ namespace {
 
 std::string Where(const sim::Waypoint& w) { return fmt::format("({:.3f}, {:.3f})", w.x_m, w.y_m); }
 
+// "walls span x [a, b] m, y [c, d] m at laser height", for every message that
+// places something outside them.
+std::string WallSpan(const sim::PlaneExtent& e) {
+  return fmt::format("walls span x [{:.2f}, {:.2f}] m, y [{:.2f}, {:.2f}] m at laser height", e.min_x_m,
+                     e.max_x_m, e.min_y_m, e.max_y_m);
+}
+
 sim::PlaneExtent ExtentOf(const Scenario& sc, const sim::World& world) {
   const auto extent = world.LaserPlaneExtent();
   if (!extent) {
@@ -24,9 +31,8 @@ sim::PlaneExtent ExtentOf(const Scenario& sc, const sim::World& world) {
 
 void CheckInside(const Scenario& sc, const sim::PlaneExtent& e, const sim::Waypoint& w, const std::string& name) {
   if (e.Contains(w.x_m, w.y_m)) return;
-  throw InputError(fmt::format(
-      "{}: {} {} is outside the scene, whose walls span x [{:.2f}, {:.2f}] m, y [{:.2f}, {:.2f}] m at laser height",
-      sc.file.string(), name, Where(w), e.min_x_m, e.max_x_m, e.min_y_m, e.max_y_m));
+  throw InputError(
+      fmt::format("{}: {} {} is outside the scene, whose {}", sc.file.string(), name, Where(w), WallSpan(e)));
 }
 
 }  // namespace
@@ -47,10 +53,8 @@ void ValidateSceneForRun(const Scenario& sc, const sim::World& world) {
   for (const auto& f : world.features()) {
     const Eigen::Vector3d& p = f.position_world;
     if (!e.Contains(p.x(), p.y())) {
-      throw InputError(fmt::format(
-          "{}: body '{}' at ({:.2f}, {:.2f}) lies outside the walls, which span x [{:.2f}, {:.2f}] m, y [{:.2f}, "
-          "{:.2f}] m at laser height",
-          scene, f.body_name, p.x(), p.y(), e.min_x_m, e.max_x_m, e.min_y_m, e.max_y_m));
+      throw InputError(fmt::format("{}: body '{}' at ({:.2f}, {:.2f}) lies outside the scene, whose {}", scene,
+                                   f.body_name, p.x(), p.y(), WallSpan(e)));
     }
   }
 }
@@ -63,9 +67,8 @@ void ValidatePoseInWorld(const Scenario& sc, const sim::World& world, const sim:
   }
   const sim::Waypoint w{pose.x_m, pose.y_m};
   if (!e.Contains(w.x_m, w.y_m)) {
-    throw InputError(fmt::format(
-        "{} {} is outside the scene {}, whose walls span x [{:.2f}, {:.2f}] m, y [{:.2f}, {:.2f}] m", what,
-        Where(w), sc.scene_path.string(), e.min_x_m, e.max_x_m, e.min_y_m, e.max_y_m));
+    throw InputError(
+        fmt::format("{} {} is outside the scene {}, whose {}", what, Where(w), sc.scene_path.string(), WallSpan(e)));
   }
   if (auto b = world.FindBlocker(pose, pose, sc.robot.radius_m)) {
     throw InputError(fmt::format("{} {} is inside or within robot.radius_m = {} of {}", what, Where(w),

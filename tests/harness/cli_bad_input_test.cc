@@ -10,14 +10,7 @@ namespace {
 using testing::RunSalsa;
 using testing::TempDir;
 
-const char* kScenario = R"(scene: room.xml
-seed: 3
-robot:
-  start: {x_m: 1.0, y_m: 1.0, heading_deg: 0}
-path:
-  - [3.0, 1.0]
-  - [3.0, 3.0]
-)";
+const std::string kScenario = testing::BoxRoomScenario();
 
 class CliBadInput : public ::testing::Test {
  protected:

@@ -14,14 +14,7 @@ namespace {
 using testing::RunSalsa;
 using testing::TempDir;
 
-const char* kScenario = R"(scene: room.xml
-seed: 3
-robot:
-  start: {x_m: 1.0, y_m: 1.0, heading_deg: 0}
-path:
-  - [3.0, 1.0]
-camera: {width_px: 160, height_px: 120}
-)";
+const std::string kScenario = testing::BoxRoomScenario("  - [3.0, 1.0]\n", "camera: {width_px: 160, height_px: 120}\n");
 
 // Two 60 m walls: a 1 cm grid over them has 36 million cells.
 const char* kHugeScene = R"(<mujoco model="huge">
@@ -86,7 +79,7 @@ TEST_F(CliHostileInput, ScenesARunCannotScoreAreRefusedNamingWhatIsMissing) {
   std::string outside = testing::BoxRoomScene(true);
   outside.replace(outside.find("pos=\"3.98 1 1.2\""), 16, "pos=\"9.00 1 1.2\"");
   dir_.Write("room.xml", outside);
-  ExpectBadInput("record ok.yaml", "body 'feature_poster' at (9.00, 1.00) lies outside the walls");
+  ExpectBadInput("record ok.yaml", "body 'feature_poster' at (9.00, 1.00) lies outside the scene, whose walls span");
 }
 
 TEST_F(CliHostileInput, StartAndPathOutsideTheSceneAreRejected) {

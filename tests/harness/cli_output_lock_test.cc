@@ -13,14 +13,7 @@ using testing::RunSalsa;
 using testing::RunShell;
 using testing::TempDir;
 
-const char* kScenario = R"(scene: room.xml
-seed: 3
-robot:
-  start: {x_m: 1.0, y_m: 1.0, heading_deg: 0}
-path:
-  - [1.5, 1.0]
-camera: {width_px: 160, height_px: 120}
-)";
+const std::string kScenario = testing::BoxRoomScenario("  - [1.5, 1.0]\n", "camera: {width_px: 160, height_px: 120}\n");
 
 TEST(OutputLock, ASecondCommandIntoAFolderInUseIsRefusedAndTouchesNothing) {
   TempDir dir;

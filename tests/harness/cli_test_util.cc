@@ -70,4 +70,8 @@ std::string BoxRoomScene(bool with_feature) {
   return s;
 }
 
+std::string BoxRoomScenario(const std::string& path, const std::string& extra) {
+  return "scene: room.xml\nseed: 3\nrobot:\n  start: {x_m: 1.0, y_m: 1.0, heading_deg: 0}\npath:\n" + path + extra;
+}
+
 }  // namespace salsa::harness::testing

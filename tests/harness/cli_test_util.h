@@ -38,4 +38,10 @@ class TempDir {
 // as MJCF text.
 std::string BoxRoomScene(bool with_feature = true);
 
+// A scenario of BoxRoomScene() saved beside it as room.xml: seed 3, the robot
+// at (1, 1) heading 0, then `path` (YAML list items), then `extra` (more
+// top-level keys: camera, thresholds, ...). It starts "scene: room.xml\n".
+inline constexpr const char* kBoxRoomPath = "  - [3.0, 1.0]\n  - [3.0, 3.0]\n";
+std::string BoxRoomScenario(const std::string& path = kBoxRoomPath, const std::string& extra = "");
+
 }  // namespace salsa::harness::testing

@@ -14,17 +14,9 @@ namespace {
 using testing::RunSalsa;
 using testing::TempDir;
 
-const char* kScenario = R"(scene: room.xml
-seed: 3
-robot:
-  start: {x_m: 1.0, y_m: 1.0, heading_deg: 0}
-path:
-  - [3.0, 1.0]
-  - [3.0, 3.0]
-camera: {width_px: 320, height_px: 240}
-thresholds:
-  odometry_final_position_error_m: {max: 100}
-)";
+const std::string kScenario = testing::BoxRoomScenario(testing::kBoxRoomPath,
+                                                       "camera: {width_px: 320, height_px: 240}\n"
+                                                       "thresholds:\n  odometry_final_position_error_m: {max: 100}\n");
 
 TEST(RunOutputs, WritesEveryFileAndTheReportContract) {
   TempDir dir;

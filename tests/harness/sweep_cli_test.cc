@@ -15,17 +15,9 @@ namespace fs = std::filesystem;
 using testing::RunSalsa;
 using testing::RunSalsaWithPrefix;
 
-const char* kScenario = R"(scene: room.xml
-seed: 3
-camera: {width_px: 160, height_px: 120}
-robot:
-  start: {x_m: 1.0, y_m: 1.0, heading_deg: 0}
-path:
-  - [3.0, 1.0]
-  - [3.0, 3.0]
-thresholds:
-  odometry_final_position_error_m: {max: 1.0}
-)";
+const std::string kScenario = testing::BoxRoomScenario(testing::kBoxRoomPath,
+                                                       "camera: {width_px: 160, height_px: 120}\n"
+                                                       "thresholds:\n  odometry_final_position_error_m: {max: 1.0}\n");
 
 std::string Read(const fs::path& p) {
   std::ifstream in(p);

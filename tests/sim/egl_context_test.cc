@@ -47,7 +47,9 @@ TEST(EglContext, HonoursTheDeviceIdAndRefusesAnInvalidOne) {
     try {
       EglContext ctx;
       // Device 0 exists wherever the device platform exists.
-      if (ctx.info().egl_platform.starts_with("device:")) EXPECT_EQ(ctx.info().egl_platform, "device:0");
+      if (ctx.info().egl_platform.starts_with("device:")) {
+        EXPECT_EQ(ctx.info().egl_platform, "device:0");
+      }
     } catch (const EnvironmentError& e) {  // a device 0 that cannot render is named, not skipped
       EXPECT_NE(std::string(e.what()).find("MUJOCO_EGL_DEVICE_ID=0"), std::string::npos) << e.what();
     }
