@@ -17,7 +17,9 @@ target_link_libraries(salsa_harness PUBLIC
 if(TARGET opencv_saliency)
   target_link_libraries(salsa_harness PUBLIC opencv_saliency)
 endif()
-target_compile_definitions(salsa_harness PUBLIC SALSA_VERSION="${SALSA_VERSION}")
+# Only version.cc sees SALSA_VERSION: a new commit recompiles that one file.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/harness/version.cc PROPERTIES
+  COMPILE_DEFINITIONS "SALSA_VERSION=\"${SALSA_VERSION}\"")
 
 add_executable(salsa ${CMAKE_SOURCE_DIR}/harness/main.cc)
 target_link_libraries(salsa PRIVATE salsa_harness)
