@@ -1,5 +1,5 @@
 # salsa_sim: MuJoCo world, EGL context, stereo camera, laser, drive, odometry,
-# ground truth. Never includes core/.
+# ground truth. Includes core/geometry/ (header-only) and nothing else of core/.
 
 # Debian's libmujoco-dev 2.2.2 CMake config lists /usr/include/libqhull_r/,
 # which the package does not install; CMake refuses a target with a missing
@@ -15,7 +15,7 @@ if(_mujoco_includes)
   set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_existing}")
 endif()
 
-salsa_module(salsa_sim sim mujoco::mujoco OpenGL::EGL ${OpenCV_LIBS} Eigen3::Eigen)
+salsa_module(salsa_sim sim salsa_core_geometry mujoco::mujoco OpenGL::EGL ${OpenCV_LIBS} Eigen3::Eigen)
 
 # salsa_sim_apartment: `salsa generate`'s procedural apartments (layout,
 # furniture, images, loop path, visibility, MJCF). Pure of files apart from

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/geometry/angles.h"
+
 namespace salsa::sim {
 namespace {
 constexpr double kArrived_m = 1e-12;  // waypoints closer than this count as reached
@@ -36,7 +38,8 @@ double PathDriver::Advance(double budget_s) {
   }
   const double heading = std::atan2(dy, dx);
   if (!facing_) {
-    const double remaining = WrapAngle(heading - pose_.theta_rad);
+    double remaining = geometry::WrapAngle(heading - pose_.theta_rad);
+    if (remaining == geometry::kPi) remaining = -geometry::kPi;  // a half turn goes clockwise
     const double rate = options_.turn_rate_dps * std::numbers::pi / 180.0;
     const double need_s = std::abs(remaining) / rate;
     if (need_s <= budget_s) {
@@ -48,7 +51,7 @@ double PathDriver::Advance(double budget_s) {
     }
     const double turn = std::copysign(rate * budget_s, remaining);
     turned_rad_ += std::abs(turn);
-    pose_.theta_rad = WrapAngle(pose_.theta_rad + turn);
+    pose_.theta_rad = geometry::WrapAngle(pose_.theta_rad + turn);
     return 0.0;
   }
   const double left_m = length - segment_done_m_;

@@ -1,6 +1,6 @@
 // Path following for the kinematic robot. Strategy: for each waypoint, turn in
-// place (shortest way, at turn_rate_dps) to face it, then drive straight to it
-// (at speed_mps). Each tick advances exactly 1/tick_hz seconds of this motion,
+// place (shortest way, at turn_rate_dps; a half turn, exactly pi, clockwise) to
+// face it, then drive straight to it (at speed_mps). Each tick advances exactly 1/tick_hz seconds of this motion,
 // carrying over from one phase to the next inside a tick, so the robot moves at
 // constant speed; segment ends snap exactly onto the waypoint and headings onto
 // the segment direction, so no error accumulates. The last pose is the last

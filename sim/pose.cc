@@ -1,39 +1,22 @@
 #include "sim/pose.h"
 
-#include <cmath>
-#include <numbers>
+#include "core/geometry/odometry_increment.h"
 
 namespace salsa::sim {
+namespace {
 
-double WrapAngle(double angle_rad) {
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  double a = std::fmod(angle_rad + std::numbers::pi, kTwoPi);
-  if (a < 0.0) a += kTwoPi;
-  return a - std::numbers::pi;
-}
+geometry::Pose2 ToGeometry(const Pose2D& p) { return {p.x_m, p.y_m, p.theta_rad}; }
+
+}  // namespace
 
 OdometryReading IncrementBetween(const Pose2D& from, const Pose2D& to) {
-  const double dx = to.x_m - from.x_m;
-  const double dy = to.y_m - from.y_m;
-  const double dtrans = std::hypot(dx, dy);
-  OdometryReading r;
-  if (dtrans < 1e-12) {
-    r.drot1_rad = WrapAngle(to.theta_rad - from.theta_rad);
-    return r;
-  }
-  r.dtrans_m = dtrans;
-  r.drot1_rad = WrapAngle(std::atan2(dy, dx) - from.theta_rad);
-  r.drot2_rad = WrapAngle(to.theta_rad - from.theta_rad - r.drot1_rad);
-  return r;
+  const geometry::OdometryIncrement u = geometry::IncrementBetween(ToGeometry(from), ToGeometry(to));
+  return {u.drot1_rad, u.dtrans_m, u.drot2_rad};
 }
 
 Pose2D ApplyIncrement(const Pose2D& pose, const OdometryReading& inc) {
-  const double heading = pose.theta_rad + inc.drot1_rad;
-  Pose2D out;
-  out.x_m = pose.x_m + inc.dtrans_m * std::cos(heading);
-  out.y_m = pose.y_m + inc.dtrans_m * std::sin(heading);
-  out.theta_rad = WrapAngle(heading + inc.drot2_rad);
-  return out;
+  const geometry::Pose2 p = geometry::ApplyIncrement(ToGeometry(pose), {inc.drot1_rad, inc.dtrans_m, inc.drot2_rad});
+  return {p.x_m, p.y_m, p.theta_rad};
 }
 
 }  // namespace salsa::sim

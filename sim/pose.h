@@ -1,6 +1,7 @@
 // The robot's planar pose and odometry increments in Thrun's parameterisation
 // (Probabilistic Robotics, 5.4): rotate drot1, translate dtrans, rotate drot2.
-// sim has its own pose type because it never includes core/.
+// sim keeps its own plain types (harness/pose_convert.h converts them); the
+// arithmetic on them, angle wrapping included, is core/geometry's.
 #pragma once
 
 namespace salsa::sim {
@@ -20,15 +21,12 @@ struct OdometryReading {
   double drot2_rad = 0.0;  // second rotation, radians
 };
 
-// Wraps an angle to [-pi, pi).
-double WrapAngle(double angle_rad);
-
-// The exact increment that takes `from` to `to`. When the positions coincide
-// (translation below 1e-12 m, a pure rotation) the whole turn is in drot1 and
-// drot2 is 0. Rotations are wrapped to [-pi, pi).
+// The exact increment that takes `from` to `to`: geometry::IncrementBetween
+// (a pure rotation below geometry::kPureRotationBelow_m puts the whole turn in
+// drot1; rotations wrapped to (-pi, pi] by geometry::WrapAngle).
 OdometryReading IncrementBetween(const Pose2D& from, const Pose2D& to);
 
-// Applies an increment to a pose: rotate drot1, translate dtrans, rotate drot2.
+// Applies an increment to a pose: geometry::ApplyIncrement.
 // ApplyIncrement(a, IncrementBetween(a, b)) == b up to rounding (heading wrapped).
 Pose2D ApplyIncrement(const Pose2D& pose, const OdometryReading& increment);
 

@@ -1,4 +1,5 @@
-// Angle helpers shared by the core: wrapping and degree conversion.
+// Angle helpers shared by the core and the simulator (sim/ may include
+// core/geometry/): wrapping and degree conversion.
 #pragma once
 
 #include <cmath>
@@ -8,7 +9,9 @@ namespace salsa::geometry {
 
 inline constexpr double kPi = std::numbers::pi;
 
-// Wraps an angle to (-pi, pi].
+// Wraps an angle to (-pi, pi]: the one convention of salsa, so an angle of
+// exactly +-pi (an odd multiple of pi) becomes +pi. Exact (std::remainder), so
+// an angle already in (-pi, pi] comes back unchanged.
 inline double WrapAngle(double a_rad) {
   double w = std::remainder(a_rad, 2.0 * kPi);  // in [-pi, pi]
   if (w <= -kPi) w += 2.0 * kPi;

@@ -14,13 +14,18 @@ struct OdometryIncrement {
   double drot2_rad = 0.0;  // remaining turn to the final heading
 };
 
-// The increment that takes `from` to `to` (Probabilistic Robotics, Table 5.6).
-// A pure rotation (dtrans below 1e-9 m) puts the whole turn in drot1.
+// A move shorter than this is a pure rotation: no direction of travel to turn to.
+inline constexpr double kPureRotationBelow_m = 1e-12;
+
+// The increment that takes `from` to `to` (Probabilistic Robotics, Table 5.6);
+// rotations wrapped by WrapAngle. A pure rotation (dtrans below
+// kPureRotationBelow_m) puts the whole turn in drot1, with dtrans and drot2 0.
+// The simulator's exact odometry (sim::IncrementBetween) is this function.
 inline OdometryIncrement IncrementBetween(const Pose2& from, const Pose2& to) {
   const double dx = to.x_m - from.x_m, dy = to.y_m - from.y_m;
   OdometryIncrement u;
   u.dtrans_m = std::hypot(dx, dy);
-  if (u.dtrans_m < 1e-9) {
+  if (u.dtrans_m < kPureRotationBelow_m) {
     u.dtrans_m = 0.0;
     u.drot1_rad = WrapAngle(to.theta_rad - from.theta_rad);
     u.drot2_rad = 0.0;

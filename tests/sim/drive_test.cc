@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "core/geometry/angles.h"
+
 namespace salsa::sim {
 namespace {
 
@@ -45,7 +47,7 @@ TEST(PathDriver, MovesAtConstantSpeedAndTurnRatePerTick) {
   const double dt = 1.0 / o.tick_hz;
   for (std::size_t k = 1; k < poses.size(); ++k) {
     const double moved = std::hypot(poses[k].x_m - poses[k - 1].x_m, poses[k].y_m - poses[k - 1].y_m);
-    const double turned = std::abs(WrapAngle(poses[k].theta_rad - poses[k - 1].theta_rad));
+    const double turned = std::abs(geometry::WrapAngle(poses[k].theta_rad - poses[k - 1].theta_rad));
     EXPECT_LE(moved, o.speed_mps * dt + 1e-12);
     EXPECT_LE(turned, M_PI / 2 * dt + 1e-12);
     // Time is shared, never lost: each full tick moves or turns (or both) for 1/tick_hz.
@@ -70,6 +72,15 @@ TEST(PathDriver, TurnsTheShortWay) {
   EXPECT_LT(driver.pose().theta_rad, 0.1);
   while (!driver.Done()) driver.Step();
   EXPECT_NEAR(driver.turned_rad(), M_PI / 2 + 0.1, 1e-12);
+}
+
+TEST(PathDriver, AHalfTurnGoesClockwise) {
+  // Facing +x, the next waypoint straight behind: exactly pi to turn either way.
+  PathDriver driver({1, 0, 0}, {{0, 0}}, DriveOptions{});
+  driver.Step();
+  EXPECT_LT(driver.pose().theta_rad, 0.0);
+  while (!driver.Done()) driver.Step();
+  EXPECT_NEAR(driver.turned_rad(), M_PI, 1e-12);
 }
 
 }  // namespace

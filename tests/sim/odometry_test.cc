@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "core/geometry/angles.h"
 #include "sim/drive.h"
 #include "sim/pose.h"
 
@@ -17,7 +18,7 @@ TEST(OdometryIncrement, RoundTripsBetweenPoses) {
   const Pose2D c = ApplyIncrement(a, IncrementBetween(a, b));
   EXPECT_NEAR(c.x_m, b.x_m, 1e-12);
   EXPECT_NEAR(c.y_m, b.y_m, 1e-12);
-  EXPECT_NEAR(WrapAngle(c.theta_rad - b.theta_rad), 0.0, 1e-12);
+  EXPECT_NEAR(geometry::WrapAngle(c.theta_rad - b.theta_rad), 0.0, 1e-12);
 }
 
 TEST(OdometryIncrement, PureRotationIsAllInTheFirstRotation) {
@@ -25,6 +26,17 @@ TEST(OdometryIncrement, PureRotationIsAllInTheFirstRotation) {
   EXPECT_EQ(r.dtrans_m, 0.0);
   EXPECT_EQ(r.drot2_rad, 0.0);
   EXPECT_NEAR(r.drot1_rad, 2 * M_PI - 6.0, 1e-12);
+}
+
+TEST(OdometryIncrement, IsTheCoreIncrementWithItsWrapAndThreshold) {
+  // A half turn wraps to +pi (geometry::WrapAngle's (-pi, pi]).
+  EXPECT_EQ(IncrementBetween({0, 0, 0}, {0, 0, M_PI}).drot1_rad, M_PI);
+  EXPECT_EQ(IncrementBetween({0, 0, M_PI / 2}, {0, 0, -M_PI / 2}).drot1_rad, M_PI);
+  // Shorter than geometry::kPureRotationBelow_m: a pure rotation; longer: a move.
+  EXPECT_EQ(IncrementBetween({0, 0, 0}, {0.5e-12, 0, 0.2}).dtrans_m, 0.0);
+  const OdometryReading moved = IncrementBetween({0, 0, 0}, {0, 2e-12, 0.2});
+  EXPECT_EQ(moved.dtrans_m, 2e-12);
+  EXPECT_NEAR(moved.drot1_rad, M_PI / 2, 1e-12);
 }
 
 TEST(OdometryNoise, NoiseFreeIncrementsIntegrateToTheTruePoseExactly) {
@@ -39,7 +51,7 @@ TEST(OdometryNoise, NoiseFreeIncrementsIntegrateToTheTruePoseExactly) {
   }
   EXPECT_NEAR(dead.x_m, truth.back().x_m, 1e-9);
   EXPECT_NEAR(dead.y_m, truth.back().y_m, 1e-9);
-  EXPECT_NEAR(WrapAngle(dead.theta_rad - truth.back().theta_rad), 0.0, 1e-9);
+  EXPECT_NEAR(geometry::WrapAngle(dead.theta_rad - truth.back().theta_rad), 0.0, 1e-9);
 }
 
 TEST(OdometryNoise, SampleMeanAndCovarianceMatchTheModel) {
