@@ -3,12 +3,12 @@
 #include <fmt/format.h>
 
 #include "core/geometry/angles.h"
+#include "core/slam/consistency.h"
 #include "harness/io/csv_writer.h"
 #include "harness/io/number_format.h"
 #include "harness/io/ros_map_writer.h"
 #include "harness/interrupt.h"
 #include "harness/io/tum_writer.h"
-#include "harness/metrics/consistency.h"
 #include "harness/run_figures.h"
 
 namespace salsa::harness {
@@ -112,7 +112,7 @@ void WriteRunOutputs(const OutputDir& out, const Scenario& sc, const sim::World&
   out.WriteText("landmarks.csv", FormatLandmarksCsv(rows));
   std::vector<NeesRow> nees;
   for (std::size_t i = 0; i < data.truth.size(); ++i) {
-    nees.push_back({data.t_s[i], PoseNees(data.truth[i], data.estimate[i], data.estimate_cov[i])});
+    nees.push_back({data.t_s[i], slam::PoseNees(data.estimate[i], data.estimate_cov[i], data.truth[i])});
   }
   out.WriteText("nees_pose.csv", FormatNeesCsv(nees));
   WriteLoopClosures(out, data);

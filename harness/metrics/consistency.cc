@@ -1,21 +1,11 @@
 #include "harness/metrics/consistency.h"
 
-#include <Eigen/Cholesky>
 #include <cassert>
 #include <limits>
 
-#include "core/geometry/angles.h"
+#include "core/slam/consistency.h"
 
 namespace salsa::harness {
-
-double PoseNees(const geometry::Pose2& truth, const geometry::Pose2& estimate,
-                const Eigen::Matrix3d& covariance) {
-  const Eigen::Vector3d e(estimate.x_m - truth.x_m, estimate.y_m - truth.y_m,
-                          geometry::WrapAngle(estimate.theta_rad - truth.theta_rad));
-  const Eigen::LLT<Eigen::Matrix3d> llt(covariance);
-  if (llt.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
-  return e.dot(llt.solve(e));
-}
 
 ConsistencyMetrics ComputeConsistency(const std::vector<geometry::Pose2>& truth,
                                       const std::vector<geometry::Pose2>& estimate,
@@ -31,7 +21,7 @@ ConsistencyMetrics ComputeConsistency(const std::vector<geometry::Pose2>& truth,
   double sum = 0.0;
   int inside = 0;
   for (size_t i = 0; i < truth.size(); ++i) {
-    const double nees = PoseNees(truth[i], estimate[i], covariances[i]);
+    const double nees = slam::PoseNees(estimate[i], covariances[i], truth[i]);
     sum += nees;
     if (nees >= bounds.lower && nees <= bounds.upper) ++inside;
   }

@@ -9,14 +9,6 @@
 
 namespace salsa::harness {
 
-// Normalised estimation error squared of one pose:
-//   e = (x_est - x_truth, y_est - y_truth, WrapAngle(theta_est - theta_truth)),
-//   nees = e^T P^-1 e,
-// P the estimate's 3x3 covariance of (x_m, y_m, theta_rad) in the world frame.
-// +infinity when P is not positive definite (Cholesky fails).
-double PoseNees(const geometry::Pose2& truth, const geometry::Pose2& estimate,
-                const Eigen::Matrix3d& covariance);
-
 // The two-sided 95 % acceptance interval of chi^2 with 3 degrees of freedom,
 // the distribution of a consistent filter's pose NEES at one step.
 struct NeesBounds {
@@ -30,8 +22,11 @@ struct ConsistencyMetrics {
   int samples = 0;                        // N
 };
 
-// NEES over one run; truth, estimate and covariances are time-aligned and of
-// equal length (asserted). Both fractions are NaN for N = 0.
+// NEES over one run, each step's slam::PoseNees (core/slam/consistency.h:
+// e = (x_est - x_truth, y_est - y_truth, WrapAngle(theta_est - theta_truth)),
+// nees_i = e^T P^-1 e, +infinity when P is not positive definite); truth,
+// estimate and covariances are time-aligned and of equal length (asserted).
+// Both fractions are NaN for N = 0.
 ConsistencyMetrics ComputeConsistency(const std::vector<geometry::Pose2>& truth,
                                       const std::vector<geometry::Pose2>& estimate,
                                       const std::vector<Eigen::Matrix3d>& covariances,

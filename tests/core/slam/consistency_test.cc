@@ -37,6 +37,15 @@ TEST(PoseNees, WrapsHeadingAndWeighsByCovariance) {
   EXPECT_NEAR(Nis({1.0, 0.0}, Eigen::Matrix2d::Identity() * 4.0), 0.25, 1e-12);
 }
 
+TEST(PoseNees, IsTheMahalanobisNormWithTheHeadingErrorWrappedAcrossPi) {
+  const Eigen::Matrix3d P = Eigen::Vector3d(0.04, 0.01, 0.0025).asDiagonal();
+  const Pose2 truth{1.0, 2.0, geometry::kPi - 0.02};
+  const Pose2 estimate{1.2, 1.9, -geometry::kPi + 0.03};  // heading error +0.05 across pi
+  const double expected = 0.2 * 0.2 / 0.04 + 0.1 * 0.1 / 0.01 + 0.05 * 0.05 / 0.0025;
+  EXPECT_NEAR(PoseNees(estimate, P, truth), expected, 1e-9);
+  EXPECT_TRUE(std::isinf(PoseNees({0.1, 0, 0}, Eigen::Matrix3d::Zero(), {0, 0, 0})));
+}
+
 TEST(EkfSlamConsistency, AveragePoseNeesOf50RunsLiesInsideChiSquareBounds) {
   const int steps = 120;
   const auto truth_u = testing::CircleIncrements(3.0, 100);

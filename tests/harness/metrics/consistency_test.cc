@@ -7,24 +7,10 @@
 #include <cmath>
 #include <random>
 
-#include "core/geometry/angles.h"
-
 namespace salsa::harness {
 namespace {
 
 using geometry::Pose2;
-
-TEST(PoseNees, IsTheMahalanobisNormWithWrappedHeading) {
-  Eigen::Matrix3d p = Eigen::Vector3d(0.04, 0.01, 0.0025).asDiagonal();
-  const Pose2 truth{1.0, 2.0, geometry::kPi - 0.02};
-  const Pose2 est{1.2, 1.9, -geometry::kPi + 0.03};  // heading error +0.05 across pi
-  const double expected = 0.2 * 0.2 / 0.04 + 0.1 * 0.1 / 0.01 + 0.05 * 0.05 / 0.0025;
-  EXPECT_NEAR(PoseNees(truth, est, p), expected, 1e-9);
-}
-
-TEST(PoseNees, IsInfiniteForASingularCovariance) {
-  EXPECT_TRUE(std::isinf(PoseNees({0, 0, 0}, {0.1, 0, 0}, Eigen::Matrix3d::Zero())));
-}
 
 TEST(Consistency, SamplesDrawnFromTheCovarianceAreConsistent) {
   // Errors drawn from N(0, P): mean NEES near 3, ~95 % inside the bounds.
