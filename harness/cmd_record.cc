@@ -36,6 +36,17 @@ std::string OdometryRow(const Tick& t, const sim::OdometryReading& u) {
   return fmt::format("{},{},{},{}\n", Num(t.t_s), Num(u.drot1_rad), Num(u.dtrans_m), Num(u.drot2_rad));
 }
 
+std::string Vec(const Eigen::Vector3d& v) { return fmt::format("({}, {}, {})", Num(v.x()), Num(v.y()), Num(v.z())); }
+
+// index.json's camera.mounting, from the mount the simulator rendered with.
+std::string DescribeMount(const sim::StereoMount& m) {
+  const auto& R = m.left.R_robot_camera;
+  return fmt::format(
+      "robot frame x forward, y left, z up, metres: left camera at {}, right camera at {}; "
+      "both with optical axis {}, image x {}, image y {}; rectified",
+      Vec(m.left.position_robot_m), Vec(m.right.position_robot_m), Vec(R.col(2)), Vec(R.col(0)), Vec(R.col(1)));
+}
+
 }  // namespace
 
 cv::Mat ObjectIdsPng(const cv::Mat& ids) {
@@ -135,10 +146,9 @@ int RunRecord(const CommonArgs& args) {
       {"camera",
        {{"width_px", sc.camera.width_px}, {"height_px", sc.camera.height_px},
         {"fx", K.fx}, {"fy", K.fy}, {"cx", K.cx}, {"cy", K.cy},
-        {"baseline_m", sc.camera.baseline_m}, {"height_m", sc.camera.height_m},
+        {"baseline_m", world.camera_mount().baseline_m()}, {"height_m", sc.camera.height_m},
         {"rate_hz", sc.camera.rate_hz},
-        {"mounting", "left camera at robot (0, +baseline/2, height), looking along robot +x; "
-                     "right camera at (0, -baseline/2, height); rectified"}}},
+        {"mounting", DescribeMount(world.camera_mount())}}},
       {"laser",
        {{"beams", sc.laser.beams}, {"fov_deg", sc.laser.fov_deg},
         {"angle_min_rad", sc.laser.AngleMinRad()}, {"angle_increment_rad", sc.laser.AngleIncrementRad()},

@@ -19,6 +19,7 @@
 #include "harness/pose_convert.h"
 #include "harness/progress.h"
 #include "harness/sensor_loop.h"
+#include "harness/stereo_rig_for.h"
 
 namespace salsa::harness {
 namespace {
@@ -26,20 +27,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double MsSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-stereo::StereoRig RigFor(const Scenario& sc, const sim::World& world) {
-  const sim::CameraIntrinsics K = world.intrinsics();
-  stereo::StereoRig rig;
-  rig.fx = K.fx;
-  rig.fy = K.fy;
-  rig.cx = K.cx;
-  rig.cy = K.cy;
-  rig.baseline_m = sc.camera.baseline_m;
-  // The simulator mounts the left camera at robot (0, +baseline/2, height).
-  rig.T_robot_left_camera =
-      stereo::ForwardLookingCamera({0.0, sc.camera.baseline_m / 2.0, sc.camera.height_m});
-  return rig;
 }
 
 mapping::GridBounds BoundsOf(const sim::TruthGrid& g) {
@@ -70,7 +57,7 @@ class TickProcessor {
   TickProcessor(const Scenario& sc, const sim::World& world, slam::EkfSlam& ekf, RunData& data,
                 const PipelineOptions& opt, int total_frames)
       : sc_(sc), features_(world.features()), ekf_(ekf), data_(data), opt_(opt),
-        detector_(sc.detector), measurer_(RigFor(sc, world), sc.stereo),
+        detector_(sc.detector), measurer_(RigFor(world), sc.stereo),
         dead_reckoning_(ToCore(sc.robot.start)), progress_("run: frame", total_frames) {}
 
   void Process(TickEvent& ev);

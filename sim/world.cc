@@ -72,9 +72,21 @@ std::string Num(double v) {
   return s.str();
 }
 
+std::string Vec(const Eigen::Vector3d& v) {
+  // +0 for a zero, so no "-0" appears in the file.
+  return Num(v.x() + 0.0) + " " + Num(v.y() + 0.0) + " " + Num(v.z() + 0.0);
+}
+
+// A MuJoCo camera at `mount`: MuJoCo's camera x is OpenCV's, its y is OpenCV's -y
+// (MuJoCo cameras look along their -z with y up).
+std::string CameraXml(const char* name, const CameraMount& mount, const std::string& fovy) {
+  return std::string("      <camera name=\"") + name + "\" pos=\"" + Vec(mount.position_robot_m) +
+         "\" xyaxes=\"" + Vec(mount.R_robot_camera.col(0)) + " " + Vec(-mount.R_robot_camera.col(1)) +
+         "\" fovy=\"" + fovy + "\"/>\n";
+}
+
 std::string RobotWrapper(const std::string& scene_file, const WorldOptions& o) {
-  const std::string half_b = Num(0.5 * o.camera.baseline_m);
-  const std::string cam_h = Num(o.camera.height_m);
+  const StereoMount mount = StereoMountOf(o.camera);
   const std::string fovy = Num(o.camera.fovy_deg);
   std::ostringstream x;
   x << "<mujoco model=\"salsa_world\">\n"
@@ -86,11 +98,8 @@ std::string RobotWrapper(const std::string& scene_file, const WorldOptions& o) {
        " group=\"3\" contype=\"0\" conaffinity=\"0\" rgba=\"0.2 0.2 0.2 1\"/>\n"
     << "      <site name=\"robot_laser\" pos=\"0 0 " << Num(o.laser.height_m)
     << "\" size=\"0.01\" group=\"3\"/>\n"
-    // xyaxes: camera x = robot -y (right), camera y = up, so it looks along robot +x.
-    << "      <camera name=\"robot_camera_left\" pos=\"0 " << half_b << " " << cam_h
-    << "\" xyaxes=\"0 -1 0 0 0 1\" fovy=\"" << fovy << "\"/>\n"
-    << "      <camera name=\"robot_camera_right\" pos=\"0 -" << half_b << " " << cam_h
-    << "\" xyaxes=\"0 -1 0 0 0 1\" fovy=\"" << fovy << "\"/>\n"
+    << CameraXml("robot_camera_left", mount.left, fovy)
+    << CameraXml("robot_camera_right", mount.right, fovy)
     << "    </body>\n"
     << "  </worldbody>\n"
     << "</mujoco>\n";
@@ -298,6 +307,7 @@ Eigen::Matrix3d World::BodyRotationWorld(int body_id) const {
   return r;
 }
 CameraIntrinsics World::intrinsics() const { return impl_->options.camera.Intrinsics(); }
+StereoMount World::camera_mount() const { return StereoMountOf(impl_->options.camera); }
 const WorldOptions& World::options() const { return impl_->options; }
 const RendererInfo& World::renderer() const { return impl_->egl.info(); }
 const std::vector<std::string>& World::warnings() const { return impl_->warnings; }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/camera_mount.h"
 #include "sim/camera_options.h"
 #include "sim/egl_context.h"
 #include "sim/frame.h"
@@ -114,6 +115,9 @@ class World {
                       std::string* what = nullptr) const;
 
   CameraIntrinsics intrinsics() const;
+  // Where the cameras "robot_camera_left"/"robot_camera_right" sit on the
+  // robot: StereoMountOf(options().camera), the mount the MJCF was written from.
+  StereoMount camera_mount() const;
   const WorldOptions& options() const;
   const RendererInfo& renderer() const;
   // Non-fatal problems found while loading, e.g. "scene has no feature_ body".
