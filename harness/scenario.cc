@@ -75,8 +75,7 @@ void BindThresholds(YamlSection& s, std::vector<Threshold>* out) {
       if (b.Has("min")) { b.Field("min", &v); t.min = v; }
       if (b.Has("max")) { b.Field("max", &v); t.max = v; }
       b.Finish();
-      if (!t.min && !t.max) s.Fail(mk, "needs min or max");
-      if (t.min && t.max && *t.min > *t.max) s.Fail(mk, "min is greater than max");
+      if (auto err = t.Validate()) s.Fail(mk, *err);
       out->push_back(t);
     }
   });

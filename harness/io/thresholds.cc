@@ -1,5 +1,6 @@
 #include "harness/io/thresholds.h"
 
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 
@@ -22,6 +23,12 @@ Failure MakeFailure(const std::string& metric, double value, double bound, bool 
 
 }  // namespace
 
+std::optional<std::string> Threshold::Validate() const {
+  if (!min && !max) return "needs min or max";
+  if (min && max && *min > *max) return "min is greater than max";
+  return std::nullopt;
+}
+
 std::vector<Failure> CheckThresholds(const std::map<std::string, double>& metrics,
                                      const std::vector<Threshold>& thresholds) {
   std::vector<Failure> failures;
@@ -30,13 +37,7 @@ std::vector<Failure> CheckThresholds(const std::map<std::string, double>& metric
     if (it == metrics.end()) {
       throw std::invalid_argument("threshold on unknown metric '" + t.metric + "'");
     }
-    if (!t.min && !t.max) {
-      throw std::invalid_argument("threshold on '" + t.metric + "' has neither min nor max");
-    }
-    if (t.min && t.max && *t.min > *t.max) {
-      throw std::invalid_argument("threshold on '" + t.metric + "' has min " + Num(*t.min) +
-                                  " > max " + Num(*t.max));
-    }
+    assert(!t.Validate());
     const double v = it->second;
     if (std::isnan(v)) {  // one failure, on the max if there is one
       failures.push_back(t.max ? MakeFailure(t.metric, v, *t.max, true)

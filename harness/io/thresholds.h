@@ -14,6 +14,11 @@ struct Threshold {
   std::string metric;
   std::optional<double> min;
   std::optional<double> max;
+
+  // nullopt when the bounds make a threshold, else what is wrong with them:
+  // "needs min or max", "min is greater than max". The scenario loader checks
+  // this (and the metric's name) where it reads the file.
+  std::optional<std::string> Validate() const;
 };
 
 // One missed bound.
@@ -28,9 +33,9 @@ struct Failure {
 
 // The failures, in threshold order; empty when every bound holds. A NaN value
 // (an undefined metric) never passes: it fails once, against the max if there
-// is one. Numbers in messages are "%.4g". Throws std::invalid_argument naming
-// the metric when a threshold names a metric absent from `metrics`, has
-// neither bound, or has min > max.
+// is one. Numbers in messages are "%.4g". Every threshold must be valid
+// (Validate(), asserted). Throws std::invalid_argument naming the metric when a
+// threshold names a metric absent from `metrics`.
 std::vector<Failure> CheckThresholds(const std::map<std::string, double>& metrics,
                                      const std::vector<Threshold>& thresholds);
 

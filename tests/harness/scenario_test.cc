@@ -198,6 +198,12 @@ TEST(Scenario, ThresholdsNeedKnownMetrics) {
   EXPECT_NE(e.find("unknown metric"), std::string::npos) << e;
   EXPECT_NE(ErrorOf(std::string(kMinimal) + "thresholds:\n  ate_rmse_m: {maximum: 1}\n").find("maximum"),
             std::string::npos);
+  // The bounds are checked by Threshold::Validate, with the key in front.
+  const std::string crossed = ErrorOf(std::string(kMinimal) + "thresholds:\n  ate_rmse_m: {min: 2, max: 1}\n");
+  EXPECT_NE(crossed.find("thresholds.ate_rmse_m"), std::string::npos) << crossed;
+  EXPECT_NE(crossed.find("min is greater than max"), std::string::npos) << crossed;
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "thresholds:\n  ate_rmse_m: {}\n").find("needs min or max"),
+            std::string::npos);
 }
 
 TEST(Scenario, OverridesAreValidatedLikeTheFile) {

@@ -47,10 +47,12 @@ TEST(CheckThresholds, AnUnknownMetricIsAnErrorNamingIt) {
   }
 }
 
-TEST(CheckThresholds, AThresholdWithoutBoundsOrWithCrossedBoundsIsAnError) {
-  EXPECT_THROW(CheckThresholds(kMetrics, {{"ate_rmse_m", std::nullopt, std::nullopt}}),
-               std::invalid_argument);
-  EXPECT_THROW(CheckThresholds(kMetrics, {{"ate_rmse_m", 0.5, 0.1}}), std::invalid_argument);
+TEST(Threshold, NeedsABoundAndBoundsInOrder) {
+  EXPECT_EQ(Threshold({"ate_rmse_m", std::nullopt, std::nullopt}).Validate(), "needs min or max");
+  EXPECT_EQ(Threshold({"ate_rmse_m", 0.5, 0.1}).Validate(), "min is greater than max");
+  EXPECT_FALSE(Threshold({"ate_rmse_m", 0.1, 0.1}).Validate().has_value());
+  EXPECT_FALSE(Threshold({"ate_rmse_m", std::nullopt, 0.1}).Validate().has_value());
+  EXPECT_FALSE(Threshold({"ate_rmse_m", 0.1, std::nullopt}).Validate().has_value());
 }
 
 TEST(DescribeBound, SaysWhichSideIsAllowed) {
