@@ -21,28 +21,10 @@
 #include "harness/run_metrics.h"
 #include "harness/run_outputs.h"
 #include "harness/run_pipeline.h"
+#include "harness/run_report.h"
 #include "harness/world_loader.h"
 
 namespace salsa::harness {
-
-Report BuildReport(const Scenario& sc, const RunData& data, const RunScores& scores) {
-  Report r;
-  r.scenario = sc.name;
-  r.seed = sc.seed;
-  r.metrics = scores.metrics;
-  r.failures = CheckThresholds(r.metrics, sc.thresholds);
-  r.passed = r.failures.empty();
-  r.timing.wall_s = data.wall_s;
-  r.timing.simulated_s = data.t_s.empty() ? 0.0 : data.t_s.back();
-  r.timing.real_time_factor = r.metrics["real_time_factor"];
-  r.timing.threads = data.threads;
-  r.timing.stage_ms = {{"render", data.times.render_ms},
-                       {"detect", data.times.detect_ms},
-                       {"stereo", data.times.stereo_ms},
-                       {"ekf", data.times.ekf_ms},
-                       {"grid", data.times.grid_ms}};
-  return r;
-}
 
 nlohmann::ordered_json ReportJson(const Report& r, const Scenario& sc, const sim::World& world, bool timing) {
   ReportJsonOptions o;
@@ -102,7 +84,7 @@ int RunScenario(const CommonArgs& args) {
   out.Claim(out.path() / "index.html");
   WriteRunIndexHtml(out.path(), sc.thresholds);
 
-  std::printf("%s", FormatSummaryTable(report.metrics, sc.thresholds, KnownMetricNames()).c_str());
+  std::printf("%s", FormatSummaryTable(ThresholdValues(report), sc.thresholds, KnownMetricNames()).c_str());
   const auto& t = data.times;
   std::printf("\n%d frames, %d scans, %.1f s simulated in %.1f s (real-time factor %.2f)\n", t.frames, t.scans,
               report.timing.simulated_s, data.wall_s, report.timing.real_time_factor);

@@ -39,10 +39,15 @@ std::string OneLine(std::string s) {
 std::string MetricList() {
   std::size_t width = 0;
   for (const auto& m : h::KnownMetrics()) width = std::max(width, m.name.size());
+  for (const auto& m : h::TimingMetrics()) width = std::max(width, m.name.size());
+  const auto line = [&](const h::MetricInfo& m) {
+    return "\n  " + m.name + std::string(width + 2 - m.name.size(), ' ') + m.meaning;
+  };
   std::string s = "Metrics of report.json, for thresholds (nan, written null, when undefined for the run):";
-  for (const auto& m : h::KnownMetrics()) {
-    s += "\n  " + m.name + std::string(width + 2 - m.name.size(), ' ') + m.meaning;
-  }
+  for (const auto& m : h::KnownMetrics()) s += line(m);
+  s += "\nTiming of report.json a threshold may also name (`real_time_factor` alone is read as "
+       "`timing.real_time_factor`):";
+  for (const auto& m : h::TimingMetrics()) s += line(m);
   return s;
 }
 

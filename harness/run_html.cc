@@ -12,6 +12,7 @@
 #include "harness/errors.h"
 #include "harness/io/junit_writer.h"
 #include "harness/io/number_format.h"
+#include "harness/metrics/metric_names.h"
 #include "harness/output_dir.h"
 
 namespace salsa::harness {
@@ -168,7 +169,11 @@ std::string FormatRunIndexHtml(const fs::path& run_dir, const std::vector<Thresh
   if (!thresholds.empty()) {
     h += "<table>\n<tr><th>metric</th><th>value</th><th>bound</th><th>result</th></tr>\n";
     for (const auto& t : thresholds) {
-      const double v = metrics.contains(t.metric) ? JsonNumber(metrics[t.metric]) : std::nan("");
+      // A threshold on timing.<key> reads the report's timing.
+      const bool timing = t.metric.starts_with(kTimingMetricPrefix);
+      const ordered_json& from = timing ? report.value("timing", ordered_json::object()) : metrics;
+      const std::string key = timing ? t.metric.substr(kTimingMetricPrefix.size()) : t.metric;
+      const double v = from.contains(key) ? JsonNumber(from[key]) : std::nan("");
       const bool ok = failure_of(t.metric) == nullptr;
       h += fmt::format("<tr><td><code>{}</code></td><td class=\"num\">{}</td><td>{}</td><td class=\"{}\">{}</td></tr>\n",
                        HtmlEscape(t.metric), HtmlEscape(Num(v)), HtmlEscape(DescribeBound(t)), ok ? "ok" : "miss",

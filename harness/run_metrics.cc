@@ -80,8 +80,6 @@ RunScores ScoreRun(const sim::World& world, const slam::EkfSlam& ekf, const RunD
   } else {
     m["nees_pose_mean"] = m["nees_pose_in_bounds_frac"] = std::nan("");
   }
-  const double simulated_s = data.t_s.empty() ? 0.0 : data.t_s.back();
-  m["real_time_factor"] = data.wall_s > 0 ? simulated_s / data.wall_s : std::nan("");
   return s;
 }
 

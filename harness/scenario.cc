@@ -61,14 +61,14 @@ void BindPath(YamlSection& s, std::vector<sim::Waypoint>* path) {
 void BindThresholds(YamlSection& s, std::vector<Threshold>* out) {
   s.Custom("thresholds", [&](const YAML::Node& n, const std::string& key) {
     if (!n.IsMap()) s.Fail(key, "must map metric names to {max: v} or {min: v}, got " + Describe(n));
-    const auto& known = KnownMetricNames();
     for (const auto& kv : n) {
       const std::string metric = Printable(kv.first.Scalar());
       const std::string mk = key + "." + metric;
-      if (std::find(known.begin(), known.end(), metric) == known.end()) {
+      if (!IsKnownMetric(metric) && !IsTimingMetric(metric)) {
         s.Fail(mk, "unknown metric (see `salsa run --help` for the metric names)");
       }
-      Threshold t{metric, std::nullopt, std::nullopt};
+      // A timing metric's bare key (real_time_factor) is checked as timing.<key>.
+      Threshold t{ThresholdMetricName(metric), std::nullopt, std::nullopt};
       YamlSection b(kv.second, mk, s.file());
       if (!kv.second.IsMap()) s.Fail(mk, "must be {max: v} or {min: v}, got " + Describe(kv.second));
       double v = 0;

@@ -12,6 +12,7 @@
 #include "harness/io/csv_writer.h"
 #include "harness/io/junit_writer.h"
 #include "harness/io/number_format.h"
+#include "harness/io/report_json.h"
 #include "harness/metrics/metric_names.h"
 #include "harness/output_dir.h"
 #include "harness/sweep_figures.h"
@@ -68,24 +69,27 @@ void PrintSummary(const std::vector<VariantSummary>& variants) {
 }  // namespace
 
 std::string FormatTimingCsv(const std::vector<TrialResult>& results) {
-  std::string out = "id,index,wall_s,simulated_s,real_time_factor,threads\n";
+  // report.json's timing scalars (wall_s, simulated_s, real_time_factor), then threads.
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : TimingScalars(ReportTiming{})) keys.push_back(key);
+  keys.push_back("threads");
+  std::string out = "id,index";
+  for (const auto& k : keys) out += "," + k;
+  out += "\n";
   for (const auto& r : results) {
     if (!r.has_report) continue;
-    auto get = [&](const char* k) {
+    out += r.trial->id + "," + std::to_string(r.trial->index);
+    for (const auto& k : keys) {
       const auto it = r.timing.find(k);
-      return it == r.timing.end() ? std::string("nan") : FormatNumber(it->second);
-    };
-    out += r.trial->id + "," + std::to_string(r.trial->index) + "," + get("wall_s") + "," + get("simulated_s") +
-           "," + get("real_time_factor") + "," + get("threads") + "\n";
+      out += "," + (it == r.timing.end() ? std::string("nan") : FormatNumber(it->second));
+    }
+    out += "\n";
   }
   return out;
 }
 
 std::string FormatTrialsCsv(const SweepPlan& plan, const std::vector<TrialResult>& results) {
-  std::vector<std::string> metrics;
-  for (const auto& m : KnownMetricNames()) {
-    if (!IsTimingMetric(m)) metrics.push_back(m);
-  }
+  const std::vector<std::string>& metrics = KnownMetricNames();
   std::string out = "id,index,variant,scenario,seed,exit_code,status";
   for (const auto& m : metrics) out += "," + m;
   out += "\n";

@@ -1,8 +1,8 @@
 // `salsa sweep merge DIR`: the trials' results gathered into one place.
 //   trials.csv    one row per planned trial: id, index, variant, scenario,
 //                 seed, exit_code, status (passed / missed / failed / not_run),
-//                 then every metric of report.json (empty when not run) but
-//                 timing; deterministic bytes
+//                 then every metric of report.json (empty when not run);
+//                 deterministic bytes
 //   timing.csv    per trial with a report: wall_s, simulated_s, real_time_factor
 //                 (the only numbers that differ between two runs of a sweep)
 //   summary.json  per variant: trials, pass rate with its Wilson interval,

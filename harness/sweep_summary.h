@@ -13,8 +13,10 @@
 //   bounds of the mean of M pose NEES (3 dof): χ²(3M) quantiles / M. A tick
 //   where a run's covariance is singular (NEES inf: the exactly known start)
 //   is left out.
-// Timing metrics (real_time_factor) are left out: a summary is a pure function
-// of the trials' results, so the same sweep run anywhere gives the same bytes.
+// Timing is left out (report.json keeps it out of `metrics`; a real_time_factor
+// that an older report still has there is skipped): a summary is a pure
+// function of the trials' results, so the same sweep run anywhere gives the
+// same bytes.
 //
 // A gate's value is its statistic's point value; it holds when the value lies
 // within its bounds (NaN never does). `anees_pose.within_chi2_95` holds when

@@ -1,6 +1,5 @@
 #include "harness/io/report_json.h"
 
-#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <set>
@@ -19,18 +18,16 @@ ordered_json Number(double v, int digits) {
   return r;
 }
 
-bool Contains(const std::vector<std::string>& names, const std::string& name) {
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
 }  // namespace
+
+std::vector<std::pair<std::string, double>> TimingScalars(const ReportTiming& t) {
+  return {{"wall_s", t.wall_s}, {"simulated_s", t.simulated_s}, {"real_time_factor", t.real_time_factor}};
+}
 
 ordered_json ReportToJson(const Report& report, const ReportJsonOptions& o) {
   assert(o.significant_digits >= 1 && o.significant_digits <= 17);
   const int d = o.significant_digits;
-  const auto keep = [&](const std::string& metric) {
-    return o.include_timing || !Contains(o.timing_metrics, metric);
-  };
+  const auto keep = [&](const std::string& metric) { return o.include_timing || !metric.starts_with("timing."); };
 
   ordered_json j;
   j["scenario"] = report.scenario;
@@ -50,20 +47,18 @@ ordered_json ReportToJson(const Report& report, const ReportJsonOptions& o) {
   std::set<std::string> written;
   for (const std::string& name : o.metric_order) {
     const auto it = report.metrics.find(name);
-    if (it == report.metrics.end() || !keep(name) || !written.insert(name).second) continue;
+    if (it == report.metrics.end() || !written.insert(name).second) continue;
     metrics[name] = Number(it->second, d);
   }
   for (const auto& [name, value] : report.metrics) {
-    if (!keep(name) || written.count(name)) continue;
+    if (written.count(name)) continue;
     metrics[name] = Number(value, d);
   }
   j["metrics"] = std::move(metrics);
 
   if (o.include_timing) {
     ordered_json t;
-    t["wall_s"] = Number(report.timing.wall_s, d);
-    t["simulated_s"] = Number(report.timing.simulated_s, d);
-    t["real_time_factor"] = Number(report.timing.real_time_factor, d);
+    for (const auto& [key, value] : TimingScalars(report.timing)) t[key] = Number(value, d);
     t["stage_ms"] = ordered_json::object();
     for (const auto& [stage, ms] : report.timing.stage_ms) t["stage_ms"][stage] = Number(ms, d);
     if (report.timing.threads > 0) t["threads"] = report.timing.threads;

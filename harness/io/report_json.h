@@ -5,9 +5,10 @@
 // Keys in that fixed order (nlohmann::ordered_json); metrics in the caller's
 // order, then any others by name; stage_ms and seed_streams by name. Every
 // number rounded to `significant_digits` (RoundToSignificant), integral values
-// written as integers, NaN and infinities as null. Two runs of one scenario
-// and seed therefore give the same bytes except under `timing`, and
-// ReportJsonOptions::include_timing = false drops that part for comparing.
+// written as integers, NaN and infinities as null. Metrics are a pure function
+// of (scenario, seed): two runs of one scenario and seed give the same bytes
+// except under `timing` (and a failure on a timing value, `timing.<key>`), and
+// ReportJsonOptions::include_timing = false drops those for comparing.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "harness/io/thresholds.h"
@@ -28,6 +30,10 @@ struct ReportTiming {
   std::map<std::string, double> stage_ms;  // per stage: render, detect, stereo, ekf, grid
   int threads = 0;                         // the pipeline's threads (run --threads); 0: not recorded
 };
+
+// The scalars of `timing` by key, in report.json's order: wall_s, simulated_s,
+// real_time_factor. A threshold on `timing.<key>` is checked against these.
+std::vector<std::pair<std::string, double>> TimingScalars(const ReportTiming& timing);
 
 struct ReportProvenance {
   std::string version;                                // salsa version (git describe)
@@ -46,10 +52,8 @@ struct Report {
 };
 
 struct ReportJsonOptions {
-  bool include_timing = true;  // false: no `timing`, nor metrics/failures named in timing_metrics
+  bool include_timing = true;  // false: no `timing`, nor failures on `timing.<key>`
   int significant_digits = 6;  // for every number, [1, 17]
-  // Metrics that come from the wall clock, dropped with timing.
-  std::vector<std::string> timing_metrics = {"real_time_factor"};
   // Metric order in the file (typically KnownMetricNames()); unlisted metrics
   // follow by name.
   std::vector<std::string> metric_order;

@@ -116,9 +116,6 @@ const std::vector<MetricInfo>& KnownMetrics() {
        "mean pose NEES (normalised estimation error squared); 3 when consistent"},
       {"nees_pose_in_bounds_frac",
        "share of steps whose pose NEES is inside its 95 % chi-square bounds"},
-      // Timing.
-      {"real_time_factor",
-       "timing: simulated seconds per wall-clock second (varies between runs)"},
   };
   return kMetrics;
 }
@@ -143,19 +140,27 @@ bool MetricHigherIsBetter(std::string_view name) {
       "detection_recall", "features_per_frame", "stereo_range_within_2sigma_frac",
       "stereo_bearing_within_2sigma_frac", "map_occupied_precision", "map_occupied_recall",
       "smoothed_map_occupied_precision", "smoothed_map_occupied_recall",
-      "odometry_map_occupied_precision", "odometry_map_occupied_recall", "nees_pose_in_bounds_frac",
-      "real_time_factor"};
+      "odometry_map_occupied_precision", "odometry_map_occupied_recall", "nees_pose_in_bounds_frac"};
   return std::find(kHigher.begin(), kHigher.end(), name) != kHigher.end();
 }
 
-const std::vector<std::string>& TimingMetricNames() {
-  static const std::vector<std::string> kNames = {"real_time_factor"};
-  return kNames;
+const std::vector<MetricInfo>& TimingMetrics() {
+  static const std::vector<MetricInfo> kTiming = {
+      {"timing.real_time_factor", "simulated seconds per wall-clock second (varies between runs)"},
+  };
+  return kTiming;
 }
 
 bool IsTimingMetric(std::string_view name) {
-  const auto& names = TimingMetricNames();
-  return std::find(names.begin(), names.end(), name) != names.end();
+  for (const auto& m : TimingMetrics()) {
+    if (m.name == name || std::string_view(m.name).substr(kTimingMetricPrefix.size()) == name) return true;
+  }
+  return false;
+}
+
+std::string ThresholdMetricName(std::string_view name) {
+  const bool bare = IsTimingMetric(name) && !name.starts_with(kTimingMetricPrefix);
+  return bare ? std::string(kTimingMetricPrefix) + std::string(name) : std::string(name);
 }
 
 }  // namespace salsa::harness

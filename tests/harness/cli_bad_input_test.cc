@@ -169,6 +169,7 @@ TEST(CliUsage, RunHelpExplainsEveryMetricAndShowsNoEmptyDefaults) {
   EXPECT_EQ(r.out.find("=[]"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("ate_rmse_m"), std::string::npos);
   EXPECT_NE(r.out.find("RMS position error over the whole run"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("timing.real_time_factor"), std::string::npos) << r.out;
 }
 
 }  // namespace

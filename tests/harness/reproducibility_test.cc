@@ -21,11 +21,11 @@ std::string Slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-// report.json without the parts that come from the wall clock.
+// report.json without the part that comes from the wall clock: `timing`
+// (metrics are a pure function of scenario and seed, compared whole).
 std::string ReportWithoutTiming(const std::filesystem::path& p) {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(Slurp(p));
   j.erase("timing");
-  j["metrics"].erase("real_time_factor");
   return j.dump(2);
 }
 

@@ -206,6 +206,18 @@ TEST(Scenario, ThresholdsNeedKnownMetrics) {
             std::string::npos);
 }
 
+TEST(Scenario, AThresholdMayNameTheRealTimeFactorUnderTimingOrByItsOldName) {
+  const Scenario s = ParseScenario(std::string(kMinimal) +
+                                       "thresholds:\n  timing.real_time_factor: {min: 1}\n"
+                                       "  real_time_factor: {min: 0.5}\n",
+                                   "s.yaml");
+  ASSERT_EQ(s.thresholds.size(), 2u);
+  EXPECT_EQ(s.thresholds[0].metric, "timing.real_time_factor");
+  EXPECT_EQ(s.thresholds[1].metric, "timing.real_time_factor");  // the bare name, read as timing's
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "thresholds:\n  timing.wall_s: {max: 9}\n").find("unknown metric"),
+            std::string::npos);
+}
+
 TEST(Scenario, OverridesAreValidatedLikeTheFile) {
   const Scenario s = ParseScenario(kMinimal, "s.yaml",
                                    {ParseOverride("camera.width_px=320"), ParseOverride("robot.start.x_m=1.5"),

@@ -28,7 +28,7 @@ class SweepSummaryTest : public ::testing::Test {
       r.status = TrialStatus::kPassed;
       r.passed = true;
       r.metrics["ate_rmse_m"] = 0.01 * (t.index + 1);
-      r.metrics["real_time_factor"] = 3.0 + t.index;  // timing: never summarised
+      r.metrics["real_time_factor"] = 3.0 + t.index;  // timing in an older report: never summarised
       r.metrics["landmark_rmse_m"] = std::nan("");
       r.nees_pose = {INFINITY, 3.0, 3.0, 3.0};
       results_.push_back(r);

@@ -39,6 +39,17 @@ TEST(ReportToJson, KeysComeInTheDesignOrder) {
   EXPECT_EQ(j["timing"]["stage_ms"].dump(), R"({"ekf":0.25,"render":1.5})");
 }
 
+TEST(TimingScalars, AreTheTimingKeysInReportOrder) {
+  const auto j = ReportToJson(Sample());
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : j["timing"].items()) keys.push_back(k);
+  std::vector<std::string> scalars;
+  for (const auto& [k, v] : TimingScalars(Sample().timing)) scalars.push_back(k);
+  EXPECT_EQ(scalars, (std::vector<std::string>{"wall_s", "simulated_s", "real_time_factor"}));
+  EXPECT_EQ(std::vector<std::string>(keys.begin(), keys.begin() + 3), scalars);
+  EXPECT_EQ(j["timing"]["real_time_factor"].dump(), "4.86");
+}
+
 TEST(ReportToJson, RoundsNumbersWritesCountsAsIntegersAndUndefinedAsNull) {
   const auto j = ReportToJson(Sample());
   EXPECT_EQ(j["metrics"]["ate_rmse_m"].dump(), "0.123457");
@@ -62,9 +73,8 @@ TEST(FormatReportJson, WithoutTimingTwoRunsGiveTheSameBytes) {
   b.timing.wall_s = 99.0;
   b.timing.real_time_factor = 0.6;
   b.timing.stage_ms["render"] = 7.0;
-  a.metrics["real_time_factor"] = 4.86;
-  b.metrics["real_time_factor"] = 0.6;
-  b.failures.push_back(CheckThresholds(b.metrics, {{"real_time_factor", 1.0, std::nullopt}})[0]);
+  b.failures.push_back(CheckThresholds({{"timing.real_time_factor", 0.6}},
+                                       {{"timing.real_time_factor", 1.0, std::nullopt}})[0]);
   ReportJsonOptions no_timing;
   no_timing.include_timing = false;
   EXPECT_NE(FormatReportJson(a), FormatReportJson(b));

@@ -26,8 +26,8 @@ TEST(MetricMap, EveryNameItWritesIsAKnownMetric) {
   // What is known but not written here comes from elsewhere in the runner.
   for (const auto& name : KnownMetricNames()) {
     if (!m.count(name)) {
-      EXPECT_TRUE(name == "loop_closures" || name == "real_time_factor" ||
-                  name == "estimated_scale_error" || name == "estimated_heading_drift_rad_per_m")
+      EXPECT_TRUE(name == "loop_closures" || name == "estimated_scale_error" ||
+                  name == "estimated_heading_drift_rad_per_m")
           << name;
     }
   }

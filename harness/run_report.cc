@@ -1,0 +1,37 @@
+#include "harness/run_report.h"
+
+#include <cmath>
+
+#include "harness/metrics/metric_names.h"
+
+namespace salsa::harness {
+
+std::map<std::string, double> ThresholdValues(const Report& r) {
+  std::map<std::string, double> values = r.metrics;
+  for (const auto& [key, value] : TimingScalars(r.timing)) {
+    const std::string name = std::string(kTimingMetricPrefix) + key;
+    if (IsTimingMetric(name)) values[name] = value;
+  }
+  return values;
+}
+
+Report BuildReport(const Scenario& sc, const RunData& data, const RunScores& scores) {
+  Report r;
+  r.scenario = sc.name;
+  r.seed = sc.seed;
+  r.metrics = scores.metrics;
+  r.timing.wall_s = data.wall_s;
+  r.timing.simulated_s = data.t_s.empty() ? 0.0 : data.t_s.back();
+  r.timing.real_time_factor = data.wall_s > 0 ? r.timing.simulated_s / data.wall_s : std::nan("");
+  r.timing.threads = data.threads;
+  r.timing.stage_ms = {{"render", data.times.render_ms},
+                       {"detect", data.times.detect_ms},
+                       {"stereo", data.times.stereo_ms},
+                       {"ekf", data.times.ekf_ms},
+                       {"grid", data.times.grid_ms}};
+  r.failures = CheckThresholds(ThresholdValues(r), sc.thresholds);
+  r.passed = r.failures.empty();
+  return r;
+}
+
+}  // namespace salsa::harness

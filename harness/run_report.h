@@ -1,0 +1,25 @@
+// The Report of one `salsa run` (report.json, DESIGN.md): the run's metrics,
+// the scenario's thresholds checked against them and against the timing values
+// a threshold may name (timing.real_time_factor), and the timing.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "harness/io/report_json.h"
+#include "harness/run_data.h"
+#include "harness/run_metrics.h"
+#include "harness/scenario.h"
+
+namespace salsa::harness {
+
+// The values thresholds are checked against: every metric, and each timing
+// metric (TimingMetrics(), timing.<key>) from report.timing.
+std::map<std::string, double> ThresholdValues(const Report& report);
+
+// scores.metrics as the metrics; timing from data (real_time_factor = simulated
+// over wall seconds, NaN when no wall time passed); failures
+// CheckThresholds(ThresholdValues(report), scenario.thresholds).
+Report BuildReport(const Scenario& scenario, const RunData& data, const RunScores& scores);
+
+}  // namespace salsa::harness
