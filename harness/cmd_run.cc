@@ -17,7 +17,6 @@
 #include "harness/output_dir.h"
 #include "harness/output_manifest.h"
 #include "harness/pose_convert.h"
-#include "harness/provenance.h"
 #include "harness/run_metrics.h"
 #include "harness/run_outputs.h"
 #include "harness/run_pipeline.h"
@@ -25,15 +24,6 @@
 #include "harness/world_loader.h"
 
 namespace salsa::harness {
-
-nlohmann::ordered_json ReportJson(const Report& r, const Scenario& sc, const sim::World& world, bool timing) {
-  ReportJsonOptions o;
-  o.include_timing = timing;
-  o.metric_order = KnownMetricNames();
-  nlohmann::ordered_json j = ReportToJson(r, o);
-  j["provenance"] = ProvenanceJson(sc, world.renderer());
-  return j;
-}
 
 int RunScenario(const CommonArgs& args) {
   const Scenario sc = LoadScenario(args.scenario, args.overrides);
@@ -72,7 +62,7 @@ int RunScenario(const CommonArgs& args) {
                                     }});
   ThrowIfInterrupted();
   const RunScores scores = ScoreRun(world, ekf, data);
-  const Report report = BuildReport(sc, data, scores);
+  const Report report = BuildReport(sc, data, scores, world.renderer());
 
   // report.json (and index.html, read from it) last: a folder with a
   // report.json holds the whole run. A signal after that is too late to stop it.
@@ -80,7 +70,7 @@ int RunScenario(const CommonArgs& args) {
   ThrowIfInterrupted();
   out.WriteText("junit.xml", FormatJunitXml(sc.name, report.metrics, sc.thresholds, report.failures));
   ThrowIfInterrupted();
-  out.WriteJson("report.json", ReportJson(report, sc, world, true));
+  out.WriteJson("report.json", RunReportJson(report));
   out.Claim(out.path() / "index.html");
   WriteRunIndexHtml(out.path(), sc.thresholds);
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "harness/metrics/metric_names.h"
+#include "harness/provenance.h"
 
 namespace salsa::harness {
 
@@ -15,7 +16,8 @@ std::map<std::string, double> ThresholdValues(const Report& r) {
   return values;
 }
 
-Report BuildReport(const Scenario& sc, const RunData& data, const RunScores& scores) {
+Report BuildReport(const Scenario& sc, const RunData& data, const RunScores& scores,
+                   const sim::RendererInfo& renderer) {
   Report r;
   r.scenario = sc.name;
   r.seed = sc.seed;
@@ -31,7 +33,14 @@ Report BuildReport(const Scenario& sc, const RunData& data, const RunScores& sco
                        {"grid", data.times.grid_ms}};
   r.failures = CheckThresholds(ThresholdValues(r), sc.thresholds);
   r.passed = r.failures.empty();
+  r.provenance = ProvenanceJson(sc, renderer);
   return r;
+}
+
+nlohmann::ordered_json RunReportJson(const Report& report) {
+  ReportJsonOptions o;
+  o.metric_order = KnownMetricNames();
+  return ReportToJson(report, o);
 }
 
 }  // namespace salsa::harness

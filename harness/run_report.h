@@ -1,6 +1,6 @@
 // The Report of one `salsa run` (report.json, DESIGN.md): the run's metrics,
 // the scenario's thresholds checked against them and against the timing values
-// a threshold may name (timing.real_time_factor), and the timing.
+// a threshold may name (timing.real_time_factor), the timing and the provenance.
 #pragma once
 
 #include <map>
@@ -10,6 +10,7 @@
 #include "harness/run_data.h"
 #include "harness/run_metrics.h"
 #include "harness/scenario.h"
+#include "sim/egl_context.h"
 
 namespace salsa::harness {
 
@@ -19,7 +20,12 @@ std::map<std::string, double> ThresholdValues(const Report& report);
 
 // scores.metrics as the metrics; timing from data (real_time_factor = simulated
 // over wall seconds, NaN when no wall time passed); failures
-// CheckThresholds(ThresholdValues(report), scenario.thresholds).
-Report BuildReport(const Scenario& scenario, const RunData& data, const RunScores& scores);
+// CheckThresholds(ThresholdValues(report), scenario.thresholds); provenance
+// ProvenanceJson(scenario, renderer).
+Report BuildReport(const Scenario& scenario, const RunData& data, const RunScores& scores,
+                   const sim::RendererInfo& renderer);
+
+// report.json's document: ReportToJson with the metrics in KnownMetricNames() order.
+nlohmann::ordered_json RunReportJson(const Report& report);
 
 }  // namespace salsa::harness

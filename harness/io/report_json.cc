@@ -65,12 +65,7 @@ ordered_json ReportToJson(const Report& report, const ReportJsonOptions& o) {
     j["timing"] = std::move(t);
   }
 
-  ordered_json p;
-  p["version"] = report.provenance.version;
-  p["renderer"] = report.provenance.renderer;
-  p["seed_streams"] = ordered_json::object();
-  for (const auto& [stream, seed] : report.provenance.seed_streams) p["seed_streams"][stream] = seed;
-  j["provenance"] = std::move(p);
+  j["provenance"] = report.provenance;
   return j;
 }
 

@@ -1,13 +1,14 @@
 // report.json, the result of `salsa run` (DESIGN.md, "report.json"):
 //   { scenario, seed, passed, failures: [ {metric, value, bound} ],
 //     metrics: {...}, timing: {wall_s, simulated_s, real_time_factor, stage_ms: {...}, threads},
-//     provenance: {version, renderer, seed_streams: {...}} }
+//     provenance: {version, renderer: {egl_platform, ...}, seed, seed_streams: {...}} }
 // Keys in that fixed order (nlohmann::ordered_json); metrics in the caller's
-// order, then any others by name; stage_ms and seed_streams by name. Every
-// number rounded to `significant_digits` (RoundToSignificant), integral values
-// written as integers, NaN and infinities as null. Metrics are a pure function
-// of (scenario, seed): two runs of one scenario and seed give the same bytes
-// except under `timing` (and a failure on a timing value, `timing.<key>`), and
+// order, then any others by name; stage_ms by name; provenance as given. Every
+// number of failures, metrics and timing rounded to `significant_digits`
+// (RoundToSignificant), integral values written as integers, NaN and
+// infinities as null. Metrics are a pure function of (scenario, seed): two
+// runs of one scenario and seed give the same bytes except under `timing` (and
+// a failure on a timing value, `timing.<key>`), and
 // ReportJsonOptions::include_timing = false drops those for comparing.
 #pragma once
 
@@ -35,12 +36,6 @@ struct ReportTiming {
 // real_time_factor. A threshold on `timing.<key>` is checked against these.
 std::vector<std::pair<std::string, double>> TimingScalars(const ReportTiming& timing);
 
-struct ReportProvenance {
-  std::string version;                                // salsa version (git describe)
-  std::string renderer;                               // EGL vendor / device
-  std::map<std::string, std::uint64_t> seed_streams;  // noise source -> its seed
-};
-
 struct Report {
   std::string scenario;
   std::uint64_t seed = 0;
@@ -48,7 +43,9 @@ struct Report {
   std::vector<Failure> failures;          // CheckThresholds
   std::map<std::string, double> metrics;  // name -> value; NaN for undefined
   ReportTiming timing;
-  ReportProvenance provenance;
+  // What made the numbers, in the shape every command writes it
+  // (harness/provenance.h, ProvenanceJson); written as it is.
+  nlohmann::ordered_json provenance = nlohmann::ordered_json::object();
 };
 
 struct ReportJsonOptions {

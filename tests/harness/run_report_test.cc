@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "harness/metrics/metric_names.h"
+#include "harness/provenance.h"
 
 namespace salsa::harness {
 namespace {
@@ -20,6 +21,14 @@ RunData Data(double wall_s) {
   return d;
 }
 
+const sim::RendererInfo kRenderer{.egl_platform = "surfaceless_mesa",
+                                  .egl_device = "",
+                                  .egl_vendor = "Mesa Project",
+                                  .egl_version = "1.5",
+                                  .gl_vendor = "Mesa",
+                                  .gl_renderer = "llvmpipe",
+                                  .gl_version = "4.5"};
+
 Scenario WithThresholds(std::vector<Threshold> thresholds) {
   Scenario sc;
   sc.name = "unit";
@@ -31,14 +40,14 @@ Scenario WithThresholds(std::vector<Threshold> thresholds) {
 TEST(BuildReport, KeepsTheWallClockOutOfTheMetrics) {
   RunScores scores;
   scores.metrics = {{"ate_rmse_m", 0.05}};
-  const Report r = BuildReport(WithThresholds({}), Data(4.0), scores);
+  const Report r = BuildReport(WithThresholds({}), Data(4.0), scores, kRenderer);
   EXPECT_EQ(r.metrics, scores.metrics);
   EXPECT_DOUBLE_EQ(r.timing.simulated_s, 2.0);
   EXPECT_DOUBLE_EQ(r.timing.real_time_factor, 0.5);
   EXPECT_DOUBLE_EQ(r.timing.stage_ms.at("detect"), 12.5);
   EXPECT_EQ(r.timing.threads, 1);
   EXPECT_TRUE(r.passed);
-  EXPECT_TRUE(std::isnan(BuildReport(WithThresholds({}), Data(0.0), scores).timing.real_time_factor));
+  EXPECT_TRUE(std::isnan(BuildReport(WithThresholds({}), Data(0.0), scores, kRenderer).timing.real_time_factor));
 }
 
 TEST(BuildReport, ChecksATimingThresholdAgainstTheTiming) {
@@ -46,11 +55,30 @@ TEST(BuildReport, ChecksATimingThresholdAgainstTheTiming) {
   scores.metrics = {{"ate_rmse_m", 0.05}};
   const Report r = BuildReport(
       WithThresholds({{"ate_rmse_m", std::nullopt, 0.1}, {"timing.real_time_factor", 1.0, std::nullopt}}), Data(4.0),
-      scores);
+      scores, kRenderer);
   ASSERT_EQ(r.failures.size(), 1u);
   EXPECT_EQ(r.failures[0].metric, "timing.real_time_factor");
   EXPECT_DOUBLE_EQ(r.failures[0].value, 0.5);
   EXPECT_FALSE(r.passed);
+}
+
+// The shape every command writes (ProvenanceJson), and salsa run's report.json
+// keys in the design's order.
+TEST(BuildReport, FillsTheProvenanceEveryCommandWrites) {
+  const Scenario sc = WithThresholds({});
+  const Report r = BuildReport(sc, Data(4.0), RunScores{}, kRenderer);
+  EXPECT_EQ(r.provenance, ProvenanceJson(sc, kRenderer));
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : r.provenance.items()) keys.push_back(k);
+  EXPECT_EQ(keys, (std::vector<std::string>{"version", "renderer", "seed", "seed_streams"}));
+  EXPECT_EQ(r.provenance["renderer"]["egl_platform"], "surfaceless_mesa");
+  EXPECT_EQ(r.provenance["seed"], 3);
+  const auto j = RunReportJson(r);
+  keys.clear();
+  for (const auto& [k, v] : j.items()) keys.push_back(k);
+  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "seed", "passed", "failures", "metrics", "timing",
+                                            "provenance"}));
+  EXPECT_EQ(j["provenance"], r.provenance);
 }
 
 TEST(ThresholdValues, AreTheMetricsAndEveryTimingMetric) {

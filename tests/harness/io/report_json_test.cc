@@ -19,8 +19,10 @@ Report Sample() {
   r.failures = CheckThresholds(r.metrics, {{"ate_rmse_m", std::nullopt, 0.1}});
   r.timing = {.wall_s = 12.3456789, .simulated_s = 60, .real_time_factor = 4.86,
               .stage_ms = {{"render", 1.5}, {"ekf", 0.25}}};
-  r.provenance = {.version = "v0.1.0-3-gabc", .renderer = "NVIDIA / H100",
-                  .seed_streams = {{"odometry", 11}, {"laser", 12}}};
+  r.provenance = {{"version", "v0.1.0-3-gabc"},
+                  {"renderer", {{"egl_platform", "device:0"}, {"gl_renderer", "NVIDIA H100"}}},
+                  {"seed", 7},
+                  {"seed_streams", {{"odometry.rot1", "11"}, {"laser.range", "12"}}}};
   return r;
 }
 
@@ -35,7 +37,9 @@ TEST(ReportToJson, KeysComeInTheDesignOrder) {
   EXPECT_EQ(j["passed"], false);
   ASSERT_EQ(j["failures"].size(), 1u);
   EXPECT_EQ(j["failures"][0].dump(), R"({"metric":"ate_rmse_m","value":0.123457,"bound":0.1})");
-  EXPECT_EQ(j["provenance"]["seed_streams"].dump(), R"({"laser":12,"odometry":11})");
+  // The provenance as given (harness/provenance.h makes it), its key order kept.
+  EXPECT_EQ(j["provenance"].dump(), Sample().provenance.dump());
+  EXPECT_EQ(j["provenance"]["seed_streams"].dump(), R"({"odometry.rot1":"11","laser.range":"12"})");
   EXPECT_EQ(j["timing"]["stage_ms"].dump(), R"({"ekf":0.25,"render":1.5})");
 }
 
@@ -88,7 +92,7 @@ TEST(FormatReportJson, WithoutTimingTwoRunsGiveTheSameBytes) {
 TEST(FormatReportJson, ParsesBack) {
   const auto j = nlohmann::json::parse(FormatReportJson(Sample()));
   EXPECT_DOUBLE_EQ(j["metrics"]["final_position_error_m"].get<double>(), 0.05);
-  EXPECT_EQ(j["provenance"]["renderer"], "NVIDIA / H100");
+  EXPECT_EQ(j["provenance"]["renderer"]["gl_renderer"], "NVIDIA H100");
 }
 
 }  // namespace
