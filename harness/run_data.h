@@ -40,6 +40,9 @@ struct LoopClosureEvidence {
   LandmarkView first_view, closing_view;
 };
 
+// Milliseconds per stage summed over the run (report.json timing.stage_ms):
+// detect_ms adds up the detector's own StageTimings::total_ms, the others the
+// pipeline's clock around the simulator, the stereo matcher, the EKF and the grids.
 struct StageTimes {
   double render_ms = 0, detect_ms = 0, stereo_ms = 0, ekf_ms = 0, grid_ms = 0;
   int frames = 0, scans = 0, predicts = 0;

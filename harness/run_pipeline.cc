@@ -119,13 +119,12 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
   const geometry::Pose2 truth = ToCore(t.truth_pose);
   // The left image through the whole detector, then SIFT on the part of the
   // right image where the selected features' matches can lie.
-  auto t0 = Clock::now();
   const bool panel = std::find(data_.panel_frames.begin(), data_.panel_frames.end(), t.camera_frame) !=
                      data_.panel_frames.end();
   saliency::DetectionDebug debug;
   const saliency::DetectionResult detection = detector_.Detect(frame.left_bgr, panel ? &debug : nullptr);
-  data_.times.detect_ms += MsSince(t0);
-  t0 = Clock::now();
+  data_.times.detect_ms += detection.timings.total_ms;  // the detector's own clock
+  auto t0 = Clock::now();
   std::vector<cv::Rect> boxes;
   for (const auto& f : detection.features) boxes.push_back(f.bbox);
   const cv::Rect region = stereo::RightSearchRegion(boxes, frame.right_bgr.size(), sc_.stereo.max_disparity_px);

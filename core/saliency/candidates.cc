@@ -75,9 +75,11 @@ void SplitContours(const cv::Mat& cluster_mask, const std::vector<std::vector<cv
 
 }  // namespace
 
-Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options) {
+Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options, StageTimings* timings) {
   assert(!grey.empty() && grey.type() == CV_8UC1);
   assert(!options.Validate().has_value());
+  StageTimings local;
+  StageTimings& t = timings != nullptr ? *timings : local;
   Candidates out;
 
   auto t0 = Clock::now();
@@ -89,7 +91,7 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
     sift->detectAndCompute(grey, cv::noArray(), out.keypoints, out.descriptors);
   }
   if (out.descriptors.empty()) out.descriptors.create(0, 128, CV_32F);
-  out.sift_ms = MsSince(t0);
+  t.sift_ms = MsSince(t0);
 
   t0 = Clock::now();
   const double link_px = options.cluster_link_frac * grey.cols;
@@ -97,13 +99,13 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
                                          options.cluster_core_neighbours);
   out.num_clusters = static_cast<int>(clusters.size());
   out.cluster_mask = ClusterRegionMask(out.keypoints, clusters, options.hull_margin_px, grey.size());
-  out.clusters_ms = MsSince(t0);
+  t.clusters_ms = MsSince(t0);
 
   t0 = Clock::now();
   ContourRegions contours = FilledContours(grey, options);
   out.contour_mask = contours.mask;
   out.num_contours = contours.count;
-  out.contours_ms = MsSince(t0);
+  t.contours_ms = MsSince(t0);
 
   t0 = Clock::now();
   if (options.candidate_form == CandidateForm::kUnion) {
@@ -136,7 +138,7 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
     const int label = out.labels.at<int>(y, x);
     if (label > 0) out.regions[label - 1].keypoint_indices.push_back(static_cast<int>(i));
   }
-  out.components_ms = MsSince(t0);
+  t.components_ms = MsSince(t0);
   return out;
 }
 

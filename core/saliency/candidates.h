@@ -15,7 +15,9 @@ namespace salsa::saliency {
 // filled contours); the background candidate is every other pixel.
 // grey: CV_8UC1, not empty (asserted; FeatureDetector::Detect checks its input).
 // options must be valid. Images smaller than kMinSiftSide on a side get no keypoints.
-Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options);
+// timings (optional): fills sift_ms, clusters_ms, contours_ms, components_ms.
+Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options,
+                             StageTimings* timings = nullptr);
 
 inline constexpr int kMinSiftSide = 16;  // px; SIFT is not run on smaller images
 

@@ -31,7 +31,6 @@ struct Candidates {
   cv::Mat contour_mask;    // CV_8U image-sized; 255 on kept filled contours (Fig. 2b)
   int num_clusters = 0;    // keypoint clusters with >= min_cluster_keypoints
   int num_contours = 0;    // outer contours inside the area bounds
-  double sift_ms = 0.0, clusters_ms = 0.0, contours_ms = 0.0, components_ms = 0.0;
 };
 
 // One visual-feature candidate after selection (§4.2).
@@ -57,6 +56,11 @@ struct SalientFeature {
   int candidate_index = -1;            // into DetectionResult::candidates
 };
 
+// Wall-clock milliseconds per detector stage: the one carrier of the detector's
+// timings. Each stage function takes an optional StageTimings* and fills its
+// own fields (ComputeCandidates: sift..components; ComputeSaliencyMap:
+// hsv..saliency; SelectCandidates: selection); FeatureDetector::Detect passes
+// one through all three, adds total_ms and returns it in DetectionResult.
 struct StageTimings {
   double sift_ms = 0.0, clusters_ms = 0.0, contours_ms = 0.0, components_ms = 0.0;
   double hsv_ms = 0.0, uniformity_ms = 0.0, entropy_ms = 0.0, saliency_ms = 0.0;
@@ -69,7 +73,7 @@ struct DetectionResult {
   int num_keypoints = 0;                     // funnel: SIFT keypoints
   int num_candidates = 0;                    //         visual-feature candidates
   int num_selected = 0;                      //         selected features
-  StageTimings timings;                      // ms, wall clock
+  StageTimings timings;                      // ms, wall clock; filled by FeatureDetector::Detect
 };
 
 // The intermediate maps, filled only when Detect is given a DetectionDebug.

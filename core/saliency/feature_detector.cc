@@ -47,16 +47,11 @@ DetectionResult FeatureDetector::Detect(const cv::Mat& image, DetectionDebug* de
                                   std::to_string(image.channels()));
   }
 
-  Candidates candidates = ComputeCandidates(grey, options_);
   StageTimings timings;
-  timings.sift_ms = candidates.sift_ms;
-  timings.clusters_ms = candidates.clusters_ms;
-  timings.contours_ms = candidates.contours_ms;
-  timings.components_ms = candidates.components_ms;
+  Candidates candidates = ComputeCandidates(grey, options_, &timings);
   const cv::Mat saliency =
       ComputeSaliencyMap(bgr, candidates.feature_mask, options_, &timings, debug);
-  DetectionResult result = SelectCandidates(candidates, saliency, options_);
-  timings.selection_ms = result.timings.selection_ms;
+  DetectionResult result = SelectCandidates(candidates, saliency, options_, &timings);
   timings.total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   result.timings = timings;

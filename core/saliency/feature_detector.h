@@ -24,7 +24,8 @@ class FeatureDetector {
   // Throws std::invalid_argument for an empty image, another depth or another
   // channel count. Any size is accepted; small images simply give no features.
   // debug: when non-null, filled with the candidates and every intermediate map;
-  // when null nothing beyond the result is computed.
+  // when null nothing beyond the result is computed. result.timings holds every
+  // stage's wall-clock time and total_ms, the whole call.
   DetectionResult Detect(const cv::Mat& image, DetectionDebug* debug = nullptr) const;
 
   const DetectorOptions& options() const { return options_; }

@@ -56,7 +56,7 @@ std::vector<cv::Point> OuterContour(const cv::Mat& local_mask, cv::Point offset)
 }  // namespace
 
 DetectionResult SelectCandidates(const Candidates& candidates, const cv::Mat& saliency,
-                                 const DetectorOptions& options) {
+                                 const DetectorOptions& options, StageTimings* timings) {
   const auto t0 = std::chrono::steady_clock::now();
   if (saliency.size() != candidates.labels.size()) {
     throw std::invalid_argument("SelectCandidates: saliency map is " +
@@ -112,8 +112,10 @@ DetectionResult SelectCandidates(const Candidates& candidates, const cv::Mat& sa
     result.features.push_back(std::move(f));
   }
   result.num_selected = static_cast<int>(result.features.size());
-  result.timings.selection_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (timings != nullptr) {
+    timings->selection_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
   return result;
 }
 

@@ -17,9 +17,9 @@ namespace salsa::saliency {
 // saliency: image-sized, CV_32F in [0, 1] or CV_8U (read as value / 255) — the
 // paper's map or any other (the harness's baselines use the same rule on
 // OpenCV's saliency maps). Throws std::invalid_argument on another size or type.
-// Fills features, candidates, num_candidates, num_selected, num_keypoints and
-// timings.selection_ms; the other timings stay 0.
+// Fills features, candidates, num_candidates, num_selected and num_keypoints
+// (result.timings stays 0). timings (optional): fills selection_ms.
 DetectionResult SelectCandidates(const Candidates& candidates, const cv::Mat& saliency,
-                                 const DetectorOptions& options);
+                                 const DetectorOptions& options, StageTimings* timings = nullptr);
 
 }  // namespace salsa::saliency

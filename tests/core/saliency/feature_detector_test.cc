@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "core/saliency/candidates.h"
+#include "core/saliency/saliency_map.h"
+#include "core/saliency/selection.h"
 #include "tests/core/saliency/synthetic_scene.h"
 
 namespace salsa::saliency {
@@ -128,6 +130,30 @@ TEST(FeatureDetector, TimingsAreFilled) {
   const DetectionResult r = FeatureDetector(DetectorOptions{}).Detect(scene.bgr);
   EXPECT_GT(r.timings.sift_ms, 0.0);
   EXPECT_GT(r.timings.total_ms, r.timings.sift_ms);
+  const StageTimings& t = r.timings;
+  const double stages = t.sift_ms + t.clusters_ms + t.contours_ms + t.components_ms + t.hsv_ms + t.uniformity_ms +
+                        t.entropy_ms + t.saliency_ms + t.selection_ms;
+  EXPECT_GT(t.selection_ms, 0.0);
+  EXPECT_GT(t.saliency_ms, 0.0);
+  EXPECT_LE(stages, t.total_ms);
+}
+
+TEST(FeatureDetector, EachStageFillsOnlyTheTimingsItIsGiven) {
+  const testing::SyntheticScene scene = testing::MakeSyntheticRoom({320, 240});
+  cv::Mat grey;
+  cv::cvtColor(scene.bgr, grey, cv::COLOR_BGR2GRAY);
+  const DetectorOptions o;
+  StageTimings t;
+  const Candidates c = ComputeCandidates(grey, o, &t);
+  EXPECT_GT(t.sift_ms, 0.0);
+  EXPECT_EQ(t.hsv_ms, 0.0);
+  const cv::Mat map = ComputeSaliencyMap(scene.bgr, c.feature_mask, o, &t);
+  EXPECT_GT(t.hsv_ms, 0.0);
+  EXPECT_EQ(t.selection_ms, 0.0);
+  const DetectionResult r = SelectCandidates(c, map, o, &t);
+  EXPECT_GT(t.selection_ms, 0.0);
+  EXPECT_EQ(t.total_ms, 0.0);
+  EXPECT_EQ(r.timings.selection_ms, 0.0);  // only Detect fills the result's timings
 }
 
 TEST(FeatureDetector, SerialAndParallelGiveTheSameResult) {
