@@ -70,6 +70,26 @@ TEST_F(CameraTest, CameraPosesAreRectifiedAlongCameraX) {
   EXPECT_LT(f.T_world_left_camera.linear().col(1).dot(Eigen::Vector3d::UnitZ()), -0.999);  // image y = world down
 }
 
+TEST_F(CameraTest, TheCamerasRenderFromTheirMount) {
+  WorldOptions o;
+  o.camera.baseline_m = 0.3;
+  o.camera.height_m = 0.9;
+  World world = World::Load(WriteScene("mount", kBoxRoom), o);
+  const StereoMount mount = world.camera_mount();
+  EXPECT_DOUBLE_EQ(mount.baseline_m(), 0.3);
+  const Pose2D pose{-0.4, 0.6, -2.2};
+  world.SetRobotPose(pose);
+  const StereoFrame f = world.RenderStereo();
+  Eigen::Isometry3d T_world_robot = Eigen::Isometry3d::Identity();
+  T_world_robot.linear() = Eigen::AngleAxisd(pose.theta_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T_world_robot.translation() = Eigen::Vector3d(pose.x_m, pose.y_m, 0.0);
+  for (const auto& [cam, T_world_camera] :
+       {std::pair{mount.left, f.T_world_left_camera}, std::pair{mount.right, f.T_world_right_camera}}) {
+    EXPECT_TRUE((T_world_robot * cam.position_robot_m).isApprox(T_world_camera.translation(), 1e-12));
+    EXPECT_TRUE((T_world_robot.linear() * cam.R_robot_camera).isApprox(T_world_camera.linear(), 1e-12));
+  }
+}
+
 TEST_F(CameraTest, DisparityOfPosterCentreIsFocalTimesBaselineOverDepth) {
   World world = World::Load(WriteScene("disparity", kBoxRoom), WorldOptions{});
   const CameraIntrinsics k = world.intrinsics();
