@@ -1,13 +1,15 @@
 // report.json, the result of `salsa run` (DESIGN.md, "report.json"):
 //   { scenario, seed, passed, failures: [ {metric, value, bound} ],
 //     metrics: {...}, timing: {wall_s, simulated_s, real_time_factor, stage_ms: {...}, threads},
-//     provenance: {version, renderer, seed_streams: {...}} }
+//     provenance: {version, renderer: {egl_platform, ...}, seed, seed_streams: {...}} }
 // Keys in that fixed order (nlohmann::ordered_json); metrics in the caller's
-// order, then any others by name; stage_ms and seed_streams by name. Every
-// number rounded to `significant_digits` (RoundToSignificant), integral values
-// written as integers, NaN and infinities as null. Two runs of one scenario
-// and seed therefore give the same bytes except under `timing`, and
-// ReportJsonOptions::include_timing = false drops that part for comparing.
+// order, then any others by name; stage_ms by name; provenance as given. Every
+// number of failures, metrics and timing rounded to `significant_digits`
+// (RoundToSignificant), integral values written as integers, NaN and
+// infinities as null. Metrics are a pure function of (scenario, seed): two
+// runs of one scenario and seed give the same bytes except under `timing` (and
+// a failure on a timing value, `timing.<key>`), and
+// ReportJsonOptions::include_timing = false drops those for comparing.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +17,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "harness/io/thresholds.h"
@@ -29,11 +32,9 @@ struct ReportTiming {
   int threads = 0;                         // the pipeline's threads (run --threads); 0: not recorded
 };
 
-struct ReportProvenance {
-  std::string version;                                // salsa version (git describe)
-  std::string renderer;                               // EGL vendor / device
-  std::map<std::string, std::uint64_t> seed_streams;  // noise source -> its seed
-};
+// The scalars of `timing` by key, in report.json's order: wall_s, simulated_s,
+// real_time_factor. A threshold on `timing.<key>` is checked against these.
+std::vector<std::pair<std::string, double>> TimingScalars(const ReportTiming& timing);
 
 struct Report {
   std::string scenario;
@@ -42,14 +43,14 @@ struct Report {
   std::vector<Failure> failures;          // CheckThresholds
   std::map<std::string, double> metrics;  // name -> value; NaN for undefined
   ReportTiming timing;
-  ReportProvenance provenance;
+  // What made the numbers, in the shape every command writes it
+  // (harness/provenance.h, ProvenanceJson); written as it is.
+  nlohmann::ordered_json provenance = nlohmann::ordered_json::object();
 };
 
 struct ReportJsonOptions {
-  bool include_timing = true;  // false: no `timing`, nor metrics/failures named in timing_metrics
+  bool include_timing = true;  // false: no `timing`, nor failures on `timing.<key>`
   int significant_digits = 6;  // for every number, [1, 17]
-  // Metrics that come from the wall clock, dropped with timing.
-  std::vector<std::string> timing_metrics = {"real_time_factor"};
   // Metric order in the file (typically KnownMetricNames()); unlisted metrics
   // follow by name.
   std::vector<std::string> metric_order;

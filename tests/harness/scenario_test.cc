@@ -198,6 +198,24 @@ TEST(Scenario, ThresholdsNeedKnownMetrics) {
   EXPECT_NE(e.find("unknown metric"), std::string::npos) << e;
   EXPECT_NE(ErrorOf(std::string(kMinimal) + "thresholds:\n  ate_rmse_m: {maximum: 1}\n").find("maximum"),
             std::string::npos);
+  // The bounds are checked by Threshold::Validate, with the key in front.
+  const std::string crossed = ErrorOf(std::string(kMinimal) + "thresholds:\n  ate_rmse_m: {min: 2, max: 1}\n");
+  EXPECT_NE(crossed.find("thresholds.ate_rmse_m"), std::string::npos) << crossed;
+  EXPECT_NE(crossed.find("min is greater than max"), std::string::npos) << crossed;
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "thresholds:\n  ate_rmse_m: {}\n").find("needs min or max"),
+            std::string::npos);
+}
+
+TEST(Scenario, AThresholdMayNameTheRealTimeFactorUnderTimingOrByItsOldName) {
+  const Scenario s = ParseScenario(std::string(kMinimal) +
+                                       "thresholds:\n  timing.real_time_factor: {min: 1}\n"
+                                       "  real_time_factor: {min: 0.5}\n",
+                                   "s.yaml");
+  ASSERT_EQ(s.thresholds.size(), 2u);
+  EXPECT_EQ(s.thresholds[0].metric, "timing.real_time_factor");
+  EXPECT_EQ(s.thresholds[1].metric, "timing.real_time_factor");  // the bare name, read as timing's
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "thresholds:\n  timing.wall_s: {max: 9}\n").find("unknown metric"),
+            std::string::npos);
 }
 
 TEST(Scenario, OverridesAreValidatedLikeTheFile) {

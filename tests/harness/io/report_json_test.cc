@@ -19,8 +19,10 @@ Report Sample() {
   r.failures = CheckThresholds(r.metrics, {{"ate_rmse_m", std::nullopt, 0.1}});
   r.timing = {.wall_s = 12.3456789, .simulated_s = 60, .real_time_factor = 4.86,
               .stage_ms = {{"render", 1.5}, {"ekf", 0.25}}};
-  r.provenance = {.version = "v0.1.0-3-gabc", .renderer = "NVIDIA / H100",
-                  .seed_streams = {{"odometry", 11}, {"laser", 12}}};
+  r.provenance = {{"version", "v0.1.0-3-gabc"},
+                  {"renderer", {{"egl_platform", "device:0"}, {"gl_renderer", "NVIDIA H100"}}},
+                  {"seed", 7},
+                  {"seed_streams", {{"odometry.rot1", "11"}, {"laser.range", "12"}}}};
   return r;
 }
 
@@ -35,8 +37,21 @@ TEST(ReportToJson, KeysComeInTheDesignOrder) {
   EXPECT_EQ(j["passed"], false);
   ASSERT_EQ(j["failures"].size(), 1u);
   EXPECT_EQ(j["failures"][0].dump(), R"({"metric":"ate_rmse_m","value":0.123457,"bound":0.1})");
-  EXPECT_EQ(j["provenance"]["seed_streams"].dump(), R"({"laser":12,"odometry":11})");
+  // The provenance as given (harness/provenance.h makes it), its key order kept.
+  EXPECT_EQ(j["provenance"].dump(), Sample().provenance.dump());
+  EXPECT_EQ(j["provenance"]["seed_streams"].dump(), R"({"odometry.rot1":"11","laser.range":"12"})");
   EXPECT_EQ(j["timing"]["stage_ms"].dump(), R"({"ekf":0.25,"render":1.5})");
+}
+
+TEST(TimingScalars, AreTheTimingKeysInReportOrder) {
+  const auto j = ReportToJson(Sample());
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : j["timing"].items()) keys.push_back(k);
+  std::vector<std::string> scalars;
+  for (const auto& [k, v] : TimingScalars(Sample().timing)) scalars.push_back(k);
+  EXPECT_EQ(scalars, (std::vector<std::string>{"wall_s", "simulated_s", "real_time_factor"}));
+  EXPECT_EQ(std::vector<std::string>(keys.begin(), keys.begin() + 3), scalars);
+  EXPECT_EQ(j["timing"]["real_time_factor"].dump(), "4.86");
 }
 
 TEST(ReportToJson, RoundsNumbersWritesCountsAsIntegersAndUndefinedAsNull) {
@@ -62,9 +77,8 @@ TEST(FormatReportJson, WithoutTimingTwoRunsGiveTheSameBytes) {
   b.timing.wall_s = 99.0;
   b.timing.real_time_factor = 0.6;
   b.timing.stage_ms["render"] = 7.0;
-  a.metrics["real_time_factor"] = 4.86;
-  b.metrics["real_time_factor"] = 0.6;
-  b.failures.push_back(CheckThresholds(b.metrics, {{"real_time_factor", 1.0, std::nullopt}})[0]);
+  b.failures.push_back(CheckThresholds({{"timing.real_time_factor", 0.6}},
+                                       {{"timing.real_time_factor", 1.0, std::nullopt}})[0]);
   ReportJsonOptions no_timing;
   no_timing.include_timing = false;
   EXPECT_NE(FormatReportJson(a), FormatReportJson(b));
@@ -78,7 +92,7 @@ TEST(FormatReportJson, WithoutTimingTwoRunsGiveTheSameBytes) {
 TEST(FormatReportJson, ParsesBack) {
   const auto j = nlohmann::json::parse(FormatReportJson(Sample()));
   EXPECT_DOUBLE_EQ(j["metrics"]["final_position_error_m"].get<double>(), 0.05);
-  EXPECT_EQ(j["provenance"]["renderer"], "NVIDIA / H100");
+  EXPECT_EQ(j["provenance"]["renderer"]["gl_renderer"], "NVIDIA H100");
 }
 
 }  // namespace
