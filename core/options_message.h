@@ -25,24 +25,41 @@ struct Range {
   double lo, hi;
   bool lo_open = false, hi_open = false;
 };
-inline Range Closed(double lo, double hi) { return {lo, hi, false, false}; }
-inline Range OpenLow(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
+// [lo, hi]
+inline Range Closed(double lo, double hi) {
+  return {lo, hi, false, false};
+}
+// (lo, hi]
+inline Range OpenLow(double lo, double hi) {
+  return {lo, hi, true, false};
+}
+// [lo, hi)
+inline Range OpenHigh(double lo, double hi) {
+  return {lo, hi, false, true};
+}
+// (lo, hi)
+inline Range Open(double lo, double hi) {
+  return {lo, hi, true, true};
+}
 
 // nullopt when `value` is finite and inside `r`, else "<field> must be in [lo, hi] (got v)".
 template <typename T>
 std::optional<std::string> OutOfRange(const std::string& field, T value, Range r) {
   const double v = static_cast<double>(value);
-  const bool ok = std::isfinite(v) && (r.lo_open ? v > r.lo : v >= r.lo) && (r.hi_open ? v < r.hi : v <= r.hi);
+  const bool ok =
+      std::isfinite(v) && (r.lo_open ? v > r.lo : v >= r.lo) && (r.hi_open ? v < r.hi : v <= r.hi);
   if (ok) return std::nullopt;
   std::ostringstream rule;
   rule.precision(10);
-  rule << field << " must be in " << (r.lo_open ? "(" : "[") << r.lo << ", " << r.hi << (r.hi_open ? ")" : "]");
+  rule << field << " must be in " << (r.lo_open ? "(" : "[") << r.lo << ", " << r.hi
+       << (r.hi_open ? ")" : "]");
   return WithValue(rule.str(), value);
 }
 
 // The first message of `checks` (the first broken field in the order given),
 // nullopt when every check passed: Validate() { return FirstError({OutOfRange(...), ...}); }
-inline std::optional<std::string> FirstError(std::initializer_list<std::optional<std::string>> checks) {
+inline std::optional<std::string> FirstError(
+    std::initializer_list<std::optional<std::string>> checks) {
   for (const auto& e : checks) {
     if (e) return e;
   }

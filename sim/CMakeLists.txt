@@ -1,5 +1,6 @@
 # salsa_sim: MuJoCo world, EGL context, stereo camera, laser, drive, odometry,
-# ground truth. Includes core/geometry/ (header-only) and nothing else of core/.
+# ground truth. Includes core/geometry/ and core/options_message.h (header-only)
+# and nothing else of core/.
 
 # Debian's libmujoco-dev 2.2.2 CMake config lists /usr/include/libqhull_r/,
 # which the package does not install; CMake refuses a target with a missing

@@ -3,6 +3,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/options_message.h"
 #include "sim/camera_options.h"
 #include "sim/drive_options.h"
 #include "sim/laser_options.h"
@@ -10,22 +11,12 @@
 #include "sim/world.h"
 
 namespace salsa::sim {
-namespace {
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
-std::string Bad(const std::string& field, const std::string& rule, double value) {
-  return field + " must be " + rule + " (got " + Num(value) + ")";
-}
-
-bool Finite(double v) { return std::isfinite(v); }
-
-}  // namespace
+using core::Closed;
+using core::FirstError;
+using core::Open;
+using core::OpenLow;
+using core::OutOfRange;
 
 CameraIntrinsics StereoCameraOptions::Intrinsics() const {
   const double half_fovy = 0.5 * fovy_deg * std::numbers::pi / 180.0;
@@ -37,15 +28,12 @@ CameraIntrinsics StereoCameraOptions::Intrinsics() const {
 }
 
 std::optional<std::string> StereoCameraOptions::Validate() const {
-  if (width_px < 1 || width_px > 4096) return Bad("camera.width_px", "in [1, 4096]", width_px);
-  if (height_px < 1 || height_px > 4096) return Bad("camera.height_px", "in [1, 4096]", height_px);
-  if (!Finite(fovy_deg) || fovy_deg <= 1.0 || fovy_deg >= 179.0)
-    return Bad("camera.fovy_deg", "in (1, 179)", fovy_deg);
-  if (!Finite(baseline_m) || baseline_m <= 0.0 || baseline_m > 10.0)
-    return Bad("camera.baseline_m", "in (0, 10]", baseline_m);
-  if (!Finite(height_m) || height_m <= 0.0 || height_m > 10.0) return Bad("camera.height_m", "in (0, 10]", height_m);
-  if (!Finite(rate_hz) || rate_hz < 0.01 || rate_hz > 1000.0) return Bad("camera.rate_hz", "in [0.01, 1000]", rate_hz);
-  return std::nullopt;
+  return FirstError({OutOfRange("camera.width_px", width_px, Closed(1, 4096)),
+                     OutOfRange("camera.height_px", height_px, Closed(1, 4096)),
+                     OutOfRange("camera.fovy_deg", fovy_deg, Open(1, 179)),
+                     OutOfRange("camera.baseline_m", baseline_m, OpenLow(0, 10)),
+                     OutOfRange("camera.height_m", height_m, OpenLow(0, 10)),
+                     OutOfRange("camera.rate_hz", rate_hz, Closed(0.01, 1000))});
 }
 
 double LaserOptions::AngleMinRad() const {
@@ -62,16 +50,12 @@ double LaserOptions::AngleIncrementRad() const {
 }
 
 std::optional<std::string> LaserOptions::Validate() const {
-  if (beams < 1 || beams > 100000) return Bad("laser.beams", "in [1, 100000]", beams);
-  if (!Finite(fov_deg) || fov_deg <= 0.0 || fov_deg > 360.0)
-    return Bad("laser.fov_deg", "in (0, 360]", fov_deg);
-  if (!Finite(max_range_m) || max_range_m <= 0.0 || max_range_m > 1000.0)
-    return Bad("laser.max_range_m", "in (0, 1000]", max_range_m);
-  if (!Finite(range_noise_m) || range_noise_m < 0.0 || range_noise_m > 10.0)
-    return Bad("laser.range_noise_m", "in [0, 10]", range_noise_m);
-  if (!Finite(height_m) || height_m <= 0.0 || height_m > 10.0) return Bad("laser.height_m", "in (0, 10]", height_m);
-  if (!Finite(rate_hz) || rate_hz < 0.01 || rate_hz > 1000.0) return Bad("laser.rate_hz", "in [0.01, 1000]", rate_hz);
-  return std::nullopt;
+  return FirstError({OutOfRange("laser.beams", beams, Closed(1, 100000)),
+                     OutOfRange("laser.fov_deg", fov_deg, OpenLow(0, 360)),
+                     OutOfRange("laser.max_range_m", max_range_m, OpenLow(0, 1000)),
+                     OutOfRange("laser.range_noise_m", range_noise_m, Closed(0, 10)),
+                     OutOfRange("laser.height_m", height_m, OpenLow(0, 10)),
+                     OutOfRange("laser.rate_hz", rate_hz, Closed(0.01, 1000))});
 }
 
 bool OdometryOptions::IsNoiseFree() const {
@@ -80,26 +64,19 @@ bool OdometryOptions::IsNoiseFree() const {
 }
 
 std::optional<std::string> OdometryOptions::Validate() const {
-  const double* alphas[] = {&alpha1, &alpha2, &alpha3, &alpha4};
-  for (int i = 0; i < 4; ++i) {
-    if (!Finite(*alphas[i]) || *alphas[i] < 0.0 || *alphas[i] > 1.0)
-      return Bad("odometry.alpha" + std::to_string(i + 1), "in [0, 1]", *alphas[i]);
-  }
-  if (!Finite(scale_error) || scale_error <= -0.5 || scale_error >= 0.5)
-    return Bad("odometry.scale_error", "in (-0.5, 0.5)", scale_error);
-  if (!Finite(heading_drift_rad_per_m) || std::abs(heading_drift_rad_per_m) >= 1.0)
-    return Bad("odometry.heading_drift_rad_per_m", "in (-1, 1)", heading_drift_rad_per_m);
-  return std::nullopt;
+  return FirstError(
+      {OutOfRange("odometry.alpha1", alpha1, Closed(0, 1)),
+       OutOfRange("odometry.alpha2", alpha2, Closed(0, 1)),
+       OutOfRange("odometry.alpha3", alpha3, Closed(0, 1)),
+       OutOfRange("odometry.alpha4", alpha4, Closed(0, 1)),
+       OutOfRange("odometry.scale_error", scale_error, Open(-0.5, 0.5)),
+       OutOfRange("odometry.heading_drift_rad_per_m", heading_drift_rad_per_m, Open(-1, 1))});
 }
 
 std::optional<std::string> DriveOptions::Validate() const {
-  if (!Finite(speed_mps) || speed_mps < 0.001 || speed_mps > 10.0)
-    return Bad("drive.speed_mps", "in [0.001, 10]", speed_mps);
-  if (!Finite(turn_rate_dps) || turn_rate_dps < 0.1 || turn_rate_dps > 3600.0)
-    return Bad("drive.turn_rate_dps", "in [0.1, 3600]", turn_rate_dps);
-  if (!Finite(tick_hz) || tick_hz <= 0.0 || tick_hz > 10000.0)
-    return Bad("drive.tick_hz", "in (0, 10000]", tick_hz);
-  return std::nullopt;
+  return FirstError({OutOfRange("drive.speed_mps", speed_mps, Closed(0.001, 10)),
+                     OutOfRange("drive.turn_rate_dps", turn_rate_dps, Closed(0.1, 3600)),
+                     OutOfRange("drive.tick_hz", tick_hz, OpenLow(0, 10000))});
 }
 
 std::optional<long> TicksPerSample(double tick_hz, double rate_hz) {
@@ -119,8 +96,12 @@ std::optional<std::string> ValidateSensorRates(const DriveOptions& drive, double
   } sensors[] = {{"camera.rate_hz", camera_rate_hz}, {"laser.rate_hz", laser_rate_hz}};
   for (const auto& s : sensors) {
     if (!TicksPerSample(drive.tick_hz, s.rate)) {
-      return std::string(s.field) + " = " + Num(s.rate) + " does not divide drive.tick_hz = " +
-             Num(drive.tick_hz) + " into whole ticks";
+      std::ostringstream tick;
+      tick.precision(10);
+      tick << drive.tick_hz;
+      return core::WithValue(
+          std::string(s.field) + " must divide drive.tick_hz = " + tick.str() + " into whole ticks",
+          s.rate);
     }
   }
   return std::nullopt;

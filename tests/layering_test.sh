@@ -2,7 +2,7 @@
 # The layers may include only what is below them (docs/DESIGN.md, layout):
 #   core/          core/ only (pure: no simulator, no files, no YAML)
 #   assets/recipe/ assets/recipe/ only (the deterministic texture recipe)
-#   sim/           sim/, core/geometry/ and assets/recipe/
+#   sim/           sim/, core/geometry/, core/options_message.h and assets/recipe/
 #   harness/       anything of ours but tests/
 # Every `#include "..."` of ours in a layer's .h and .cc files is checked; a
 # violation prints file:line and the include, and the script exits 1.
@@ -27,7 +27,7 @@ check() {  # LAYER ALLOWED_REGEX
 }
 check core '^core/'
 check assets/recipe '^assets/recipe/'
-check sim '^(sim/|core/geometry/|assets/recipe/)'
+check sim '^(sim/|core/geometry/|core/options_message\.h$|assets/recipe/)'
 check harness '^(core|sim|harness|assets)/'
 if [[ $status -eq 0 ]]; then echo "layering: every include of core/, sim/, assets/recipe/ and harness/ is allowed"; fi
 exit $status

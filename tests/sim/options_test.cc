@@ -18,7 +18,9 @@ TEST(SimOptions, DefaultsAreValid) {
   EXPECT_EQ(OdometryOptions{}.Validate(), std::nullopt);
   EXPECT_EQ(DriveOptions{}.Validate(), std::nullopt);
   EXPECT_EQ(WorldOptions{}.Validate(), std::nullopt);
-  EXPECT_EQ(ValidateSensorRates(DriveOptions{}, StereoCameraOptions{}.rate_hz, LaserOptions{}.rate_hz), std::nullopt);
+  EXPECT_EQ(
+      ValidateSensorRates(DriveOptions{}, StereoCameraOptions{}.rate_hz, LaserOptions{}.rate_hz),
+      std::nullopt);
 }
 
 TEST(SimOptions, CameraValidationNamesTheBrokenField) {
@@ -88,9 +90,9 @@ TEST(SimOptions, SensorRatesMustDivideTheTickRate) {
   EXPECT_EQ(TicksPerSample(50, 7), std::nullopt);
   EXPECT_EQ(TicksPerSample(50, 100), std::nullopt);
   EXPECT_EQ(ValidateSensorRates(DriveOptions{}, 7, 10),
-            "camera.rate_hz = 7 does not divide drive.tick_hz = 50 into whole ticks");
+            "camera.rate_hz must divide drive.tick_hz = 50 into whole ticks (got 7)");
   EXPECT_EQ(ValidateSensorRates(DriveOptions{}, 5, 20),
-            "laser.rate_hz = 20 does not divide drive.tick_hz = 50 into whole ticks");
+            "laser.rate_hz must divide drive.tick_hz = 50 into whole ticks (got 20)");
 }
 
 TEST(SimOptions, LaserAnglesCoverTheFieldOfView) {
