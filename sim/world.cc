@@ -13,6 +13,7 @@
 
 #include "sim/errors.h"
 #include "sim/world_impl.h"
+#include "sim/xml_escape.h"
 
 namespace salsa::sim {
 namespace {
@@ -24,7 +25,9 @@ struct MujocoFatal : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-[[noreturn]] void ThrowMujocoError(const char* msg) { throw MujocoFatal(msg); }
+[[noreturn]] void ThrowMujocoError(const char* msg) {
+  throw MujocoFatal(msg);
+}
 
 // Turns MuJoCo's mju_error (which would exit the process) into an exception
 // for the scope of a call into MuJoCo. MuJoCo is built with unwind tables.
@@ -42,20 +45,8 @@ bool StartsWith(const char* s, const char* prefix) {
 }
 
 // "floor" itself (not "floor_lamp"); planes count as floor whatever their name.
-bool IsFloorName(const char* s) { return s && std::string_view(s) == "floor"; }
-
-std::string XmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
+bool IsFloorName(const char* s) {
+  return s && std::string_view(s) == "floor";
 }
 
 // MuJoCo's messages span lines; the CLI prints one.
@@ -81,8 +72,8 @@ std::string Vec(const Eigen::Vector3d& v) {
 // (MuJoCo cameras look along their -z with y up).
 std::string CameraXml(const char* name, const CameraMount& mount, const std::string& fovy) {
   return std::string("      <camera name=\"") + name + "\" pos=\"" + Vec(mount.position_robot_m) +
-         "\" xyaxes=\"" + Vec(mount.R_robot_camera.col(0)) + " " + Vec(-mount.R_robot_camera.col(1)) +
-         "\" fovy=\"" + fovy + "\"/>\n";
+         "\" xyaxes=\"" + Vec(mount.R_robot_camera.col(0)) + " " +
+         Vec(-mount.R_robot_camera.col(1)) + "\" fovy=\"" + fovy + "\"/>\n";
 }
 
 std::string RobotWrapper(const std::string& scene_file, const WorldOptions& o) {
@@ -99,8 +90,7 @@ std::string RobotWrapper(const std::string& scene_file, const WorldOptions& o) {
     << "      <site name=\"robot_laser\" pos=\"0 0 " << Num(o.laser.height_m)
     << "\" size=\"0.01\" group=\"3\"/>\n"
     << CameraXml("robot_camera_left", mount.left, fovy)
-    << CameraXml("robot_camera_right", mount.right, fovy)
-    << "    </body>\n"
+    << CameraXml("robot_camera_right", mount.right, fovy) << "    </body>\n"
     << "  </worldbody>\n"
     << "</mujoco>\n";
   return x.str();
@@ -172,7 +162,8 @@ World World::Load(const std::filesystem::path& scene_xml, const WorldOptions& op
   impl->cam_left = mj_name2id(m, mjOBJ_CAMERA, "robot_camera_left");
   impl->cam_right = mj_name2id(m, mjOBJ_CAMERA, "robot_camera_right");
   impl->laser_site = mj_name2id(m, mjOBJ_SITE, "robot_laser");
-  assert(impl->robot_body > 0 && impl->cam_left >= 0 && impl->cam_right >= 0 && impl->laser_site >= 0);
+  assert(impl->robot_body > 0 && impl->cam_left >= 0 && impl->cam_right >= 0 &&
+         impl->laser_site >= 0);
   impl->robot_mocap = m->body_mocapid[impl->robot_body];
   assert(impl->robot_mocap >= 0);
 
@@ -193,8 +184,8 @@ World World::Load(const std::filesystem::path& scene_xml, const WorldOptions& op
   // mjrContext's texture arrays hold 100 (although mjMAXTEXTURE says 1000); more overruns memory.
   constexpr int kMaxTextures = sizeof(mjrContext::texture) / sizeof(mjrContext::texture[0]);
   if (m->ntex > kMaxTextures) {
-    throw InputError(scene.string() + ": " + std::to_string(m->ntex) + " textures, MuJoCo 2.2.2 renders at most " +
-                     std::to_string(kMaxTextures));
+    throw InputError(scene.string() + ": " + std::to_string(m->ntex) +
+                     " textures, MuJoCo 2.2.2 renders at most " + std::to_string(kMaxTextures));
   }
   // Rendering: exact resolution, no multisampling (speed, determinism).
   m->vis.global.offwidth = options.camera.width_px;
@@ -215,7 +206,8 @@ World World::Load(const std::filesystem::path& scene_xml, const WorldOptions& op
   } catch (const MujocoFatal& e) {
     throw EnvironmentError(std::string("MuJoCo rendering context: ") + e.what());
   }
-  if (impl->con.offWidth != options.camera.width_px || impl->con.offHeight != options.camera.height_px) {
+  if (impl->con.offWidth != options.camera.width_px ||
+      impl->con.offHeight != options.camera.height_px) {
     throw EnvironmentError("off-screen buffer is " + std::to_string(impl->con.offWidth) + "x" +
                            std::to_string(impl->con.offHeight) + ", wanted " +
                            std::to_string(options.camera.width_px) + "x" +
@@ -236,11 +228,13 @@ World World::Load(const std::filesystem::path& scene_xml, const WorldOptions& op
     f.body_name = name;
     f.name = f.body_name.substr(std::string_view(kFeaturePrefix).size());
     f.body_id = b;
-    f.position_world = Eigen::Vector3d(impl->d->xpos[3 * b], impl->d->xpos[3 * b + 1], impl->d->xpos[3 * b + 2]);
+    f.position_world =
+        Eigen::Vector3d(impl->d->xpos[3 * b], impl->d->xpos[3 * b + 1], impl->d->xpos[3 * b + 2]);
     body_feature[b] = static_cast<int>(impl->features.size());
     impl->features.push_back(f);
   }
-  if (impl->features.empty()) impl->warnings.push_back(scene.string() + ": scene has no feature_ body");
+  if (impl->features.empty())
+    impl->warnings.push_back(scene.string() + ": scene has no feature_ body");
   impl->geom_class.assign(m->ngeom, kOther);
   std::vector<int> feature_geoms(impl->features.size(), 0);
   for (int g = 0; g < m->ngeom; ++g) {
@@ -268,7 +262,8 @@ World World::Load(const std::filesystem::path& scene_xml, const WorldOptions& op
   }
   for (std::size_t i = 0; i < impl->features.size(); ++i) {
     if (feature_geoms[i] == 0) {
-      impl->warnings.push_back(scene.string() + ": body '" + impl->features[i].body_name + "' has no geom");
+      impl->warnings.push_back(scene.string() + ": body '" + impl->features[i].body_name +
+                               "' has no geom");
     }
   }
   impl->BuildGeometry();
@@ -293,8 +288,12 @@ void World::SetRobotPose(const Pose2D& pose) {
   mj_camlight(w.m, w.d);
 }
 
-Pose2D World::robot_pose() const { return impl_->pose; }
-const std::vector<FeatureObject>& World::features() const { return impl_->features; }
+Pose2D World::robot_pose() const {
+  return impl_->pose;
+}
+const std::vector<FeatureObject>& World::features() const {
+  return impl_->features;
+}
 
 Eigen::Matrix3d World::BodyRotationWorld(int body_id) const {
   if (body_id < 0 || body_id >= impl_->m->nbody) {
@@ -306,11 +305,21 @@ Eigen::Matrix3d World::BodyRotationWorld(int body_id) const {
   r << x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8];
   return r;
 }
-CameraIntrinsics World::intrinsics() const { return impl_->options.camera.Intrinsics(); }
-StereoMount World::camera_mount() const { return StereoMountOf(impl_->options.camera); }
-const WorldOptions& World::options() const { return impl_->options; }
-const RendererInfo& World::renderer() const { return impl_->egl.info(); }
-const std::vector<std::string>& World::warnings() const { return impl_->warnings; }
+CameraIntrinsics World::intrinsics() const {
+  return impl_->options.camera.Intrinsics();
+}
+StereoMount World::camera_mount() const {
+  return StereoMountOf(impl_->options.camera);
+}
+const WorldOptions& World::options() const {
+  return impl_->options;
+}
+const RendererInfo& World::renderer() const {
+  return impl_->egl.info();
+}
+const std::vector<std::string>& World::warnings() const {
+  return impl_->warnings;
+}
 
 std::string World::GeomName(int geom_id) const {
   const char* n = mj_id2name(impl_->m, mjOBJ_GEOM, geom_id);
@@ -322,10 +331,13 @@ std::string World::BodyName(int body_id) const {
   return n ? n : "";
 }
 
-int World::GeomClass(int geom_id) const { return impl_->geom_class.at(geom_id); }
+int World::GeomClass(int geom_id) const {
+  return impl_->geom_class.at(geom_id);
+}
 
 bool World::HasFloor() const {
-  return std::find(impl_->geom_class.begin(), impl_->geom_class.end(), kFloor) != impl_->geom_class.end();
+  return std::find(impl_->geom_class.begin(), impl_->geom_class.end(), kFloor) !=
+         impl_->geom_class.end();
 }
 
 }  // namespace salsa::sim

@@ -4,28 +4,8 @@
 
 namespace salsa::harness {
 
-std::string XmlEscape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char ch : text) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(ch) < 0x20 && ch != '\t' && ch != '\n' && ch != '\r') {
-          out += '?';
-        } else {
-          out += ch;
-        }
-    }
-  }
-  return out;
-}
-
-std::string FormatJunitXml(const std::string& scenario, const std::map<std::string, double>& metrics,
+std::string FormatJunitXml(const std::string& scenario,
+                           const std::map<std::string, double>& metrics,
                            const std::vector<Threshold>& thresholds,
                            const std::vector<Failure>& failures) {
   const std::string name = XmlEscape(scenario);

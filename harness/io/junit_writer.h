@@ -16,15 +16,16 @@
 #include <vector>
 
 #include "harness/io/thresholds.h"
+#include "sim/xml_escape.h"
 
 namespace salsa::harness {
 
-// & < > " ' replaced by their entities; other control characters than tab,
-// newline and carriage return (not allowed in XML 1.0) replaced by '?'.
-std::string XmlEscape(std::string_view text);
+// The one XML escaper (sim/xml_escape.h), for the harness's writers.
+using sim::XmlEscape;
 
 // `failures` is CheckThresholds(metrics, thresholds).
-std::string FormatJunitXml(const std::string& scenario, const std::map<std::string, double>& metrics,
+std::string FormatJunitXml(const std::string& scenario,
+                           const std::map<std::string, double>& metrics,
                            const std::vector<Threshold>& thresholds,
                            const std::vector<Failure>& failures);
 
