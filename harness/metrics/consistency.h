@@ -17,9 +17,10 @@ struct NeesBounds {
 };
 
 struct ConsistencyMetrics {
-  double nees_pose_mean = 0.0;            // (1/N) * sum_i nees_i; 3 for a consistent filter
-  double nees_pose_in_bounds_frac = 0.0;  // #{i : lower <= nees_i <= upper} / N; ~0.95 if consistent
-  int samples = 0;                        // N
+  double nees_pose_mean = 0.0;  // (1/N) * sum_i nees_i; 3 for a consistent filter
+  double nees_pose_in_bounds_frac =
+      0.0;          // #{i : lower <= nees_i <= upper} / N; ~0.95 if consistent
+  int samples = 0;  // N
 };
 
 // NEES over one run, each step's slam::PoseNees (core/slam/consistency.h:

@@ -4,24 +4,28 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/options_message.h"
+
 namespace salsa::harness {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double Ratio(int num, int den) { return den > 0 ? static_cast<double>(num) / den : kNaN; }
+double Ratio(int num, int den) {
+  return den > 0 ? static_cast<double>(num) / den : kNaN;
+}
 
 }  // namespace
 
 std::optional<std::string> DetectionOptions::Validate() const {
   if (!(min_overlap_frac > 0.0 && min_overlap_frac <= 1.0)) {
-    return "min_overlap_frac must be in (0, 1], got " + std::to_string(min_overlap_frac);
+    return core::WithValue("min_overlap_frac must be in (0, 1]", min_overlap_frac);
   }
   if (!(min_area_px_vga >= 0.0)) {
-    return "min_area_px_vga must be >= 0, got " + std::to_string(min_area_px_vga);
+    return core::WithValue("min_area_px_vga must be >= 0", min_area_px_vga);
   }
   if (!(min_inside_frac >= 0.0 && min_inside_frac <= 1.0)) {
-    return "min_inside_frac must be in [0, 1], got " + std::to_string(min_inside_frac);
+    return core::WithValue("min_inside_frac must be in [0, 1]", min_inside_frac);
   }
   return std::nullopt;
 }
@@ -78,7 +82,8 @@ FrameDetection DetectionAccumulator::AddFrame(const std::vector<cv::Mat>& featur
   for (const auto& [object, pixels] : area) {
     const auto it = inside_frac.find(object);
     if (it == inside_frac.end()) {
-      throw std::invalid_argument("no inside fraction for visible object " + std::to_string(object));
+      throw std::invalid_argument("no inside fraction for visible object " +
+                                  std::to_string(object));
     }
     if (pixels >= min_area && it->second >= options_.min_inside_frac) {
       frame.eligible_objects.push_back(object);

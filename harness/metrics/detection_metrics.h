@@ -16,9 +16,11 @@
 namespace salsa::harness {
 
 struct DetectionOptions {
-  double min_overlap_frac = 0.5;      // a feature is true when this share of its pixels is on one object, (0, 1]
-  double min_area_px_vga = 1500.0;    // visible object area for recall at 640x480, pixels, >= 0; scaled by W*H/(640*480)
-  double min_inside_frac = 0.5;       // share of the object inside the image for recall, [0, 1]
+  double min_overlap_frac =
+      0.5;  // a feature is true when this share of its pixels is on one object, (0, 1]
+  double min_area_px_vga =
+      1500.0;  // visible object area for recall at 640x480, pixels, >= 0; scaled by W*H/(640*480)
+  double min_inside_frac = 0.5;  // share of the object inside the image for recall, [0, 1]
 
   // nullopt when valid, else a message naming the field and its value.
   std::optional<std::string> Validate() const;

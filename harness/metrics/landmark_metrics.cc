@@ -19,8 +19,8 @@ std::map<int, std::string> MajorityLabels(const std::vector<LabelledObservation>
     int best_votes = 0;
     // std::map iterates alphabetically, so a strict `>` keeps the first name on ties.
     for (const auto& [label, n] : tally) {
-      const bool beats_none = best != nullptr && n == best_votes && *best == kNoObject &&
-                              label != kNoObject;
+      const bool beats_none =
+          best != nullptr && n == best_votes && *best == kNoObject && label != kNoObject;
       if (n > best_votes || beats_none) {
         best = &label;
         best_votes = n;

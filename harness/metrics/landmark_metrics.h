@@ -33,7 +33,7 @@ struct EstimatedLandmark {
   double x_m = 0.0;
   double y_m = 0.0;
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();  // of (x_m, y_m)
-  std::string truth_object{kNoObject};                    // MajorityLabels, or kNoObject
+  std::string truth_object{kNoObject};                   // MajorityLabels, or kNoObject
 };
 
 struct LandmarkError {

@@ -4,9 +4,11 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 #include <utility>
 #include <vector>
-#include <opencv2/imgproc.hpp>
+
+#include "core/options_message.h"
 
 namespace salsa::harness {
 namespace {
@@ -59,7 +61,8 @@ struct WindowMoments {
 // Sums over the truth cells 8-connected to (row, col) without leaving the
 // (2w+1)^2 window centred on it; positions relative to (row, col).
 WindowMoments ConnectedMoments(const cv::Mat& truth, int row, int col, int w,
-                               std::vector<std::pair<int, int>>* stack, std::vector<uchar>* visited) {
+                               std::vector<std::pair<int, int>>* stack,
+                               std::vector<uchar>* visited) {
   const int side = 2 * w + 1;
   visited->assign(static_cast<size_t>(side) * side, 0);
   stack->clear();
@@ -100,8 +103,8 @@ cv::Mat OccupiedMask(const cv::Mat& ros_image) {
   return mask;
 }
 
-OccupancyMetrics ComputeOccupancyMetrics(const cv::Mat& built_occupied, const cv::Mat& truth_occupied,
-                                         int tolerance_cells) {
+OccupancyMetrics ComputeOccupancyMetrics(const cv::Mat& built_occupied,
+                                         const cv::Mat& truth_occupied, int tolerance_cells) {
   assert(built_occupied.type() == CV_8UC1 && truth_occupied.type() == CV_8UC1);
   assert(built_occupied.size() == truth_occupied.size());
   assert(tolerance_cells >= 0);
@@ -115,24 +118,23 @@ OccupancyMetrics ComputeOccupancyMetrics(const cv::Mat& built_occupied, const cv
   m.precision = m.built_occupied_cells > 0
                     ? static_cast<double>(true_positive) / m.built_occupied_cells
                     : kNaN;
-  m.recall = m.truth_occupied_cells > 0 ? static_cast<double>(recalled) / m.truth_occupied_cells
-                                        : kNaN;
+  m.recall =
+      m.truth_occupied_cells > 0 ? static_cast<double>(recalled) / m.truth_occupied_cells : kNaN;
   return m;
 }
 
 std::optional<std::string> DoubledWallOptions::Validate() const {
   if (min_offset_cells < 1) {
-    return "min_offset_cells must be >= 1, got " + std::to_string(min_offset_cells);
+    return core::WithValue("min_offset_cells must be >= 1", min_offset_cells);
   }
   if (max_offset_cells < min_offset_cells) {
-    return "max_offset_cells must be >= min_offset_cells, got " + std::to_string(max_offset_cells);
+    return core::WithValue("max_offset_cells must be >= min_offset_cells", max_offset_cells);
   }
   if (normal_window_radius_cells < 1) {
-    return "normal_window_radius_cells must be >= 1, got " +
-           std::to_string(normal_window_radius_cells);
+    return core::WithValue("normal_window_radius_cells must be >= 1", normal_window_radius_cells);
   }
   if (!(max_eigen_ratio >= 0.0 && max_eigen_ratio <= 1.0)) {
-    return "max_eigen_ratio must be in [0, 1], got " + std::to_string(max_eigen_ratio);
+    return core::WithValue("max_eigen_ratio must be in [0, 1]", max_eigen_ratio);
   }
   return std::nullopt;
 }

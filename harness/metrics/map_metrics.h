@@ -28,8 +28,8 @@ struct OccupancyMetrics {
   int truth_occupied_cells = 0;
 };
 
-OccupancyMetrics ComputeOccupancyMetrics(const cv::Mat& built_occupied, const cv::Mat& truth_occupied,
-                                         int tolerance_cells = 1);
+OccupancyMetrics ComputeOccupancyMetrics(const cv::Mat& built_occupied,
+                                         const cv::Mat& truth_occupied, int tolerance_cells = 1);
 
 // Doubled walls. A truth cell c is a *wall cell* when the truth cells
 // 8-connected to it inside the square window of radius

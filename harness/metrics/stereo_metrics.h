@@ -11,7 +11,7 @@ namespace salsa::harness {
 
 // One observation on a known feature object.
 struct StereoSample {
-  geometry::Pose2 robot_truth;                              // true robot pose at the frame
+  geometry::Pose2 robot_truth;                               // true robot pose at the frame
   Eigen::Vector2d object_world_m = Eigen::Vector2d::Zero();  // true object (x, y)
   double range_m = 0.0;                                      // measured, robot frame
   double bearing_rad = 0.0;                                  // measured, robot frame

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/geometry/angles.h"
+#include "core/options_message.h"
 
 namespace salsa::harness {
 namespace {
@@ -55,7 +56,8 @@ Pose2 AlignSe2(const std::vector<Pose2>& truth, const std::vector<Pose2>& estima
   }
   const double phi = std::atan2(cross, dot);
   const double c = std::cos(phi), s = std::sin(phi);
-  const Eigen::Vector2d t = mu_t - Eigen::Vector2d(c * mu_e.x() - s * mu_e.y(), s * mu_e.x() + c * mu_e.y());
+  const Eigen::Vector2d t =
+      mu_t - Eigen::Vector2d(c * mu_e.x() - s * mu_e.y(), s * mu_e.x() + c * mu_e.y());
   return {t.x(), t.y(), phi};
 }
 
@@ -81,7 +83,7 @@ double RpeTransPerMetre(const std::vector<Pose2>& truth, const std::vector<Pose2
   for (size_t i = 0; i < truth.size(); ++i) {
     // d is non-decreasing, so j(i) never moves backwards.
     j = std::max(j, i + 1);
-    while (j < truth.size() && d[j] - d[i] < window_m) ++j;
+    while (j < truth.size() && d[j] - d[i] < window_m - kRpeWindowTie_m) ++j;
     if (j >= truth.size()) break;
     const Pose2 q = truth[i].Inverse().Compose(truth[j]);
     const Pose2 p = estimate[i].Inverse().Compose(estimate[j]);
@@ -93,7 +95,7 @@ double RpeTransPerMetre(const std::vector<Pose2>& truth, const std::vector<Pose2
 }
 
 std::optional<std::string> TrajectoryMetricsOptions::Validate() const {
-  if (!(rpe_window_m > 0.0)) return "rpe_window_m must be > 0, got " + std::to_string(rpe_window_m);
+  if (!(rpe_window_m > 0.0)) return core::WithValue("rpe_window_m must be > 0", rpe_window_m);
   return std::nullopt;
 }
 

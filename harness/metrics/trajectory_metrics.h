@@ -35,12 +35,18 @@ Pose2 AlignSe2(const std::vector<Pose2>& truth, const std::vector<Pose2>& estima
 double AteAlignedRmse(const std::vector<Pose2>& truth, const std::vector<Pose2>& estimate);
 
 // Relative pose error per metre travelled. For every sample i, j(i) is the
-// first later sample with d[j] - d[i] >= window_m (d: TravelledDistance);
-// samples without one are skipped. With relative motions
+// first later sample with d[j] - d[i] >= window_m - kRpeWindowTie_m (d:
+// TravelledDistance); samples without one are skipped. With relative motions
 //   Q = truth[i]^-1 ∘ truth[j],  P = estimate[i]^-1 ∘ estimate[j],
 //   e_i = |translation(Q^-1 ∘ P)| / (d[j] - d[i]),
 //   rpe_trans_per_m = mean_i e_i   (metres of error per metre travelled).
 // NaN when no sample has a window.
+// A window short of window_m by less than this reaches it. Travelled distances
+// are sums of steps (a drive's ticks are all 8 mm long), so a window exactly
+// window_m long comes out a few ulps either side of it, and without the
+// tolerance the last bit of a sum would pick which sample closes the window.
+inline constexpr double kRpeWindowTie_m = 1e-9;
+
 double RpeTransPerMetre(const std::vector<Pose2>& truth, const std::vector<Pose2>& estimate,
                         double window_m = 1.0);
 
@@ -52,12 +58,13 @@ struct TrajectoryErrorSample {
 };
 
 struct TrajectoryMetrics {
-  double ate_rmse_m = 0.0;               // AteRmse
-  double ate_aligned_rmse_m = 0.0;       // AteAlignedRmse
-  double rpe_trans_per_m = 0.0;          // RpeTransPerMetre with rpe_window_m
-  double final_position_error_m = 0.0;   // |p_est[N-1] - p_truth[N-1]|
-  double final_heading_error_deg = 0.0;  // |WrapAngle(theta_est[N-1] - theta_truth[N-1])| in degrees
-  double max_position_error_m = 0.0;     // max_i |p_est[i] - p_truth[i]|
+  double ate_rmse_m = 0.0;              // AteRmse
+  double ate_aligned_rmse_m = 0.0;      // AteAlignedRmse
+  double rpe_trans_per_m = 0.0;         // RpeTransPerMetre with rpe_window_m
+  double final_position_error_m = 0.0;  // |p_est[N-1] - p_truth[N-1]|
+  double final_heading_error_deg =
+      0.0;                            // |WrapAngle(theta_est[N-1] - theta_truth[N-1])| in degrees
+  double max_position_error_m = 0.0;  // max_i |p_est[i] - p_truth[i]|
   std::vector<TrajectoryErrorSample> series;  // one per sample
 };
 

@@ -104,10 +104,28 @@ TEST(RpeTransPerMetre, ARotatedButSelfConsistentPathHasNoRpeAWrongHeadingHas) {
     est.push_back({0.1 * i * std::cos(a), 0.1 * i * std::sin(a), a});
   }
   EXPECT_NEAR(RpeTransPerMetre(truth, est, 1.0), 0.0, 1e-9);  // consistent in its own frame
-  std::vector<Pose2> bent = truth;                              // heading wrong, path right
+  std::vector<Pose2> bent = truth;                            // heading wrong, path right
   for (auto& p : bent) p.theta_rad = a;
   // Relative motion in the estimate's frame points a off the true direction.
   EXPECT_NEAR(RpeTransPerMetre(truth, bent, 1.0), 2.0 * std::sin(a / 2.0), 1e-9);
+}
+
+// Steps of exactly 8 mm make 1 m windows of 125 steps; rounding the positions
+// by a few ulps either way must not move a window's end by a step.
+TEST(RpeTransPerMetre, AWindowEndIsNotDecidedByTheLastBitsOfTheDistance) {
+  std::vector<Pose2> truth, jittered, est;
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> ulps(-4, 4);
+  for (int i = 0; i <= 400; ++i) {
+    const double x = 0.008 * i;
+    truth.push_back({x, 0.0, 0.0});
+    double xj = x;
+    for (int k = ulps(rng); k != 0; k += (k > 0 ? -1 : 1))
+      xj = std::nextafter(xj, k > 0 ? 1e9 : -1e9);
+    jittered.push_back({xj, 0.0, 0.0});
+    est.push_back({x, 0.001 * std::sin(0.37 * i), 0.0});  // a wobble: each window's error differs
+  }
+  EXPECT_NEAR(RpeTransPerMetre(truth, est, 1.0), RpeTransPerMetre(jittered, est, 1.0), 1e-12);
 }
 
 TEST(RpeTransPerMetre, IsNaNWhenThePathIsShorterThanTheWindow) {
