@@ -46,12 +46,16 @@ TEST(PathDriver, MovesAtConstantSpeedAndTurnRatePerTick) {
   const std::vector<Pose2D> poses = DriveTrajectory(start, path, o);
   const double dt = 1.0 / o.tick_hz;
   for (std::size_t k = 1; k < poses.size(); ++k) {
-    const double moved = std::hypot(poses[k].x_m - poses[k - 1].x_m, poses[k].y_m - poses[k - 1].y_m);
-    const double turned = std::abs(geometry::WrapAngle(poses[k].theta_rad - poses[k - 1].theta_rad));
+    const double moved =
+        std::hypot(poses[k].x_m - poses[k - 1].x_m, poses[k].y_m - poses[k - 1].y_m);
+    const double turned =
+        std::abs(geometry::WrapAngle(poses[k].theta_rad - poses[k - 1].theta_rad));
     EXPECT_LE(moved, o.speed_mps * dt + 1e-12);
     EXPECT_LE(turned, M_PI / 2 * dt + 1e-12);
     // Time is shared, never lost: each full tick moves or turns (or both) for 1/tick_hz.
-    if (k + 1 < poses.size()) EXPECT_NEAR(moved / o.speed_mps + turned / (M_PI / 2), dt, 1e-9) << k;
+    if (k + 1 < poses.size()) {
+      EXPECT_NEAR(moved / o.speed_mps + turned / (M_PI / 2), dt, 1e-9) << k;
+    }
   }
   // 4 m at 0.5 m/s plus three quarter turns at 90 deg/s: 8 s + 3 s = 11 s = 220 ticks.
   EXPECT_EQ(poses.size(), 221u);

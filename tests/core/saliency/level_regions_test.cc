@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <set>
 #include <opencv2/imgproc.hpp>
+#include <set>
 
 namespace salsa::saliency {
 namespace {
@@ -51,7 +51,7 @@ TEST(LabelLevelRegions, AgreesWithOpenCvComponentsPerLevelOnRandomData) {
   cv::resize(small, levels, {64, 48}, 0, 0, cv::INTER_NEAREST);
   cv::Mat noise(levels.size(), CV_8U);
   cv::randu(noise, 0, 3);
-  levels.setTo(0, noise == 0 & levels == 1);  // ragged borders
+  levels.setTo(0, (noise == 0) & (levels == 1));  // ragged borders
   const LevelRegions r = LabelLevelRegions(levels);
   int expected = 0;
   std::multiset<int> expected_areas;
@@ -95,11 +95,13 @@ TEST(LabelLevelRegions, QuantisingOnTheFlyEqualsLabellingTheLevelsImage) {
   cv::Mat levels(hue.size(), CV_8U);
   for (int r = 0; r < hue.rows; ++r)
     for (int c = 0; c < hue.cols; ++c)
-      levels.at<uchar>(r, c) = valid.at<uchar>(r, c) ? table[hue.at<uint16_t>(r, c)] : kExcludedLevel;
+      levels.at<uchar>(r, c) =
+          valid.at<uchar>(r, c) ? table[hue.at<uint16_t>(r, c)] : kExcludedLevel;
   const LevelRegions a = LabelLevelRegions(levels);
   const LevelRegions b = LabelLevelRegions(hue, table, valid);
   EXPECT_EQ(a.area_px, b.area_px);
-  EXPECT_EQ(cv::countNonZero(RegionLabelImage(a, hue.size()) != RegionLabelImage(b, hue.size())), 0);
+  EXPECT_EQ(cv::countNonZero(RegionLabelImage(a, hue.size()) != RegionLabelImage(b, hue.size())),
+            0);
 }
 
 }  // namespace
