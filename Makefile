@@ -7,7 +7,7 @@ SALSA ?= $(BUILD)/harness/salsa
 SCENARIO ?= scenes/three_rooms/loop.yaml
 OUT ?= runs/loop
 
-.PHONY: run test build deps configure bench clean apartments sanitize sanitize-build fuzz
+.PHONY: run test build deps configure bench clean apartments sanitize sanitize-build fuzz format
 
 run: build
 	$(SALSA) run $(SCENARIO) --out $(OUT)
@@ -64,3 +64,7 @@ bench: build
 
 clean:
 	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD)
+
+# Formats every tracked C++ file in place with .clang-format (the format test checks it).
+format: deps
+	git ls-files -z -- '*.cc' '*.h' | xargs -0 clang-format -i

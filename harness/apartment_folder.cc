@@ -33,7 +33,9 @@ double R(double v) {
   const double r = std::round(v * 1e6) / 1e6;
   return r == 0.0 ? 0.0 : r;
 }
-nlohmann::ordered_json R3(const std::array<double, 3>& a) { return {R(a[0]), R(a[1]), R(a[2])}; }
+nlohmann::ordered_json R3(const std::array<double, 3>& a) {
+  return {R(a[0]), R(a[1]), R(a[2])};
+}
 
 }  // namespace
 
@@ -45,30 +47,37 @@ std::string ApartmentSet(std::uint64_t seed) {
 
 namespace {
 
-std::string Num(double v) { return fmt::format("{:.3f}", v); }
+std::string Num(double v) {
+  return fmt::format("{:.3f}", v);
+}
 
 std::string Scenario(const ap::Apartment& a, bool reverse, const std::string& scene_hash) {
   std::vector<sim::Waypoint> path = a.path;
   if (reverse) {
-    // The same loop the other way: back through the waypoints before the start, then the start and the nudge.
-    const std::size_t loop_end = path.size() >= 2 ? path.size() - 2 : 0;  // index of the start (last before nudge)
+    // The same loop the other way: back through the waypoints before the start, then the start and
+    // the nudge.
+    const std::size_t loop_end =
+        path.size() >= 2 ? path.size() - 2 : 0;  // index of the start (last before nudge)
     std::vector<sim::Waypoint> rev;
     for (std::size_t i = loop_end; i-- > 0;) rev.push_back(path[i]);
     for (std::size_t i = loop_end; i < path.size(); ++i) rev.push_back(path[i]);
     path = rev;
   }
   std::string y = fmt::format(
-      "# A generated apartment's loop{} (salsa generate --seed {}): every room, back to the start, facing\n"
-      "# the first features again so the loop can close. Thresholds as scenes/three_rooms/loop.yaml.\n",
+      "# A generated apartment's loop{} (salsa generate --seed {}): every room, back to the start, "
+      "facing\n"
+      "# the first features again so the loop can close. Thresholds as "
+      "scenes/three_rooms/loop.yaml.\n",
       reverse ? ", driven the other way round" : "", a.options.seed);
-  // The scene's own hash, so the scenario file (whose hash names a sweep's trials) changes with the scene.
+  // The scene's own hash, so the scenario file (whose hash names a sweep's trials) changes with the
+  // scene.
   y += "# scene.xml and assets/ content hash: " + scene_hash + "\n";
   y += "scene: scene.xml\nseed: 1\n";
-  y += fmt::format("description: Generated apartment {} ({} rooms, {} x {} m), loop {} m{}.\n", a.options.seed,
-                   a.layout.rooms.size(), Num(a.layout.width_m), Num(a.layout.height_m), Num(a.path_length_m),
-                   reverse ? " reversed" : "");
-  y += fmt::format("robot:\n  start: {{x_m: {}, y_m: {}, heading_deg: {}}}\npath:\n", Num(a.start.x_m),
-                   Num(a.start.y_m), Num(geometry::RadToDeg(a.start.theta_rad)));
+  y += fmt::format("description: Generated apartment {} ({} rooms, {} x {} m), loop {} m{}.\n",
+                   a.options.seed, a.layout.rooms.size(), Num(a.layout.width_m),
+                   Num(a.layout.height_m), Num(a.path_length_m), reverse ? " reversed" : "");
+  y += fmt::format("robot:\n  start: {{x_m: {}, y_m: {}, heading_deg: {}}}\npath:\n",
+                   Num(a.start.x_m), Num(a.start.y_m), Num(geometry::RadToDeg(a.start.theta_rad)));
   for (const auto& w : path) y += fmt::format("  - [{}, {}]\n", Num(w.x_m), Num(w.y_m));
   y += "thresholds:\n"
        "  final_position_error_m: {max: 0.05}\n"
@@ -78,7 +87,9 @@ std::string Scenario(const ap::Apartment& a, bool reverse, const std::string& sc
   return y;
 }
 
-nlohmann::ordered_json BoxJson(const ap::Box& b) { return {{"lo", R3(b.lo)}, {"hi", R3(b.hi)}}; }
+nlohmann::ordered_json BoxJson(const ap::Box& b) {
+  return {{"lo", R3(b.lo)}, {"hi", R3(b.hi)}};
+}
 
 nlohmann::ordered_json ImageJson(int index, const fs::path& root) {
   const ap::PoolImage& p = ap::ImagePool()[index];
@@ -96,7 +107,8 @@ nlohmann::ordered_json GenerateJson(const ap::Apartment& a) {
   j["generator"] = {{"name", "salsa generate"}, {"version", ap::kGeneratorVersion}};
   j["seed"] = o.seed;
   j["set"] = ApartmentSet(o.seed);
-  nlohmann::ordered_json opts = {{"rooms", o.rooms}, {"width_m", R(o.width_m)}, {"height_m", R(o.height_m)}};
+  nlohmann::ordered_json opts = {
+      {"rooms", o.rooms}, {"width_m", R(o.width_m)}, {"height_m", R(o.height_m)}};
   // Every option's effective value, in GenerateOptionTable()'s order.
   opts["size_min_m"] = R(o.size_min_m), opts["size_max_m"] = R(o.size_max_m);
   opts["door_min_m"] = R(o.door_min_m), opts["door_max_m"] = R(o.door_max_m);
@@ -112,15 +124,17 @@ nlohmann::ordered_json GenerateJson(const ap::Apartment& a) {
   opts["max_attempts"] = o.max_attempts;
   opts["image_root"] = o.image_root;
   j["options"] = opts;
-  j["draw"] = {{"attempt", a.attempt}, {"sub_seed", std::to_string(a.sub_seed)}, {"rejected", a.rejections}};
+  j["draw"] = {
+      {"attempt", a.attempt}, {"sub_seed", std::to_string(a.sub_seed)}, {"rejected", a.rejections}};
   j["size_m"] = {R(a.layout.width_m), R(a.layout.height_m)};
   auto& rooms = j["rooms"] = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < a.layout.rooms.size(); ++i) {
     const auto& r = a.layout.rooms[i];
-    rooms.push_back({{"name", r.name},
-                     {"role", a.room_roles[i]},
-                     {"cell", {R(r.cell.x0), R(r.cell.y0), R(r.cell.x1), R(r.cell.y1)}},
-                     {"interior", {R(r.interior.x0), R(r.interior.y0), R(r.interior.x1), R(r.interior.y1)}}});
+    rooms.push_back(
+        {{"name", r.name},
+         {"role", a.room_roles[i]},
+         {"cell", {R(r.cell.x0), R(r.cell.y0), R(r.cell.x1), R(r.cell.y1)}},
+         {"interior", {R(r.interior.x0), R(r.interior.y0), R(r.interior.x1), R(r.interior.y1)}}});
   }
   auto& doors = j["doors"] = nlohmann::ordered_json::array();
   for (const auto& d : a.layout.doors) {
@@ -134,10 +148,14 @@ nlohmann::ordered_json GenerateJson(const ap::Apartment& a) {
   for (const auto& [p, q] : a.layout.adjacency) adjacent.push_back({p, q});
   j["room_graph"] = {{"adjacent", adjacent}, {"cycle", a.cycle}, {"tour", a.tour}};
   auto& walls = j["walls"] = nlohmann::ordered_json::array();
-  for (const auto& w : a.layout.walls) walls.push_back({{"name", w.name}, {"room", w.room}, {"box", BoxJson(w.box)}});
+  for (const auto& w : a.layout.walls)
+    walls.push_back({{"name", w.name}, {"room", w.room}, {"box", BoxJson(w.box)}});
   auto& lights = j["lights"] = nlohmann::ordered_json::array();
   for (const auto& l : a.lights) {
-    lights.push_back({{"dir", R3(l.dir)}, {"intensity", R(l.intensity)}, {"kelvin", R(l.kelvin)}, {"diffuse", R3(l.diffuse)}});
+    lights.push_back({{"dir", R3(l.dir)},
+                      {"intensity", R(l.intensity)},
+                      {"kelvin", R(l.kelvin)},
+                      {"diffuse", R3(l.diffuse)}});
   }
   j["headlight"] = {{"ambient", R(a.head_ambient)}, {"diffuse", R(a.head_diffuse)}};
   j["bounce_light"] = R(a.bounce);
@@ -145,12 +163,16 @@ nlohmann::ordered_json GenerateJson(const ap::Apartment& a) {
   auto& objects = j["objects"] = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < a.objects.size(); ++i) {
     const ap::Object& ob = a.objects[i];
-    nlohmann::ordered_json x = {{"name", ob.name}, {"kind", ob.kind}, {"feature", ob.feature}, {"room", ob.room}};
-    x["pos"] = ob.feature ? R3(ob.pos) : R3({ob.bounds.Centre(0), ob.bounds.Centre(1), ob.bounds.Centre(2)});
-    x["facing_deg"] = ob.facing[0] == 0 && ob.facing[1] == 0
-                          ? nlohmann::ordered_json(nullptr)
-                          : nlohmann::ordered_json(R(geometry::RadToDeg(std::atan2(ob.facing[1], ob.facing[0]))));
-    x["size_m"] = R3({ob.bounds.hi[0] - ob.bounds.lo[0], ob.bounds.hi[1] - ob.bounds.lo[1], ob.bounds.hi[2] - ob.bounds.lo[2]});
+    nlohmann::ordered_json x = {
+        {"name", ob.name}, {"kind", ob.kind}, {"feature", ob.feature}, {"room", ob.room}};
+    x["pos"] = ob.feature ? R3(ob.pos)
+                          : R3({ob.bounds.Centre(0), ob.bounds.Centre(1), ob.bounds.Centre(2)});
+    x["facing_deg"] =
+        ob.facing[0] == 0 && ob.facing[1] == 0
+            ? nlohmann::ordered_json(nullptr)
+            : nlohmann::ordered_json(R(geometry::RadToDeg(std::atan2(ob.facing[1], ob.facing[0]))));
+    x["size_m"] = R3({ob.bounds.hi[0] - ob.bounds.lo[0], ob.bounds.hi[1] - ob.bounds.lo[1],
+                      ob.bounds.hi[2] - ob.bounds.lo[2]});
     x["bounds"] = BoxJson(ob.bounds);
     if (!ob.texture.empty()) x["texture"] = "assets/" + ob.texture + ".png";
     if (ob.image >= 0) {
@@ -158,27 +180,34 @@ nlohmann::ordered_json GenerateJson(const ap::Apartment& a) {
       x["print_m"] = {R(ob.width_m), R(ob.height_m)};
     }
     if (ob.kind == "fridge") {
-      x["image"] = {{"id", "recipe/fridge_front"}, {"kind", "recipe"}, {"package", ""}, {"licence", "project"}};
+      x["image"] = {{"id", "recipe/fridge_front"},
+                    {"kind", "recipe"},
+                    {"package", ""},
+                    {"licence", "project"}};
       auto& mags = x["magnets"] = nlohmann::ordered_json::array();
       for (int m : ob.magnet_images) mags.push_back(ImageJson(m, root));
     }
     if (ob.feature) {
       const auto& v = a.visibility[i];
       x["visible_frames"] = v.frames;
-      x["best_view"] = {R(v.best_view.x_m), R(v.best_view.y_m), R(geometry::RadToDeg(v.best_view.theta_rad))};
+      x["best_view"] = {R(v.best_view.x_m), R(v.best_view.y_m),
+                        R(geometry::RadToDeg(v.best_view.theta_rad))};
     }
     objects.push_back(x);
   }
   auto& tex = j["textures"] = nlohmann::ordered_json::array();
   for (const auto& t : a.textures) {
-    tex.push_back({{"file", "assets/" + t.name + ".png"}, {"source", t.source}, {"pixels", {t.size.width, t.size.height}}});
+    tex.push_back({{"file", "assets/" + t.name + ".png"},
+                   {"source", t.source},
+                   {"pixels", {t.size.width, t.size.height}}});
   }
   nlohmann::ordered_json way = nlohmann::ordered_json::array();
   for (const auto& w : a.path) way.push_back({R(w.x_m), R(w.y_m)});
-  j["path"] = {{"start", {R(a.start.x_m), R(a.start.y_m), R(geometry::RadToDeg(a.start.theta_rad))}},
-               {"waypoints", way},
-               {"length_m", R(a.path_length_m)},
-               {"camera_frames", a.camera_frames}};
+  j["path"] = {
+      {"start", {R(a.start.x_m), R(a.start.y_m), R(geometry::RadToDeg(a.start.theta_rad))}},
+      {"waypoints", way},
+      {"length_m", R(a.path_length_m)},
+      {"camera_frames", a.camera_frames}};
   return j;
 }
 
@@ -192,20 +221,25 @@ bool LooksGenerated(const fs::path& dir) {
 void SwapIn(const fs::path& stage, const fs::path& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
-    if (syscall(SYS_renameat2, AT_FDCWD, stage.c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) != 0) {
-      throw EnvironmentError(fmt::format("{}: cannot replace the folder ({})", dir.string(), std::strerror(errno)));
+    if (syscall(SYS_renameat2, AT_FDCWD, stage.c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) !=
+        0) {
+      throw EnvironmentError(
+          fmt::format("{}: cannot replace the folder ({})", dir.string(), std::strerror(errno)));
     }
     fs::remove_all(stage, ec);
     return;
   }
   fs::rename(stage, dir, ec);
-  if (ec) throw EnvironmentError(fmt::format("{}: cannot create the folder ({})", dir.string(), ec.message()));
+  if (ec)
+    throw EnvironmentError(
+        fmt::format("{}: cannot create the folder ({})", dir.string(), ec.message()));
 }
 
 }  // namespace
 
 ap::GenerateOptions MakeGenerateOptions(std::uint64_t seed, int rooms, const std::string& size_m,
-                                       const fs::path& image_root, const std::vector<Override>& sets) {
+                                        const fs::path& image_root,
+                                        const std::vector<Override>& sets) {
   ap::GenerateOptions o;
   o.seed = seed;
   o.rooms = rooms;
@@ -213,7 +247,8 @@ ap::GenerateOptions MakeGenerateOptions(std::uint64_t seed, int rooms, const std
     double w = 0, h = 0;
     char x = 0;
     char tail = 0;
-    if (std::sscanf(size_m.c_str(), "%lf%c%lf%c", &w, &x, &h, &tail) != 3 || (x != 'x' && x != 'X')) {
+    if (std::sscanf(size_m.c_str(), "%lf%c%lf%c", &w, &x, &h, &tail) != 3 ||
+        (x != 'x' && x != 'X')) {
       throw InputError(fmt::format("--size-m '{}': expected WxH in metres, e.g. 12x9.5", size_m));
     }
     o.width_m = w;
@@ -224,12 +259,15 @@ ap::GenerateOptions MakeGenerateOptions(std::uint64_t seed, int rooms, const std
   }
   if (!image_root.empty()) o.image_root = image_root;
   for (const Override& s : sets) ap::SetGenerateOption(&o, s.dotted_key, s.value);
-  if (o.rooms < 2 || o.rooms > 6) throw InputError(fmt::format("--rooms must be in [2, 6], got {}", o.rooms));
+  if (o.rooms < 2 || o.rooms > 6)
+    throw InputError(fmt::format("--rooms must be in [2, 6], got {}", o.rooms));
   if (auto e = o.Validate()) throw InputError("--set " + *e);
   return o;
 }
 
-ap::Apartment GenerateApartment(const ap::GenerateOptions& o) { return ap::Generate(o); }
+ap::Apartment GenerateApartment(const ap::GenerateOptions& o) {
+  return ap::Generate(o);
+}
 
 void CheckApartmentOut(const fs::path& dir) {
   std::error_code ec;
@@ -237,8 +275,10 @@ void CheckApartmentOut(const fs::path& dir) {
     throw InputError(fmt::format("--out {}: is a file, not a folder", dir.string()));
   }
   if (fs::exists(dir, ec) && !LooksGenerated(dir)) {
-    throw InputError(fmt::format("--out {}: the folder exists and was not written by salsa generate "
-                                 "(no generate.json); refusing to replace it", dir.string()));
+    throw InputError(
+        fmt::format("--out {}: the folder exists and was not written by salsa generate "
+                    "(no generate.json); refusing to replace it",
+                    dir.string()));
   }
 }
 
@@ -246,7 +286,8 @@ void WriteApartmentFolder(const ap::Apartment& a, const fs::path& out_dir) {
   const fs::path dir = fs::absolute(out_dir).lexically_normal();
   CheckApartmentOut(dir);
   std::error_code ec;
-  const fs::path stage = dir.parent_path() / fmt::format(".{}.tmp-{}", dir.filename().string(), getpid());
+  const fs::path stage =
+      dir.parent_path() / fmt::format(".{}.tmp-{}", dir.filename().string(), getpid());
   fs::remove_all(stage, ec);
   try {
     fs::create_directories(dir.parent_path(), ec);
@@ -256,7 +297,8 @@ void WriteApartmentFolder(const ap::Apartment& a, const fs::path& out_dir) {
     out.WriteText("scene.xml", xml);
     for (const auto& t : a.textures) {
       std::vector<uchar> png;
-      if (!cv::imencode(".png", t.image, png)) throw EnvironmentError(t.name + ": cannot encode the texture");
+      if (!cv::imencode(".png", t.image, png))
+        throw EnvironmentError(t.name + ": cannot encode the texture");
       const std::string_view bytes(reinterpret_cast<const char*>(png.data()), png.size());
       out.WriteText("assets/" + t.name + ".png", bytes);
       hashed += "\n" + t.name + "\n";

@@ -18,7 +18,8 @@ std::string ApartmentSet(std::uint64_t seed);
 
 // The options of one apartment from `salsa generate`'s arguments (or a sweep
 // spec's `generated:`): InputError naming a bad --rooms, --size-m or --set.
-sim::apartment::GenerateOptions MakeGenerateOptions(std::uint64_t seed, int rooms, const std::string& size_m,
+sim::apartment::GenerateOptions MakeGenerateOptions(std::uint64_t seed, int rooms,
+                                                    const std::string& size_m,
                                                     const std::filesystem::path& image_root,
                                                     const std::vector<Override>& sets);
 
@@ -32,10 +33,12 @@ void CheckApartmentOut(const std::filesystem::path& dir);
 // Writes the folder (replacing an apartment there). Throws InputError as
 // CheckApartmentOut, EnvironmentError when writing fails (nothing is left
 // half-written), InterruptedError on Ctrl-C.
-void WriteApartmentFolder(const sim::apartment::Apartment& apartment, const std::filesystem::path& dir);
+void WriteApartmentFolder(const sim::apartment::Apartment& apartment,
+                          const std::filesystem::path& dir);
 
 // True when `dir` holds the apartment these options generate (same seed, options
 // and generator version): a sweep plan reuses it instead of generating again.
-bool ApartmentFolderMatches(const std::filesystem::path& dir, const sim::apartment::GenerateOptions& options);
+bool ApartmentFolderMatches(const std::filesystem::path& dir,
+                            const sim::apartment::GenerateOptions& options);
 
 }  // namespace salsa::harness

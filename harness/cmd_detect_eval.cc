@@ -59,7 +59,9 @@ saliency::DetectionResult KeepAll(const saliency::DetectionResult& r) {
   return all;
 }
 
-std::string Fmt(double v) { return std::isfinite(v) ? fmt::format("{:.3f}", v) : "n/a"; }
+std::string Fmt(double v) {
+  return std::isfinite(v) ? fmt::format("{:.3f}", v) : "n/a";
+}
 
 nlohmann::ordered_json Summary(const DetectionMetrics& m) {
   return {{"detection_precision", RoundToSignificant(m.detection_precision, 6)},
@@ -93,12 +95,19 @@ int RunDetectEval(const CommonArgs& args) {
     cv::Mat grey;
     cv::cvtColor(frame.left_bgr, grey, cv::COLOR_BGR2GRAY);
     const saliency::Candidates cands = saliency::ComputeCandidates(grey, sc.detector);
-    const cv::Mat ours_map = saliency::ComputeSaliencyMap(frame.left_bgr, cands.feature_mask, sc.detector);
+    const cv::Mat ours_map =
+        saliency::ComputeSaliencyMap(frame.left_bgr, cands.feature_mask, sc.detector);
     const saliency::DetectionResult ours = saliency::SelectCandidates(cands, ours_map, sc.detector);
     ScoreDetection(acc[0], ours, frame);
     ScoreDetection(acc[1], KeepAll(ours), frame);
-    ScoreDetection(acc[2], saliency::SelectCandidates(cands, OpenCvSaliency(*spectral, frame.left_bgr), sc.detector), frame);
-    ScoreDetection(acc[3], saliency::SelectCandidates(cands, OpenCvSaliency(*fine, frame.left_bgr), sc.detector), frame);
+    ScoreDetection(
+        acc[2],
+        saliency::SelectCandidates(cands, OpenCvSaliency(*spectral, frame.left_bgr), sc.detector),
+        frame);
+    ScoreDetection(
+        acc[3],
+        saliency::SelectCandidates(cands, OpenCvSaliency(*fine, frame.left_bgr), sc.detector),
+        frame);
     ++frames;
     progress.Update(frames);
   }
@@ -130,20 +139,22 @@ int RunDetectEval(const CommonArgs& args) {
                                           {"baselines", baselines},
                                           {"provenance", ProvenanceJson(sc, world.renderer())}});
 
-  std::printf("detect-eval %s: %d frames\n\n%-18s %9s %9s %12s\n", sc.name.c_str(), frames, "method",
-              "precision", "recall", "features/fr");
+  std::printf("detect-eval %s: %d frames\n\n%-18s %9s %9s %12s\n", sc.name.c_str(), frames,
+              "method", "precision", "recall", "features/fr");
   for (int i = 0; i < 4; ++i) {
     const DetectionMetrics r = acc[i].Result();
     std::printf("%-18s %9s %9s %12s\n", names[i], Fmt(r.detection_precision).c_str(),
                 Fmt(r.detection_recall).c_str(), Fmt(r.features_per_frame).c_str());
   }
-  std::printf("\nfunnel: %d candidates -> %d kept (%d true features); %d rejected (%d were true features)\n",
-              m.candidates, m.candidates_kept, m.kept_true_features, m.candidates_rejected,
-              m.rejected_true_features);
+  std::printf(
+      "\nfunnel: %d candidates -> %d kept (%d true features); %d rejected (%d were true "
+      "features)\n",
+      m.candidates, m.candidates_kept, m.kept_true_features, m.candidates_rejected,
+      m.rejected_true_features);
   std::printf("\n%-28s %8s %8s %7s\n", "object", "eligible", "detected", "recall");
   for (const auto& [object, r] : m.per_object) {
-    std::printf("%-28s %8d %8d %7s\n", world.features()[object].body_name.c_str(), r.frames_eligible,
-                r.frames_detected, Fmt(r.recall).c_str());
+    std::printf("%-28s %8d %8d %7s\n", world.features()[object].body_name.c_str(),
+                r.frames_eligible, r.frames_detected, Fmt(r.recall).c_str());
   }
   std::printf("\nwrote %s\n", (out.path() / "detection_report.json").c_str());
   return kExitPassed;

@@ -9,22 +9,24 @@
 #include "core/geometry/angles.h"
 #include "harness/commands.h"
 #include "harness/errors.h"
-#include "harness/io/ros_map_writer.h"
 #include "harness/interrupt.h"
+#include "harness/io/ros_map_writer.h"
+#include "harness/io/tum_writer.h"
 #include "harness/output_dir.h"
 #include "harness/progress.h"
 #include "harness/provenance.h"
+#include "harness/record_frame.h"
 #include "harness/scenario.h"
 #include "harness/sensor_loop.h"
 #include "harness/truth_images.h"
-#include "harness/io/tum_writer.h"
-#include "harness/record_frame.h"
 #include "harness/world_loader.h"
 
 namespace salsa::harness {
 namespace {
 
-std::string Num(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : "nan"; }
+std::string Num(double v) {
+  return std::isfinite(v) ? fmt::format("{:.9g}", v) : "nan";
+}
 
 std::string RangesRow(int scan, const Tick& t, const std::vector<double>& ranges) {
   std::string row = fmt::format("{},{},{}", scan, t.index, Num(t.t_s));
@@ -33,10 +35,13 @@ std::string RangesRow(int scan, const Tick& t, const std::vector<double>& ranges
 }
 
 std::string OdometryRow(const Tick& t, const sim::OdometryReading& u) {
-  return fmt::format("{},{},{},{}\n", Num(t.t_s), Num(u.drot1_rad), Num(u.dtrans_m), Num(u.drot2_rad));
+  return fmt::format("{},{},{},{}\n", Num(t.t_s), Num(u.drot1_rad), Num(u.dtrans_m),
+                     Num(u.drot2_rad));
 }
 
-std::string Vec(const Eigen::Vector3d& v) { return fmt::format("({}, {}, {})", Num(v.x()), Num(v.y()), Num(v.z())); }
+std::string Vec(const Eigen::Vector3d& v) {
+  return fmt::format("({}, {}, {})", Num(v.x()), Num(v.y()), Num(v.z()));
+}
 
 // index.json's camera.mounting, from the mount the simulator rendered with.
 std::string DescribeMount(const sim::StereoMount& m) {
@@ -44,7 +49,8 @@ std::string DescribeMount(const sim::StereoMount& m) {
   return fmt::format(
       "robot frame x forward, y left, z up, metres: left camera at {}, right camera at {}; "
       "both with optical axis {}, image x {}, image y {}; rectified",
-      Vec(m.left.position_robot_m), Vec(m.right.position_robot_m), Vec(R.col(2)), Vec(R.col(0)), Vec(R.col(1)));
+      Vec(m.left.position_robot_m), Vec(m.right.position_robot_m), Vec(R.col(2)), Vec(R.col(0)),
+      Vec(R.col(1)));
 }
 
 }  // namespace
@@ -68,10 +74,11 @@ int RunRecord(const CommonArgs& args) {
   sim::World world = LoadScoredWorld(sc);
   SensorLoop loop(sc);
   // left/, right/, depth/ and object_ids/ hold the frames (recorded in the manifest).
-  const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "record") : args.out_dir,
-                      {{sc.file, sc.scene_path},
-                       {"frames.csv", "scans.csv", "scans_truth.csv", "odometry.csv", "odometry_truth.csv",
-                        "truth_poses.tum", "truth_grid.pgm", "truth_grid.yaml", "objects.csv", "index.json"}});
+  const OutputDir out(
+      args.out_dir.empty() ? DefaultOutDir(sc.file, "record") : args.out_dir,
+      {{sc.file, sc.scene_path},
+       {"frames.csv", "scans.csv", "scans_truth.csv", "odometry.csv", "odometry_truth.csv",
+        "truth_poses.tum", "truth_grid.pgm", "truth_grid.yaml", "objects.csv", "index.json"}});
 
   std::string frames = "frame,tick,t_s,left,right,depth,object_ids,x_m,y_m,theta_rad\n";
   const std::string beams_header = [&] {
@@ -105,9 +112,10 @@ int RunRecord(const CommonArgs& args) {
       const sim::StereoFrame f = world.RenderStereo();
       WriteRecordFrame(out, t.camera_frame, f);
       const std::string id = fmt::format("{:06d}", t.camera_frame);
-      frames += fmt::format("{},{},{},left/{}.png,right/{}.png,depth/{}.png,object_ids/{}.png,{},{},{}\n",
-                            t.camera_frame, t.index, Num(t.t_s), id, id, id, id, Num(t.truth_pose.x_m),
-                            Num(t.truth_pose.y_m), Num(t.truth_pose.theta_rad));
+      frames +=
+          fmt::format("{},{},{},left/{}.png,right/{}.png,depth/{}.png,object_ids/{}.png,{},{},{}\n",
+                      t.camera_frame, t.index, Num(t.t_s), id, id, id, id, Num(t.truth_pose.x_m),
+                      Num(t.truth_pose.y_m), Num(t.truth_pose.theta_rad));
       progress.Update(t.camera_frame + 1, fmt::format("t {:.1f} s", t.t_s));
     }
   }
@@ -122,8 +130,8 @@ int RunRecord(const CommonArgs& args) {
   out.WriteText("odometry_truth.csv", odometry_truth);
   out.WriteText("truth_poses.tum", FormatTumTrajectory(truth_track));
   out.WriteText("truth_grid.pgm", FormatRosPgm(TruthGridImage(grid)));
-  out.WriteText("truth_grid.yaml",
-                FormatRosMapYaml("truth_grid.pgm", {grid.cell_m, grid.origin_x_m, grid.origin_y_m}));
+  out.WriteText("truth_grid.yaml", FormatRosMapYaml("truth_grid.pgm", {grid.cell_m, grid.origin_x_m,
+                                                                       grid.origin_y_m}));
   std::string objects = "index,name,x_m,y_m,z_m\n";
   for (std::size_t i = 0; i < world.features().size(); ++i) {
     const auto& f = world.features()[i];
@@ -144,22 +152,32 @@ int RunRecord(const CommonArgs& args) {
       {"ticks", loop.total_ticks()},
       {"path_length_m", loop.path_length_m()},
       {"camera",
-       {{"width_px", sc.camera.width_px}, {"height_px", sc.camera.height_px},
-        {"fx", K.fx}, {"fy", K.fy}, {"cx", K.cx}, {"cy", K.cy},
-        {"baseline_m", world.camera_mount().baseline_m()}, {"height_m", sc.camera.height_m},
+       {{"width_px", sc.camera.width_px},
+        {"height_px", sc.camera.height_px},
+        {"fx", K.fx},
+        {"fy", K.fy},
+        {"cx", K.cx},
+        {"cy", K.cy},
+        {"baseline_m", world.camera_mount().baseline_m()},
+        {"height_m", sc.camera.height_m},
         {"rate_hz", sc.camera.rate_hz},
         {"mounting", DescribeMount(world.camera_mount())}}},
       {"laser",
-       {{"beams", sc.laser.beams}, {"fov_deg", sc.laser.fov_deg},
-        {"angle_min_rad", sc.laser.AngleMinRad()}, {"angle_increment_rad", sc.laser.AngleIncrementRad()},
-        {"max_range_m", sc.laser.max_range_m}, {"range_noise_m", sc.laser.range_noise_m},
-        {"height_m", sc.laser.height_m}, {"rate_hz", sc.laser.rate_hz}}},
+       {{"beams", sc.laser.beams},
+        {"fov_deg", sc.laser.fov_deg},
+        {"angle_min_rad", sc.laser.AngleMinRad()},
+        {"angle_increment_rad", sc.laser.AngleIncrementRad()},
+        {"max_range_m", sc.laser.max_range_m},
+        {"range_noise_m", sc.laser.range_noise_m},
+        {"height_m", sc.laser.height_m},
+        {"rate_hz", sc.laser.rate_hz}}},
       {"files",
        {{"frames.csv", "one row per stereo frame: image paths and the exact robot pose"},
         {"left/, right/", "rectified stereo pair, 8-bit BGR PNG"},
         {"depth/", "left camera z-depth, 16-bit PNG, millimetres, 0 = none"},
-        {"object_ids/", "left object-id mask, 16-bit PNG, value = id + 16: id >= 0 indexes objects.csv, "
-                        "-1 none, -2 wall, -3 other, -4 floor"},
+        {"object_ids/",
+         "left object-id mask, 16-bit PNG, value = id + 16: id >= 0 indexes objects.csv, "
+         "-1 none, -2 wall, -3 other, -4 floor"},
         {"scans.csv", "one row per scan: noisy ranges in metres per beam, nan = no return"},
         {"scans_truth.csv", "the same beams, exact ranges"},
         {"odometry.csv", "noisy odometry increment per tick (Thrun's rot1, trans, rot2)"},
@@ -170,8 +188,8 @@ int RunRecord(const CommonArgs& args) {
       {"provenance", ProvenanceJson(sc, world.renderer())}};
   ThrowIfInterrupted();  // index.json last: a folder without it is incomplete
   out.WriteJson("index.json", index);
-  std::printf("salsa record: wrote %d frames and %d scans to %s\n", loop.total_camera_frames(), n_scans,
-              out.path().c_str());
+  std::printf("salsa record: wrote %d frames and %d scans to %s\n", loop.total_camera_frames(),
+              n_scans, out.path().c_str());
   return kExitPassed;
 }
 

@@ -32,12 +32,14 @@ sim::Pose2D ParseAt(const std::string& at) {
       if (used != part.size() || !std::isfinite(d)) throw std::invalid_argument(part);
       v.push_back(d);
     } catch (const std::exception&) {
-      throw InputError(fmt::format("--at '{}': '{}' is not a number (expected x,y,heading_deg)", at, part));
+      throw InputError(
+          fmt::format("--at '{}': '{}' is not a number (expected x,y,heading_deg)", at, part));
     }
   }
   if (v.size() != 3) throw InputError(fmt::format("--at '{}': expected x,y,heading_deg", at));
   if (std::abs(v[2]) > 360.0) {
-    throw InputError(fmt::format("--at '{}': heading_deg must be in [-360, 360], got {}", at, v[2]));
+    throw InputError(
+        fmt::format("--at '{}': heading_deg must be in [-360, 360], got {}", at, v[2]));
   }
   return {v[0], v[1], geometry::DegToRad(v[2])};
 }
@@ -55,10 +57,11 @@ int RunRender(const RenderArgs& args) {
   const sim::LaserScan scan = world.CastLaser(noise);
   const sim::TruthGrid grid = world.RasterizeTruthGrid(sc.grid.cell_m);
 
-  const OutputDir out(args.common.out_dir.empty() ? DefaultOutDir(sc.file, "render") : args.common.out_dir,
-                      {{sc.file, sc.scene_path},
-                       {"left.png", "right.png", "depth.png", "depth_preview.png", "mask.png", "mask_ids.json",
-                        "scan.png", "truth_grid.pgm", "truth_grid.yaml", "render.json"}});
+  const OutputDir out(
+      args.common.out_dir.empty() ? DefaultOutDir(sc.file, "render") : args.common.out_dir,
+      {{sc.file, sc.scene_path},
+       {"left.png", "right.png", "depth.png", "depth_preview.png", "mask.png", "mask_ids.json",
+        "scan.png", "truth_grid.pgm", "truth_grid.yaml", "render.json"}});
   out.WriteImage("left.png", frame.left_bgr);
   out.WriteImage("right.png", frame.right_bgr);
   out.WriteImage("depth.png", DepthMillimetres(frame.depth_m));
@@ -67,8 +70,8 @@ int RunRender(const RenderArgs& args) {
   out.WriteJson("mask_ids.json", MaskLegend(frame.object_ids, world.features()));
   out.WriteImage("scan.png", DrawScanOverGrid(grid, scan));
   out.WriteText("truth_grid.pgm", FormatRosPgm(TruthGridImage(grid)));
-  out.WriteText("truth_grid.yaml",
-                FormatRosMapYaml("truth_grid.pgm", {grid.cell_m, grid.origin_x_m, grid.origin_y_m}));
+  out.WriteText("truth_grid.yaml", FormatRosMapYaml("truth_grid.pgm", {grid.cell_m, grid.origin_x_m,
+                                                                       grid.origin_y_m}));
 
   nlohmann::ordered_json visible = nlohmann::ordered_json::array();
   for (const auto& v : frame.visible) {
@@ -80,7 +83,10 @@ int RunRender(const RenderArgs& args) {
   const auto K = world.intrinsics();
   out.WriteJson("render.json",
                 {{"scenario", sc.name},
-                 {"robot_pose", {{"x_m", pose.x_m}, {"y_m", pose.y_m}, {"heading_deg", geometry::RadToDeg(pose.theta_rad)}}},
+                 {"robot_pose",
+                  {{"x_m", pose.x_m},
+                   {"y_m", pose.y_m},
+                   {"heading_deg", geometry::RadToDeg(pose.theta_rad)}}},
                  {"intrinsics", {{"fx", K.fx}, {"fy", K.fy}, {"cx", K.cx}, {"cy", K.cy}}},
                  {"baseline_m", sc.camera.baseline_m},
                  {"visible_objects", visible},

@@ -11,12 +11,12 @@
 #include "harness/interrupt.h"
 #include "harness/io/junit_writer.h"
 #include "harness/io/report_json.h"
-#include "harness/run_html.h"
 #include "harness/io/summary_table.h"
 #include "harness/metrics/metric_names.h"
 #include "harness/output_dir.h"
 #include "harness/output_manifest.h"
 #include "harness/pose_convert.h"
+#include "harness/run_html.h"
 #include "harness/run_metrics.h"
 #include "harness/run_outputs.h"
 #include "harness/run_pipeline.h"
@@ -34,7 +34,8 @@ int RunScenario(const CommonArgs& args) {
     cv::setNumThreads(1);
     setenv("LP_NUM_THREADS", "0", 0);
   }
-  const std::filesystem::path out_dir = args.out_dir.empty() ? DefaultOutDir(sc.file, "run") : args.out_dir;
+  const std::filesystem::path out_dir =
+      args.out_dir.empty() ? DefaultOutDir(sc.file, "run") : args.out_dir;
   const OwnedOutputs owned{{sc.file, sc.scene_path}, RunOutputNames()};
   // Refused before the world loads (OutputDir checks again, and clears the folder).
   for (const auto& name : owned.names) {
@@ -68,22 +69,27 @@ int RunScenario(const CommonArgs& args) {
   // report.json holds the whole run. A signal after that is too late to stop it.
   WriteRunOutputs(out, sc, world, data, scores);
   ThrowIfInterrupted();
-  out.WriteText("junit.xml", FormatJunitXml(sc.name, report.metrics, sc.thresholds, report.failures));
+  out.WriteText("junit.xml",
+                FormatJunitXml(sc.name, report.metrics, sc.thresholds, report.failures));
   ThrowIfInterrupted();
   out.WriteJson("report.json", RunReportJson(report));
   out.Claim(out.path() / "index.html");
   WriteRunIndexHtml(out.path(), sc.thresholds);
 
-  std::printf("%s", FormatSummaryTable(ThresholdValues(report), sc.thresholds, KnownMetricNames()).c_str());
+  std::printf(
+      "%s", FormatSummaryTable(ThresholdValues(report), sc.thresholds, KnownMetricNames()).c_str());
   const auto& t = data.times;
-  std::printf("\n%d frames, %d scans, %.1f s simulated in %.1f s (real-time factor %.2f)\n", t.frames, t.scans,
-              report.timing.simulated_s, data.wall_s, report.timing.real_time_factor);
-  std::printf("stage ms per frame: render %.1f  detect %.1f  stereo %.1f  ekf %.1f  grid %.1f (per scan)\n",
-              t.render_ms / std::max(1, t.frames), t.detect_ms / std::max(1, t.frames),
-              t.stereo_ms / std::max(1, t.frames), t.ekf_ms / std::max(1, t.frames),
-              t.grid_ms / std::max(1, t.scans));
+  std::printf("\n%d frames, %d scans, %.1f s simulated in %.1f s (real-time factor %.2f)\n",
+              t.frames, t.scans, report.timing.simulated_s, data.wall_s,
+              report.timing.real_time_factor);
+  std::printf(
+      "stage ms per frame: render %.1f  detect %.1f  stereo %.1f  ekf %.1f  grid %.1f (per scan)\n",
+      t.render_ms / std::max(1, t.frames), t.detect_ms / std::max(1, t.frames),
+      t.stereo_ms / std::max(1, t.frames), t.ekf_ms / std::max(1, t.frames),
+      t.grid_ms / std::max(1, t.scans));
   std::printf("%s: %s; wrote %s\n", sc.name.c_str(),
-              report.passed ? "PASSED" : fmt::format("FAILED {} threshold(s)", report.failures.size()).c_str(),
+              report.passed ? "PASSED"
+                            : fmt::format("FAILED {} threshold(s)", report.failures.size()).c_str(),
               out.path().c_str());
   return report.passed ? kExitPassed : kExitThresholdMissed;
 }

@@ -29,8 +29,8 @@ SweepPlan PlanInto(const fs::path& spec_file, const fs::path& dir) {
   if (fs::is_regular_file(dir / "plan.json", ec)) {
     const SweepPlan old = ReadPlan(dir);
     if (old.plan_hash != plan.plan_hash) {
-      throw InputError(dir.string() + ": holds another sweep's plan (plan " + old.plan_hash + ", this spec " +
-                       plan.plan_hash + "); use a new --out folder");
+      throw InputError(dir.string() + ": holds another sweep's plan (plan " + old.plan_hash +
+                       ", this spec " + plan.plan_hash + "); use a new --out folder");
     }
   }
   WritePlan(dir, plan);
@@ -41,20 +41,23 @@ SweepPlan PlanInto(const fs::path& spec_file, const fs::path& dir) {
 // run) or not (the all-in-one local form, which runs every trial).
 int Run(const fs::path& dir, const SweepPlan& plan, const SweepRunArgs& args, bool engine_env) {
   const EnvLookup no_env = [](const char*) -> std::optional<std::string> { return std::nullopt; };
-  const TrialSelection sel = SelectTrials(static_cast<int>(plan.trials.size()), args.index, args.shard,
-                                          engine_env ? EnvLookup(ProcessEnv) : no_env);
+  const TrialSelection sel = SelectTrials(static_cast<int>(plan.trials.size()), args.index,
+                                          args.shard, engine_env ? EnvLookup(ProcessEnv) : no_env);
   if (args.jobs < 1) throw InputError(fmt::format("-j {}: must be at least 1", args.jobs));
   SweepRunOptions options;
   options.jobs = args.jobs;
   options.keep_all = args.keep_all;
   options.trial_threads = args.trial_threads;
-  std::printf("sweep run: %zu of %zu trials selected (%s), -j %d, %d thread(s) per trial\n", sel.indices.size(),
-              plan.trials.size(), sel.source.c_str(), args.jobs, TrialThreads(options));
+  std::printf("sweep run: %zu of %zu trials selected (%s), -j %d, %d thread(s) per trial\n",
+              sel.indices.size(), plan.trials.size(), sel.source.c_str(), args.jobs,
+              TrialThreads(options));
   std::fflush(stdout);
   const SweepRunResult r = RunTrials(dir, plan, sel.indices, options);
   if (!sel.status_file.empty()) std::ofstream(sel.status_file).flush();
-  std::printf("sweep run: %d run (%d passed, %d missed their thresholds, %d failed), %d skipped (done before)\n",
-              r.passed + r.missed + r.failed, r.passed, r.missed, r.failed, r.skipped);
+  std::printf(
+      "sweep run: %d run (%d passed, %d missed their thresholds, %d failed), %d skipped (done "
+      "before)\n",
+      r.passed + r.missed + r.failed, r.passed, r.missed, r.failed, r.skipped);
   for (const auto& f : r.failed_ids) std::printf("  failed: %s (see its log.txt)\n", f.c_str());
   return r.failed > 0 ? kExitThresholdMissed : kExitPassed;
 }
@@ -62,29 +65,35 @@ int Run(const fs::path& dir, const SweepPlan& plan, const SweepRunArgs& args, bo
 }  // namespace
 
 int RunSweepPlan(const fs::path& spec, const fs::path& out_dir) {
-  const fs::path dir = out_dir.empty() ? fs::path("runs") / (spec.stem().string() + "-sweep") : out_dir;
+  const fs::path dir =
+      out_dir.empty() ? fs::path("runs") / (spec.stem().string() + "-sweep") : out_dir;
   const SweepPlan plan = PlanInto(spec, dir);
   std::printf("sweep plan: %zu trials in %zu variant(s), plan %s; wrote %s\n", plan.trials.size(),
               plan.variants.size(), plan.plan_hash.c_str(), (dir / "plan.json").c_str());
   return kExitPassed;
 }
 
-int RunSweepRun(const SweepRunArgs& args) { return Run(args.dir, ReadPlan(args.dir), args, true); }
+int RunSweepRun(const SweepRunArgs& args) {
+  return Run(args.dir, ReadPlan(args.dir), args, true);
+}
 
-int RunSweepMerge(const fs::path& dir) { return MergeSweep(dir).exit_code; }
+int RunSweepMerge(const fs::path& dir) {
+  return MergeSweep(dir).exit_code;
+}
 
 int RunSweepAll(const SweepRunArgs& args, const fs::path& out_dir) {
   std::error_code ec;
   fs::path dir = args.dir;
   SweepPlan plan;
   if (fs::is_directory(args.dir, ec)) {
-    if (!out_dir.empty() && out_dir != args.dir) throw InputError("--out: a planned folder is its own output");
+    if (!out_dir.empty() && out_dir != args.dir)
+      throw InputError("--out: a planned folder is its own output");
     plan = ReadPlan(args.dir);
   } else {
     dir = out_dir.empty() ? fs::path("runs") / (args.dir.stem().string() + "-sweep") : out_dir;
     plan = PlanInto(args.dir, dir);
-    std::printf("sweep plan: %zu trials, plan %s; wrote %s\n", plan.trials.size(), plan.plan_hash.c_str(),
-                (dir / "plan.json").c_str());
+    std::printf("sweep plan: %zu trials, plan %s; wrote %s\n", plan.trials.size(),
+                plan.plan_hash.c_str(), (dir / "plan.json").c_str());
   }
   Run(dir, plan, args, false);
   return MergeSweep(dir).exit_code;
@@ -103,7 +112,8 @@ int RunSweepCompare(const SweepCompareArgs& args) {
       v = std::stod(t.substr(eq + 1), &used);
       if (used != t.size() - eq - 1 || !std::isfinite(v) || v < 0) throw std::invalid_argument(t);
     } catch (const std::exception&) {
-      throw InputError("--tolerance " + t + ": expected METRIC=x with x >= 0, e.g. ate_rmse_m=0.005");
+      throw InputError("--tolerance " + t +
+                       ": expected METRIC=x with x >= 0, e.g. ate_rmse_m=0.005");
     }
     o.tolerances[t.substr(0, eq)] = v;
   }

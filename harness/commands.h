@@ -30,7 +30,7 @@ int RunRecord(const CommonArgs& args);
 struct DetectArgs {
   std::filesystem::path image;
   std::filesystem::path out_dir;
-  std::filesystem::path scenario;   // optional: take the detector section from it
+  std::filesystem::path scenario;  // optional: take the detector section from it
   std::vector<Override> overrides;
 };
 int RunDetect(const DetectArgs& args);
@@ -41,12 +41,12 @@ int RunScenario(const CommonArgs& args);
 
 // `salsa sweep ...` (cmd_sweep.cc).
 struct SweepRunArgs {
-  std::filesystem::path dir;          // the sweep folder (or, for RunSweepAll, a spec or a folder)
-  std::optional<int> index;           // --index I
-  std::optional<std::string> shard;   // --shard K/N
-  int jobs = 1;                       // -j J
-  int trial_threads = 0;              // --trial-threads T (0: 1 with -j > 1, else 2)
-  bool keep_all = false;              // --keep all
+  std::filesystem::path dir;         // the sweep folder (or, for RunSweepAll, a spec or a folder)
+  std::optional<int> index;          // --index I
+  std::optional<std::string> shard;  // --shard K/N
+  int jobs = 1;                      // -j J
+  int trial_threads = 0;             // --trial-threads T (0: 1 with -j > 1, else 2)
+  bool keep_all = false;             // --keep all
 };
 int RunSweepPlan(const std::filesystem::path& spec, const std::filesystem::path& out_dir);
 int RunSweepRun(const SweepRunArgs& args);

@@ -36,7 +36,8 @@ std::uint32_t BigEndian(const std::vector<uchar>& b, std::size_t at, int bytes) 
 // The size a PNG's IHDR or a JPEG's SOF marker claims; nullopt for other formats.
 std::optional<Size> HeaderSize(const std::vector<uchar>& b) {
   static const uchar kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (b.size() >= 24 && std::equal(kPng, kPng + 8, b.begin()) && std::string(b.begin() + 12, b.begin() + 16) == "IHDR") {
+  if (b.size() >= 24 && std::equal(kPng, kPng + 8, b.begin()) &&
+      std::string(b.begin() + 12, b.begin() + 16) == "IHDR") {
     return Size{BigEndian(b, 16, 4), BigEndian(b, 20, 4)};
   }
   if (b.size() >= 4 && b[0] == 0xFF && b[1] == 0xD8) {
@@ -47,7 +48,8 @@ std::optional<Size> HeaderSize(const std::vector<uchar>& b) {
         ++i;
         continue;
       }
-      const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+      const bool sof =
+          marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
       if (sof) return Size{BigEndian(b, i + 7, 2), BigEndian(b, i + 5, 2)};
       if (marker == 0xD8 || (marker >= 0xD0 && marker <= 0xD7) || marker == 0x01) {
         i += 2;
@@ -61,12 +63,13 @@ std::optional<Size> HeaderSize(const std::vector<uchar>& b) {
 
 void CheckSize(const fs::path& file, Size s) {
   if (s.width * s.height > kDetectMaxPixels) {
-    throw InputError(fmt::format("{}: {}x{} pixels is over salsa detect's limit of {} pixels (4096x4096)",
-                                 file.string(), s.width, s.height, kDetectMaxPixels));
+    throw InputError(
+        fmt::format("{}: {}x{} pixels is over salsa detect's limit of {} pixels (4096x4096)",
+                    file.string(), s.width, s.height, kDetectMaxPixels));
   }
   if (s.width < kDetectMinSide || s.height < kDetectMinSide) {
-    throw InputError(fmt::format("{}: {}x{} pixels is too small for the detector (at least {}x{})", file.string(),
-                                 s.width, s.height, kDetectMinSide, kDetectMinSide));
+    throw InputError(fmt::format("{}: {}x{} pixels is too small for the detector (at least {}x{})",
+                                 file.string(), s.width, s.height, kDetectMinSide, kDetectMinSide));
   }
 }
 
@@ -99,14 +102,22 @@ class QuietStderr {
 
 const char* DepthName(int depth) {
   switch (depth) {
-    case CV_8U: return "8-bit";
-    case CV_8S: return "8-bit signed";
-    case CV_16U: return "16-bit";
-    case CV_16S: return "16-bit signed";
-    case CV_32S: return "32-bit integer";
-    case CV_32F: return "32-bit float";
-    case CV_64F: return "64-bit float";
-    default: return "16-bit float";
+    case CV_8U:
+      return "8-bit";
+    case CV_8S:
+      return "8-bit signed";
+    case CV_16U:
+      return "16-bit";
+    case CV_16S:
+      return "16-bit signed";
+    case CV_32S:
+      return "32-bit integer";
+    case CV_32F:
+      return "32-bit float";
+    case CV_64F:
+      return "64-bit float";
+    default:
+      return "16-bit float";
   }
 }
 
@@ -118,8 +129,9 @@ cv::Mat LoadDetectImage(const fs::path& file) {
   const std::uintmax_t bytes = fs::file_size(file, ec);
   if (ec) throw InputError(file.string() + ": cannot read (" + ec.message() + ")");
   if (bytes > kDetectMaxFileBytes) {
-    throw InputError(fmt::format("{}: {} bytes is over salsa detect's limit of {} MiB for an image file",
-                                 file.string(), bytes, kDetectMaxFileBytes >> 20));
+    throw InputError(
+        fmt::format("{}: {} bytes is over salsa detect's limit of {} MiB for an image file",
+                    file.string(), bytes, kDetectMaxFileBytes >> 20));
   }
   std::vector<uchar> data(bytes);
   std::ifstream in(file, std::ios::binary);
@@ -134,28 +146,37 @@ cv::Mat LoadDetectImage(const fs::path& file) {
   } catch (const cv::Exception&) {
     image.release();
   }
-  if (image.empty()) throw InputError(file.string() + ": not a decodable image (PNG, JPEG, ...), or truncated");
+  if (image.empty())
+    throw InputError(file.string() + ": not a decodable image (PNG, JPEG, ...), or truncated");
   CheckSize(file, {image.cols, image.rows});
   if (image.depth() == CV_16U) {
     image.convertTo(image, CV_8U, 1.0 / 257.0);
   } else if (image.depth() != CV_8U) {
-    throw InputError(fmt::format("{}: a {} image; the detector takes 8-bit or 16-bit images", file.string(),
-                                 DepthName(image.depth())));
+    throw InputError(fmt::format("{}: a {} image; the detector takes 8-bit or 16-bit images",
+                                 file.string(), DepthName(image.depth())));
   }
   cv::Mat bgr;
   switch (image.channels()) {
-    case 1: cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR); break;
+    case 1:
+      cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
+      break;
     case 2: {  // grey and alpha
       cv::Mat grey;
       cv::extractChannel(image, grey, 0);
       cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
       break;
     }
-    case 3: bgr = image; break;
-    case 4: cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR); break;
+    case 3:
+      bgr = image;
+      break;
+    case 4:
+      cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
+      break;
     default:
-      throw InputError(fmt::format("{}: an image with {} channels; the detector takes grey, grey and alpha, "
-                                   "BGR or BGRA", file.string(), image.channels()));
+      throw InputError(
+          fmt::format("{}: an image with {} channels; the detector takes grey, grey and alpha, "
+                      "BGR or BGRA",
+                      file.string(), image.channels()));
   }
   return bgr;
 }

@@ -12,7 +12,7 @@
 namespace salsa::harness {
 
 inline constexpr std::int64_t kDetectMaxPixels = 4096LL * 4096;  // 16.8 Mpx
-inline constexpr int kDetectMinSide = 16;                         // pixels, each side
+inline constexpr int kDetectMinSide = 16;                        // pixels, each side
 inline constexpr std::uintmax_t kDetectMaxFileBytes = 256ULL << 20;
 
 // Throws InputError naming the file (and its size, the limit, its bit depth)

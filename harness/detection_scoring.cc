@@ -7,7 +7,8 @@ FrameDetection ScoreDetection(DetectionAccumulator& acc, const saliency::Detecti
   const cv::Size size = frame.object_ids.size();
   std::vector<cv::Mat> features;
   features.reserve(result.features.size());
-  for (const auto& f : result.features) features.push_back(saliency::FullImageMask(f.mask, f.bbox, size));
+  for (const auto& f : result.features)
+    features.push_back(saliency::FullImageMask(f.mask, f.bbox, size));
   std::map<int, double> inside;
   for (const auto& v : frame.visible) inside[v.feature_index] = v.in_image_fraction;
   FrameDetection fd = acc.AddFrame(features, frame.object_ids, inside);
@@ -23,7 +24,8 @@ FrameDetection ScoreDetection(DetectionAccumulator& acc, const saliency::Detecti
   return fd;
 }
 
-int TruthObjectOf(const saliency::SalientFeature& f, const cv::Mat& object_ids, double min_overlap_frac) {
+int TruthObjectOf(const saliency::SalientFeature& f, const cv::Mat& object_ids,
+                  double min_overlap_frac) {
   const FeatureMatch m = MatchFeature(saliency::FullImageMask(f.mask, f.bbox, object_ids.size()),
                                       object_ids, min_overlap_frac);
   return m.true_positive ? m.object : -1;

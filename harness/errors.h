@@ -21,7 +21,9 @@ inline constexpr int kExitInternal = 4;
 
 // Whether a salsa process's exit code says a signal stopped it (SIGINT,
 // SIGTERM or SIGHUP: 130, 143, 129).
-inline constexpr bool IsInterruptExit(int code) { return code == 130 || code == 143 || code == 129; }
+inline constexpr bool IsInterruptExit(int code) {
+  return code == 130 || code == 143 || code == 129;
+}
 
 // Bad input: a file, a key, a value. The message is one line naming them.
 using InputError = sim::InputError;

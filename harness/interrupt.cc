@@ -15,7 +15,8 @@ namespace {
 // Lock-free atomics: safe in a signal handler, on whichever thread it runs.
 std::atomic<int> g_signal{0};
 std::atomic<std::int64_t> g_first_ns{0};
-static_assert(std::atomic<int>::is_always_lock_free && std::atomic<std::int64_t>::is_always_lock_free);
+static_assert(std::atomic<int>::is_always_lock_free &&
+              std::atomic<std::int64_t>::is_always_lock_free);
 
 // `timeout` sends its signal to the command and then to its process group,
 // and a terminal's Ctrl-C reaches a sweep's trials beside the sweep's own
@@ -24,7 +25,7 @@ constexpr std::int64_t kRepeatWindowNs = 250'000'000;
 
 std::int64_t NowNs() {
   timespec t{};
-  clock_gettime(CLOCK_MONOTONIC, &t);  // async-signal-safe
+  clock_gettime(CLOCK_MONOTONIC, &t);                                          // async-signal-safe
   return static_cast<std::int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec + 1;  // never 0
 }
 
@@ -52,7 +53,9 @@ void InstallInterruptHandler() {
   for (const int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
 }
 
-bool Interrupted() { return g_first_ns != 0; }
+bool Interrupted() {
+  return g_first_ns != 0;
+}
 
 int InterruptExitCode() {
   const int sig = g_signal;

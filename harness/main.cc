@@ -42,7 +42,8 @@ std::string MetricList() {
   const auto line = [&](const h::MetricInfo& m) {
     return "\n  " + m.name + std::string(width + 2 - m.name.size(), ' ') + m.meaning;
   };
-  std::string s = "Metrics of report.json, for thresholds (nan, written null, when undefined for the run):";
+  std::string s =
+      "Metrics of report.json, for thresholds (nan, written null, when undefined for the run):";
   for (const auto& m : h::KnownMetrics()) s += line(m);
   s += "\nTiming of report.json a threshold may also name (`real_time_factor` alone is read as "
        "`timing.real_time_factor`):";
@@ -66,11 +67,15 @@ int UsageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** a
 
 // Every --out: an empty folder name is a usage error, not the current folder.
 const CLI::Validator kNonEmptyOut(
-    [](const std::string& s) { return s.empty() ? std::string("must not be empty") : std::string(); }, "");
+    [](const std::string& s) {
+      return s.empty() ? std::string("must not be empty") : std::string();
+    },
+    "");
 
 void AddCommon(CLI::App* cmd, h::CommonArgs* a, std::vector<std::string>* sets, const char* what) {
   cmd->add_option("SCENARIO", a->scenario, "scenario file (YAML)")->required();
-  cmd->add_option("--out", a->out_dir, std::string("output folder (default runs/<scenario>-") + what + ")")
+  cmd->add_option("--out", a->out_dir,
+                  std::string("output folder (default runs/<scenario>-") + what + ")")
       ->check(kNonEmptyOut);
   cmd->add_option("--set", *sets,
                   "override a scenario key, dotted path, repeatable: --set camera.width_px=320")
@@ -97,10 +102,12 @@ void KeepHeapMemory() {
 
 int main(int argc, char** argv) {
   KeepHeapMemory();
-  CLI::App app{"salsa: a simulation-in-the-loop test harness for salient-landmark visual SLAM.\n"
-               "Exit codes: 0 ran and met every threshold, 1 ran and missed one, 2 bad input or\n"
-               "usage, 3 the environment failed (no EGL display, a full disk, say), 4 an internal error;\n"
-               "interrupted by SIGINT (Ctrl-C), SIGTERM or SIGHUP: 128 + the signal's number (130, 143, 129)."};
+  CLI::App app{
+      "salsa: a simulation-in-the-loop test harness for salient-landmark visual SLAM.\n"
+      "Exit codes: 0 ran and met every threshold, 1 ran and missed one, 2 bad input or\n"
+      "usage, 3 the environment failed (no EGL display, a full disk, say), 4 an internal error;\n"
+      "interrupted by SIGINT (Ctrl-C), SIGTERM or SIGHUP: 128 + the signal's number (130, 143, "
+      "129)."};
   app.set_version_flag("--version", std::string("salsa ") + h::Version());
   app.require_subcommand(1);
   app.fallthrough(false);
@@ -111,16 +118,19 @@ int main(int argc, char** argv) {
   h::DetectArgs detect_args;
 
   CLI::App* run = app.add_subcommand(
-      "run", "run a scenario end to end and score it; writes report.json, junit.xml, trajectories (TUM),\n"
+      "run",
+      "run a scenario end to end and score it; writes report.json, junit.xml, trajectories (TUM),\n"
       "measurement CSVs, occupancy maps and figures");
   AddCommon(run, &run_args, &run_sets, "run");
-  run->add_option("--threads", run_args.threads,
-                  "2 (default): the simulation renders ahead on its own thread; 1: one thread, same results")
+  run->add_option(
+         "--threads", run_args.threads,
+         "2 (default): the simulation renders ahead on its own thread; 1: one thread, same results")
       ->check(CLI::Range(1, 2));
   run->footer(MetricList());
 
   CLI::App* record = app.add_subcommand(
-      "record", "drive the scenario's path and write its sensor stream and truth as a dataset folder");
+      "record",
+      "drive the scenario's path and write its sensor stream and truth as a dataset folder");
   AddCommon(record, &record_args, &record_sets, "record");
 
   CLI::App* render = app.add_subcommand(
@@ -129,16 +139,21 @@ int main(int argc, char** argv) {
   render->add_option("--at", render_args.at, "robot pose x_m,y_m,heading_deg")->required();
 
   CLI::App* detect = app.add_subcommand(
-      "detect", "run the salient-feature detector on one image and write every stage (paper Fig. 2-16)");
+      "detect",
+      "run the salient-feature detector on one image and write every stage (paper Fig. 2-16)");
   detect->add_option("IMAGE", detect_args.image, "image file (PNG, JPEG, ...)")->required();
   detect->add_option("--out", detect_args.out_dir, "output folder (default runs/<image>-detect)")
       ->check(kNonEmptyOut);
-  detect->add_option("--scenario", detect_args.scenario, "take the detector settings from this scenario");
-  detect->add_option("--set", detect_sets, "override a scenario key (with --scenario): detector.ring_px=12")
+  detect->add_option("--scenario", detect_args.scenario,
+                     "take the detector settings from this scenario");
+  detect
+      ->add_option("--set", detect_sets,
+                   "override a scenario key (with --scenario): detector.ring_px=12")
       ->type_name("KEY=VALUE");
 
   CLI::App* eval = app.add_subcommand(
-      "detect-eval", "score the detector on the scenario's camera frames against the truth masks, with baselines");
+      "detect-eval",
+      "score the detector on the scenario's camera frames against the truth masks, with baselines");
   AddCommon(eval, &eval_args, &eval_sets, "detect-eval");
 
   // salsa sweep: SPEC --out DIR or DIR (all in one), or plan / run / merge / compare.
@@ -151,30 +166,39 @@ int main(int argc, char** argv) {
     c->add_option("--index", a->index, "run only trial I (0-based)");
     c->add_option("--shard", a->shard, "run trials i with i mod N == K (K/N, 0-based)");
     c->add_option("-j,--jobs", a->jobs, "trial processes at once (default 1)");
-    c->add_option("--trial-threads", a->trial_threads,
-                  "threads per trial, 1 or 2 (default: 1 with -j above 1, else 2); results do not change")
+    c->add_option(
+         "--trial-threads", a->trial_threads,
+         "threads per trial, 1 or 2 (default: 1 with -j above 1, else 2); results do not change")
         ->check(CLI::Range(1, 2));
-    c->add_option("--keep", *keep, "report (default: report.json, nees_pose.csv, log.txt) or all (every output)")
+    c->add_option("--keep", *keep,
+                  "report (default: report.json, nees_pose.csv, log.txt) or all (every output)")
         ->check(CLI::IsMember({"report", "all"}));
   };
-  sweep->add_option("SPEC_OR_DIR", sweep_all.dir, "a sweep spec (plan, run, merge) or a planned folder (run, merge)");
-  sweep->add_option("--out", sweep_all_out, "the sweep folder for a spec (default runs/<spec>-sweep)")
+  sweep->add_option("SPEC_OR_DIR", sweep_all.dir,
+                    "a sweep spec (plan, run, merge) or a planned folder (run, merge)");
+  sweep
+      ->add_option("--out", sweep_all_out,
+                   "the sweep folder for a spec (default runs/<spec>-sweep)")
       ->check(kNonEmptyOut);
   add_run_opts(sweep, &sweep_all, &sweep_keep);
   sweep->footer(
-      "Without --index/--shard a run takes its trials from SALSA_TRIAL_INDEX, SLURM_ARRAY_TASK_ID,\n"
+      "Without --index/--shard a run takes its trials from SALSA_TRIAL_INDEX, "
+      "SLURM_ARRAY_TASK_ID,\n"
       "JOB_COMPLETION_INDEX, AWS_BATCH_JOB_ARRAY_INDEX, CI_NODE_INDEX/CI_NODE_TOTAL or\n"
       "GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS, in that order; else it runs them all.\n"
       "Exit codes: merge 0 every gate holds, 1 a gate missed or a trial failed; run 0 every trial\n"
-      "completed, 1 a trial failed; compare 1 when a metric is worse beyond its tolerance (p < 0.05).");
+      "completed, 1 a trial failed; compare 1 when a metric is worse beyond its tolerance (p < "
+      "0.05).");
   std::string plan_spec, plan_out;
-  CLI::App* sweep_plan = sweep->add_subcommand("plan", "write DIR/plan.json: every trial, in a fixed order, with a stable id");
+  CLI::App* sweep_plan = sweep->add_subcommand(
+      "plan", "write DIR/plan.json: every trial, in a fixed order, with a stable id");
   sweep_plan->add_option("SPEC", plan_spec, "sweep spec (YAML)")->required();
   sweep_plan->add_option("--out", plan_out, "the sweep folder (default runs/<spec>-sweep)")
       ->check(kNonEmptyOut);
   h::SweepRunArgs run_sweep;
   std::string run_keep = "report";
-  CLI::App* sweep_run = sweep->add_subcommand("run", "run the plan's trials (all, one, or a shard); resumes");
+  CLI::App* sweep_run =
+      sweep->add_subcommand("run", "run the plan's trials (all, one, or a shard); resumes");
   sweep_run->add_option("DIR", run_sweep.dir, "a planned sweep folder")->required();
   add_run_opts(sweep_run, &run_sweep, &run_keep);
   std::string merge_dir;
@@ -183,29 +207,39 @@ int main(int argc, char** argv) {
   sweep_merge->add_option("DIR", merge_dir, "a sweep folder")->required();
   h::SweepCompareArgs cmp;
   CLI::App* sweep_compare = sweep->add_subcommand(
-      "compare", "pair two sweeps' trials: median difference, Wilcoxon p, better / worse / no change");
+      "compare",
+      "pair two sweeps' trials: median difference, Wilcoxon p, better / worse / no change");
   sweep_compare->add_option("BASE_DIR", cmp.base, "the baseline sweep folder")->required();
   sweep_compare->add_option("NEW_DIR", cmp.candidate, "the new sweep folder")->required();
   sweep_compare->add_option("--metric", cmp.metrics, "a metric to compare (repeatable)");
-  sweep_compare->add_option("--tolerance", cmp.tolerances, "METRIC=x: a change within x is no change (repeatable)");
-  sweep_compare->add_option("--out", cmp.out_dir, "where compare.json and compare.md go (default NEW_DIR)")
+  sweep_compare->add_option("--tolerance", cmp.tolerances,
+                            "METRIC=x: a change within x is no change (repeatable)");
+  sweep_compare
+      ->add_option("--out", cmp.out_dir, "where compare.json and compare.md go (default NEW_DIR)")
       ->check(kNonEmptyOut);
 
   h::GenerateArgs gen_args;
   std::vector<std::string> gen_sets;
-  CLI::App* generate = app.add_subcommand(
-      "generate", "write a procedural apartment: scene.xml, assets/, loop.yaml, loop_reverse.yaml, generate.json");
-  generate->add_option("--seed", gen_args.seed, "the apartment's seed (train set 0-999, test set 1000-1049)")
+  CLI::App* generate = app.add_subcommand("generate",
+                                          "write a procedural apartment: scene.xml, assets/, "
+                                          "loop.yaml, loop_reverse.yaml, generate.json");
+  generate
+      ->add_option("--seed", gen_args.seed,
+                   "the apartment's seed (train set 0-999, test set 1000-1049)")
       ->required()
       ->check(CLI::NonNegativeNumber);
-  generate->add_option("--out", gen_args.out_dir, "the folder to write (replaced whole when it holds an apartment)")
+  generate
+      ->add_option("--out", gen_args.out_dir,
+                   "the folder to write (replaced whole when it holds an apartment)")
       ->required()
       ->check(kNonEmptyOut);
   generate->add_option("--rooms", gen_args.rooms, "rooms, 2-6 (default 3)");
-  generate->add_option("--size-m", gen_args.size_m, "outer size WxH in metres, each 6-20 (default: drawn from 8-14)");
+  generate->add_option("--size-m", gen_args.size_m,
+                       "outer size WxH in metres, each 6-20 (default: drawn from 8-14)");
   generate->add_option("--image-root", gen_args.image_root,
                        "where Debian's image packages are installed (default /usr/share)");
-  generate->add_option("--set", gen_sets, "a generator option, repeatable: --set posters_max=10")->type_name("KEY=VALUE");
+  generate->add_option("--set", gen_sets, "a generator option, repeatable: --set posters_max=10")
+      ->type_name("KEY=VALUE");
   generate->footer(h::GenerateOptionsHelp());
 
   try {
@@ -247,7 +281,8 @@ int main(int argc, char** argv) {
       }
       if (*sweep_merge) return h::RunSweepMerge(merge_dir);
       if (*sweep_compare) return h::RunSweepCompare(cmp);
-      if (sweep_all.dir.empty()) throw h::InputError("sweep: give a spec or a sweep folder (see salsa sweep --help)");
+      if (sweep_all.dir.empty())
+        throw h::InputError("sweep: give a spec or a sweep folder (see salsa sweep --help)");
       sweep_all.keep_all = sweep_keep == "all";
       return h::RunSweepAll(sweep_all, sweep_all_out);
     }
@@ -266,7 +301,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "salsa: environment: %s\n", OneLine(e.what()).c_str());
     return h::kExitEnvironment;
   } catch (const h::InterruptedError&) {
-    std::fprintf(stderr, "\nsalsa: interrupted; files already written are complete, nothing is half-written\n");
+    std::fprintf(
+        stderr,
+        "\nsalsa: interrupted; files already written are complete, nothing is half-written\n");
     return h::InterruptExitCode();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "salsa: internal error: %s\n", e.what());

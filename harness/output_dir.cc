@@ -21,7 +21,8 @@ void CreateFolder(const fs::path& dir) {
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
     throw EnvironmentError(dir.string() + ": cannot create the output folder (" +
-                           (ec ? ec.message() : std::string("a file of that name is in the way")) + ")");
+                           (ec ? ec.message() : std::string("a file of that name is in the way")) +
+                           ")");
   }
 }
 
@@ -36,9 +37,12 @@ void RefuseOverwritingInput(const fs::path& dir, const std::string& name, const 
   }
 }
 
-OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) { CreateFolder(dir_); }
+OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
+  CreateFolder(dir_);
+}
 
-OutputDir::OutputDir(fs::path dir, OwnedOutputs owned) : dir_(std::move(dir)), inputs_(std::move(owned.inputs)) {
+OutputDir::OutputDir(fs::path dir, OwnedOutputs owned)
+    : dir_(std::move(dir)), inputs_(std::move(owned.inputs)) {
   for (const auto& name : owned.names) {
     for (const auto& in : inputs_) RefuseOverwritingInput(dir_, name, in);
   }
@@ -51,7 +55,8 @@ OutputDir::OutputDir(fs::path dir, OwnedOutputs owned) : dir_(std::move(dir)), i
 void OutputDir::Claim(const fs::path& file) const {
   const fs::path rel = file.lexically_relative(dir_).lexically_normal();
   if (rel.empty() || *rel.begin() == "..") {
-    throw std::invalid_argument("OutputDir::Claim: " + file.string() + " is not inside " + dir_.string());
+    throw std::invalid_argument("OutputDir::Claim: " + file.string() + " is not inside " +
+                                dir_.string());
   }
   Record(rel.generic_string());
 }
@@ -66,7 +71,9 @@ fs::path OutputDir::Prepare(const std::string& name) const {
   const fs::path p = dir_ / name;
   std::error_code ec;
   fs::create_directories(p.parent_path(), ec);
-  if (ec) throw EnvironmentError(p.parent_path().string() + ": cannot create folder (" + ec.message() + ")");
+  if (ec)
+    throw EnvironmentError(p.parent_path().string() + ": cannot create folder (" + ec.message() +
+                           ")");
   return p;
 }
 
@@ -86,7 +93,8 @@ void OutputDir::WriteImage(const std::string& name, const cv::Mat& image) const 
   WriteText(name, std::string_view(reinterpret_cast<const char*>(buf.data()), buf.size()));
 }
 
-std::filesystem::path DefaultOutDir(const std::filesystem::path& scenario, const std::string& command) {
+std::filesystem::path DefaultOutDir(const std::filesystem::path& scenario,
+                                    const std::string& command) {
   return std::filesystem::path("runs") / (scenario.stem().string() + "-" + command);
 }
 

@@ -70,6 +70,7 @@ void RefuseOverwritingInput(const std::filesystem::path& dir, const std::string&
                             const std::filesystem::path& input);
 
 // The default output folder of a command: runs/<scenario name>-<command>.
-std::filesystem::path DefaultOutDir(const std::filesystem::path& scenario, const std::string& command);
+std::filesystem::path DefaultOutDir(const std::filesystem::path& scenario,
+                                    const std::string& command);
 
 }  // namespace salsa::harness

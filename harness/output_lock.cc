@@ -16,18 +16,21 @@ OutputLock::OutputLock(const std::filesystem::path& dir) {
   const std::filesystem::path file = dir / kOutputLockFile;
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) {
-    throw EnvironmentError(file.string() + ": cannot open the output folder's lock (" + std::strerror(errno) + ")");
+    throw EnvironmentError(file.string() + ": cannot open the output folder's lock (" +
+                           std::strerror(errno) + ")");
   }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     ::close(fd_);
     fd_ = -1;
     if (err == EWOULDBLOCK) {
-      throw EnvironmentError(dir.string() +
-                             ": another salsa command is writing this folder; wait for it to finish or "
-                             "choose another --out");
+      throw EnvironmentError(
+          dir.string() +
+          ": another salsa command is writing this folder; wait for it to finish or "
+          "choose another --out");
     }
-    throw EnvironmentError(file.string() + ": cannot lock the output folder (" + std::strerror(err) + ")");
+    throw EnvironmentError(file.string() + ": cannot lock the output folder (" +
+                           std::strerror(err) + ")");
   }
 }
 

@@ -9,7 +9,8 @@
 
 namespace salsa::harness {
 
-inline constexpr const char* kOutputLockFile = ".salsa-lock";  // in the folder; never removed (flock)
+inline constexpr const char* kOutputLockFile =
+    ".salsa-lock";  // in the folder; never removed (flock)
 
 class OutputLock {
  public:

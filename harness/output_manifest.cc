@@ -36,7 +36,8 @@ void Remove(const fs::path& p) {
   const auto st = fs::symlink_status(p, ec);
   if (ec || st.type() == fs::file_type::not_found || st.type() == fs::file_type::directory) return;
   if (!fs::remove(p, ec) && ec) {
-    throw EnvironmentError(p.string() + ": cannot remove the previous run's file (" + ec.message() + ")");
+    throw EnvironmentError(p.string() + ": cannot remove the previous run's file (" + ec.message() +
+                           ")");
   }
 }
 
@@ -57,7 +58,8 @@ void RemovePreviousOutputs(const fs::path& dir, const std::vector<std::string>& 
   for (const auto& name : listed) {
     const fs::path p = dir / name;
     if (!IsInput(p, inputs)) Remove(p);
-    for (fs::path f = fs::path(name).parent_path(); !f.empty(); f = f.parent_path()) folders.insert(f);
+    for (fs::path f = fs::path(name).parent_path(); !f.empty(); f = f.parent_path())
+      folders.insert(f);
   }
   // Temporary files a killed writer left beside the files it was writing.
   folders.insert(fs::path());
@@ -65,13 +67,15 @@ void RemovePreviousOutputs(const fs::path& dir, const std::vector<std::string>& 
     for (fs::directory_iterator it(dir / f, ec), end; !ec && it != end; it.increment(ec)) {
       const std::string file = it->path().filename().string();
       const std::size_t tmp = file.find(".tmp.");
-      if (tmp != std::string::npos && listed.count((f / file.substr(0, tmp)).string())) Remove(it->path());
+      if (tmp != std::string::npos && listed.count((f / file.substr(0, tmp)).string()))
+        Remove(it->path());
     }
   }
   // The emptied folders, deepest first (a folder holding anything else stays).
   std::vector<fs::path> deepest(folders.begin(), folders.end());
-  std::sort(deepest.begin(), deepest.end(),
-            [](const fs::path& a, const fs::path& b) { return a.string().size() > b.string().size(); });
+  std::sort(deepest.begin(), deepest.end(), [](const fs::path& a, const fs::path& b) {
+    return a.string().size() > b.string().size();
+  });
   for (const auto& f : deepest) {
     if (!f.empty() && fs::is_empty(dir / f, ec) && !ec) fs::remove(dir / f, ec);
   }

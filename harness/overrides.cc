@@ -9,13 +9,15 @@ namespace salsa::harness {
 Override ParseOverride(const std::string& argument) {
   const auto eq = argument.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw InputError("--set " + argument + ": expected key=value (a dotted key such as camera.width_px=320)");
+    throw InputError("--set " + argument +
+                     ": expected key=value (a dotted key such as camera.width_px=320)");
   }
   Override o{argument.substr(0, eq), argument.substr(eq + 1)};
   std::stringstream ss(o.dotted_key);
   std::string seg;
   while (std::getline(ss, seg, '.')) {
-    if (seg.empty()) throw InputError("--set " + argument + ": empty segment in key '" + o.dotted_key + "'");
+    if (seg.empty())
+      throw InputError("--set " + argument + ": empty segment in key '" + o.dotted_key + "'");
   }
   if (o.dotted_key.back() == '.') throw InputError("--set " + argument + ": key ends with '.'");
   return o;
@@ -30,7 +32,8 @@ void ApplyOverrides(YAML::Node& root, const std::vector<Override>& overrides) {
     try {
       value = YAML::Load(o.value);
     } catch (const YAML::Exception& e) {
-      throw InputError("--set " + o.dotted_key + "=" + o.value + ": not a YAML value (" + e.msg + ")");
+      throw InputError("--set " + o.dotted_key + "=" + o.value + ": not a YAML value (" + e.msg +
+                       ")");
     }
     YAML::Node node = root;
     std::string walked;

@@ -8,8 +8,12 @@
 
 namespace salsa::harness {
 
-inline geometry::Pose2 ToCore(const sim::Pose2D& p) { return {p.x_m, p.y_m, p.theta_rad}; }
-inline sim::Pose2D ToSim(const geometry::Pose2& p) { return {p.x_m, p.y_m, p.theta_rad}; }
+inline geometry::Pose2 ToCore(const sim::Pose2D& p) {
+  return {p.x_m, p.y_m, p.theta_rad};
+}
+inline sim::Pose2D ToSim(const geometry::Pose2& p) {
+  return {p.x_m, p.y_m, p.theta_rad};
+}
 inline geometry::OdometryIncrement ToCore(const sim::OdometryReading& u) {
   return {u.drot1_rad, u.dtrans_m, u.drot2_rad};
 }

@@ -15,10 +15,15 @@ bool ProgressWanted() {
 }
 
 Progress::Progress(std::string label, int total)
-    : label_(std::move(label)), total_(total), enabled_(ProgressWanted()),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+    : label_(std::move(label)),
+      total_(total),
+      enabled_(ProgressWanted()),
+      start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
 
-Progress::~Progress() { Finish(); }
+Progress::~Progress() {
+  Finish();
+}
 
 void Progress::Update(int done, const std::string& extra) {
   if (!enabled_) return;

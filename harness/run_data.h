@@ -35,8 +35,8 @@ struct LoopClosureEvidence {
   slam::LoopClosureEvent event;
   double t_s = 0.0;
   int camera_frame = -1;
-  geometry::Pose2 truth_pose;           // the robot's true pose at the closing frame
-  std::string truth_object;             // the object behind the closing observation
+  geometry::Pose2 truth_pose;  // the robot's true pose at the closing frame
+  std::string truth_object;    // the object behind the closing observation
   LandmarkView first_view, closing_view;
 };
 
@@ -62,7 +62,7 @@ struct RunData {
   std::vector<OdometryRow> odometry_log;
   std::vector<ObservationRow> observation_log;
   std::vector<LabelledObservation> labelled;  // landmark id + truth object, per observation
-  std::vector<StereoSample> stereo_samples;    // observations on a truth object
+  std::vector<StereoSample> stereo_samples;   // observations on a truth object
 
   std::vector<StoredScan> scans;
   double scan_angle_min_rad = 0, scan_angle_increment_rad = 0, scan_max_range_m = 0;
@@ -78,7 +78,7 @@ struct RunData {
 
   StageTimes times;
   double wall_s = 0.0;
-  int threads = 2;       // the pipeline's threads (PipelineOptions::threads)
+  int threads = 2;  // the pipeline's threads (PipelineOptions::threads)
   int camera_frames = 0;
 };
 

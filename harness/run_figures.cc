@@ -15,15 +15,16 @@ namespace salsa::harness {
 namespace {
 
 // Thins a per-tick track for drawing (every k-th sample and the last).
-std::vector<geometry::Pose2> Thin(const std::vector<geometry::Pose2>& track, std::size_t every = 5) {
+std::vector<geometry::Pose2> Thin(const std::vector<geometry::Pose2>& track,
+                                  std::size_t every = 5) {
   std::vector<geometry::Pose2> out;
   for (std::size_t i = 0; i < track.size(); i += every) out.push_back(track[i]);
   if (!track.empty() && (track.size() - 1) % every != 0) out.push_back(track.back());
   return out;
 }
 
-cv::Mat MapFigure(const Scenario& sc, const sim::World& world, const RunData& data, const RunScores& s,
-                  const cv::Mat& grid, const std::string& which) {
+cv::Mat MapFigure(const Scenario& sc, const sim::World& world, const RunData& data,
+                  const RunScores& s, const cv::Mat& grid, const std::string& which) {
   MapFigureInput in;
   const sim::TruthGrid& g = data.truth_grid;
   in.built_grid = grid;
@@ -48,9 +49,10 @@ cv::Mat MapFigure(const Scenario& sc, const sim::World& world, const RunData& da
     }
     in.landmarks.push_back(m);
   }
-  for (const auto& lc : data.loop_closures) in.loop_closures.push_back({lc.truth_pose.x_m, lc.truth_pose.y_m});
-  in.title = fmt::format("{} (seed {}): laser grid built along the {} poses, true walls in blue", sc.name, sc.seed,
-                         which);
+  for (const auto& lc : data.loop_closures)
+    in.loop_closures.push_back({lc.truth_pose.x_m, lc.truth_pose.y_m});
+  in.title = fmt::format("{} (seed {}): laser grid built along the {} poses, true walls in blue",
+                         sc.name, sc.seed, which);
   return DrawMapFigure(in);
 }
 
@@ -77,23 +79,26 @@ cv::Mat DrawLoopClosureEvidence(const LoopClosureEvidence& ev) {
   const auto matches = MatchDescriptors(ev.first_view.descriptors, ev.closing_view.descriptors);
   const auto& e = ev.event;
   const std::string caption = fmt::format(
-      "loop closure: landmark {} ({}), first seen frame {} -> frame {}; {} descriptor matches, d2 = {:.2f}, "
+      "loop closure: landmark {} ({}), first seen frame {} -> frame {}; {} descriptor matches, d2 "
+      "= {:.2f}, "
       "correction {:.3f} m",
       e.landmark_id, ev.truth_object, ev.first_view.frame, ev.camera_frame, e.descriptor_matches,
-      e.mahalanobis_sq, std::hypot(e.pose_after.x_m - e.pose_before.x_m, e.pose_after.y_m - e.pose_before.y_m));
+      e.mahalanobis_sq,
+      std::hypot(e.pose_after.x_m - e.pose_before.x_m, e.pose_after.y_m - e.pose_before.y_m));
   return DrawMatchPair(ev.first_view.left_bgr, ev.first_view.keypoints, ev.closing_view.left_bgr,
                        ev.closing_view.keypoints, matches, caption);
 }
 
-void WriteRunFigures(const OutputDir& out, const Scenario& sc, const sim::World& world, const RunData& data,
-                     const RunScores& s) {
+void WriteRunFigures(const OutputDir& out, const Scenario& sc, const sim::World& world,
+                     const RunData& data, const RunScores& s) {
   // Ctrl-C is polled before each figure (each takes a while to draw).
   ThrowIfInterrupted();
   out.WriteImage("map.png", MapFigure(sc, world, data, s, s.smoothed_map, "smoothed SLAM"));
   ThrowIfInterrupted();
   out.WriteImage("map_online.png", MapFigure(sc, world, data, s, s.online_map, "online SLAM"));
   ThrowIfInterrupted();
-  out.WriteImage("map_dead_reckoning.png", MapFigure(sc, world, data, s, s.dead_reckoning_map, "dead-reckoning"));
+  out.WriteImage("map_dead_reckoning.png",
+                 MapFigure(sc, world, data, s, s.dead_reckoning_map, "dead-reckoning"));
   ThrowIfInterrupted();
   out.WriteImage("errors.png", ErrorFigure(sc, data, s));
 }

@@ -47,7 +47,9 @@ figure.thumb figcaption { font-size: .75em; max-width: 200px; overflow-wrap: any
 code { font-family: ui-monospace, monospace; font-size: .95em; }
 )css";
 
-std::string Num(double v) { return FormatNumber(v, 6); }
+std::string Num(double v) {
+  return FormatNumber(v, 6);
+}
 
 double JsonNumber(const ordered_json& j) {
   return j.is_number() ? j.get<double>() : std::numeric_limits<double>::quiet_NaN();
@@ -61,7 +63,8 @@ std::string JsonText(const ordered_json& j) {
 }
 
 // Leaves of a JSON object as dotted keys.
-void Flatten(const ordered_json& j, const std::string& prefix, std::vector<std::pair<std::string, std::string>>* out) {
+void Flatten(const ordered_json& j, const std::string& prefix,
+             std::vector<std::pair<std::string, std::string>>* out) {
   if (j.is_object()) {
     for (const auto& [k, v] : j.items()) Flatten(v, prefix.empty() ? k : prefix + "." + k, out);
     return;
@@ -85,14 +88,17 @@ std::vector<std::string> SortedPngs(const fs::path& dir, const fs::path& rel_pre
 // `thumb`: shown small (the detector's stage images); the link opens it whole.
 std::string Figure(const std::string& path, const std::string& caption, bool thumb) {
   const std::string p = HtmlEscape(path);
-  return fmt::format("<figure{2}><a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a>"
-                     "<figcaption>{1}</figcaption></figure>\n",
-                     p, HtmlEscape(caption), thumb ? " class=\"thumb\"" : "");
+  return fmt::format(
+      "<figure{2}><a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a>"
+      "<figcaption>{1}</figcaption></figure>\n",
+      p, HtmlEscape(caption), thumb ? " class=\"thumb\"" : "");
 }
 
 }  // namespace
 
-std::string HtmlEscape(std::string_view text) { return XmlEscape(text); }  // &apos; is HTML5
+std::string HtmlEscape(std::string_view text) {
+  return XmlEscape(text);
+}  // &apos; is HTML5
 
 std::string HtmlPageBegin(const std::string& title) {
   return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -100,11 +106,14 @@ std::string HtmlPageBegin(const std::string& title) {
          HtmlEscape(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
 }
 
-std::string HtmlPageEnd() { return "</body>\n</html>\n"; }
+std::string HtmlPageEnd() {
+  return "</body>\n</html>\n";
+}
 
 std::vector<std::string> RunFigurePaths(const fs::path& run_dir) {
   std::vector<std::string> out;
-  const std::vector<std::string> known = {"map.png", "map_online.png", "map_dead_reckoning.png", "errors.png"};
+  const std::vector<std::string> known = {"map.png", "map_online.png", "map_dead_reckoning.png",
+                                          "errors.png"};
   std::error_code ec;
   for (const auto& k : known) {
     if (fs::is_regular_file(run_dir / k, ec)) out.push_back(k);
@@ -118,7 +127,8 @@ std::vector<std::string> RunFigurePaths(const fs::path& run_dir) {
     }
     std::sort(frames.begin(), frames.end());
     for (const auto& f : frames) {
-      for (const auto& p : SortedPngs(run_dir / "detection" / f, fs::path("detection") / f)) out.push_back(p);
+      for (const auto& p : SortedPngs(run_dir / "detection" / f, fs::path("detection") / f))
+        out.push_back(p);
     }
   }
   for (const auto& p : SortedPngs(run_dir, "")) {
@@ -130,7 +140,9 @@ std::vector<std::string> RunFigurePaths(const fs::path& run_dir) {
 std::string FormatRunIndexHtml(const fs::path& run_dir, const std::vector<Threshold>& thresholds) {
   const fs::path report_path = run_dir / "report.json";
   std::ifstream in(report_path);
-  if (!in) throw InputError(fmt::format("{}: cannot read (no report.json in the run folder)", report_path.string()));
+  if (!in)
+    throw InputError(
+        fmt::format("{}: cannot read (no report.json in the run folder)", report_path.string()));
   std::stringstream buffer;
   buffer << in.rdbuf();
   ordered_json report;
@@ -139,7 +151,8 @@ std::string FormatRunIndexHtml(const fs::path& run_dir, const std::vector<Thresh
   } catch (const std::exception& e) {
     throw InputError(fmt::format("{}: not JSON ({})", report_path.string(), e.what()));
   }
-  if (!report.is_object()) throw InputError(fmt::format("{}: not a JSON object", report_path.string()));
+  if (!report.is_object())
+    throw InputError(fmt::format("{}: not a JSON object", report_path.string()));
 
   const std::string scenario = report.value("scenario", std::string("?"));
   const std::string seed = report.contains("seed") ? JsonText(report["seed"]) : "?";
@@ -149,13 +162,15 @@ std::string FormatRunIndexHtml(const fs::path& run_dir, const std::vector<Thresh
 
   std::string h = HtmlPageBegin(fmt::format("salsa run: {} seed {}", scenario, seed));
   h += "<h1>salsa run: " + HtmlEscape(scenario) + "</h1>\n";
-  h += fmt::format("<p>seed <code>{}</code> &middot; <span class=\"verdict {}\">{}</span> &middot; "
-                   "<a href=\"report.json\">report.json</a>",
-                   HtmlEscape(seed), passed ? "ok" : "miss",
-                   passed ? "PASSED: every threshold met"
-                          : HtmlEscape(fmt::format("FAILED {} threshold(s)", failures.size())));
+  h += fmt::format(
+      "<p>seed <code>{}</code> &middot; <span class=\"verdict {}\">{}</span> &middot; "
+      "<a href=\"report.json\">report.json</a>",
+      HtmlEscape(seed), passed ? "ok" : "miss",
+      passed ? "PASSED: every threshold met"
+             : HtmlEscape(fmt::format("FAILED {} threshold(s)", failures.size())));
   std::error_code ec;
-  if (fs::is_regular_file(run_dir / "junit.xml", ec)) h += " &middot; <a href=\"junit.xml\">junit.xml</a>";
+  if (fs::is_regular_file(run_dir / "junit.xml", ec))
+    h += " &middot; <a href=\"junit.xml\">junit.xml</a>";
   h += "</p>\n";
 
   // Thresholds.
@@ -175,9 +190,11 @@ std::string FormatRunIndexHtml(const fs::path& run_dir, const std::vector<Thresh
       const std::string key = timing ? t.metric.substr(kTimingMetricPrefix.size()) : t.metric;
       const double v = from.contains(key) ? JsonNumber(from[key]) : std::nan("");
       const bool ok = failure_of(t.metric) == nullptr;
-      h += fmt::format("<tr><td><code>{}</code></td><td class=\"num\">{}</td><td>{}</td><td class=\"{}\">{}</td></tr>\n",
-                       HtmlEscape(t.metric), HtmlEscape(Num(v)), HtmlEscape(DescribeBound(t)), ok ? "ok" : "miss",
-                       ok ? "pass" : "FAIL");
+      h += fmt::format(
+          "<tr><td><code>{}</code></td><td class=\"num\">{}</td><td>{}</td><td "
+          "class=\"{}\">{}</td></tr>\n",
+          HtmlEscape(t.metric), HtmlEscape(Num(v)), HtmlEscape(DescribeBound(t)),
+          ok ? "ok" : "miss", ok ? "pass" : "FAIL");
     }
     h += "</table>\n";
   } else if (!failures.empty()) {
@@ -186,10 +203,12 @@ std::string FormatRunIndexHtml(const fs::path& run_dir, const std::vector<Thresh
       const double value = f.contains("value") ? JsonNumber(f["value"]) : std::nan("");
       const double bound = f.contains("bound") ? JsonNumber(f["bound"]) : std::nan("");
       const bool is_max = !(value < bound);  // NaN fails against the max
-      h += fmt::format("<tr><td><code>{}</code></td><td class=\"num\">{}</td><td>{} {}</td><td class=\"miss\">FAIL</td></tr>\n",
-                       HtmlEscape(f.value("metric", std::string("?"))),
-                       HtmlEscape(f.contains("value") ? JsonText(f["value"]) : "?"), is_max ? "&lt;=" : "&gt;=",
-                       HtmlEscape(f.contains("bound") ? JsonText(f["bound"]) : "?"));
+      h += fmt::format(
+          "<tr><td><code>{}</code></td><td class=\"num\">{}</td><td>{} {}</td><td "
+          "class=\"miss\">FAIL</td></tr>\n",
+          HtmlEscape(f.value("metric", std::string("?"))),
+          HtmlEscape(f.contains("value") ? JsonText(f["value"]) : "?"),
+          is_max ? "&lt;=" : "&gt;=", HtmlEscape(f.contains("bound") ? JsonText(f["bound"]) : "?"));
     }
     h += "</table>\n";
   } else {
@@ -224,9 +243,11 @@ std::string FormatRunIndexHtml(const fs::path& run_dir, const std::vector<Thresh
     if (!report.contains(section)) continue;
     std::vector<std::pair<std::string, std::string>> rows;
     Flatten(report[section], "", &rows);
-    h += fmt::format("<h2>{}</h2>\n<table>\n", section == std::string("timing") ? "Timing" : "Provenance");
+    h += fmt::format("<h2>{}</h2>\n<table>\n",
+                     section == std::string("timing") ? "Timing" : "Provenance");
     for (const auto& [k, v] : rows) {
-      h += fmt::format("<tr><td><code>{}</code></td><td>{}</td></tr>\n", HtmlEscape(k), HtmlEscape(v));
+      h += fmt::format("<tr><td><code>{}</code></td><td>{}</td></tr>\n", HtmlEscape(k),
+                       HtmlEscape(v));
     }
     h += "</table>\n";
   }

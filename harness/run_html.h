@@ -34,9 +34,11 @@ std::vector<std::string> RunFigurePaths(const std::filesystem::path& run_dir);
 // are the scenario's (report.json names only the missed ones); when empty, the
 // thresholds table lists report.json's failures. Throws InputError when
 // report.json is missing or not JSON.
-std::string FormatRunIndexHtml(const std::filesystem::path& run_dir, const std::vector<Threshold>& thresholds = {});
+std::string FormatRunIndexHtml(const std::filesystem::path& run_dir,
+                               const std::vector<Threshold>& thresholds = {});
 
 // Writes run_dir/index.html atomically (EnvironmentError when it cannot).
-void WriteRunIndexHtml(const std::filesystem::path& run_dir, const std::vector<Threshold>& thresholds = {});
+void WriteRunIndexHtml(const std::filesystem::path& run_dir,
+                       const std::vector<Threshold>& thresholds = {});
 
 }  // namespace salsa::harness

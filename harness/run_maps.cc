@@ -16,9 +16,14 @@ cv::Mat SampleOnTruthGeometry(const mapping::OccupancyGrid& grid, const sim::Tru
       const mapping::CellIndex c = grid.WorldToCell(centre);
       if (!grid.Contains(c)) continue;
       switch (grid.Classify(c)) {
-        case mapping::CellState::kOccupied: row[ix] = kRosOccupied; break;
-        case mapping::CellState::kFree: row[ix] = kRosFree; break;
-        case mapping::CellState::kUnknown: break;
+        case mapping::CellState::kOccupied:
+          row[ix] = kRosOccupied;
+          break;
+        case mapping::CellState::kFree:
+          row[ix] = kRosFree;
+          break;
+        case mapping::CellState::kUnknown:
+          break;
       }
     }
   }
@@ -35,8 +40,11 @@ mapping::OccupancyGrid RebuildGrid(const RunData& data, const mapping::GridOptio
   for (const StoredScan& s : data.scans) {
     assert(s.track_index < track.size());
     poses.push_back(track[s.track_index]);
-    views.push_back({s.ranges_m, data.scan_angle_min_rad, data.scan_angle_increment_rad,
-                     data.scan_max_range_m, {}});
+    views.push_back({s.ranges_m,
+                     data.scan_angle_min_rad,
+                     data.scan_angle_increment_rad,
+                     data.scan_max_range_m,
+                     {}});
   }
   return mapping::OccupancyGrid::Build(options, bounds, poses, views);
 }

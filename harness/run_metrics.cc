@@ -13,7 +13,8 @@
 namespace salsa::harness {
 namespace {
 
-void PutMap(MetricMap& m, const std::string& prefix, const cv::Mat& built, const cv::Mat& truth_mask) {
+void PutMap(MetricMap& m, const std::string& prefix, const cv::Mat& built,
+            const cv::Mat& truth_mask) {
   const cv::Mat mask = OccupiedMask(built);
   AddMetrics(ComputeOccupancyMetrics(mask, truth_mask, 1), prefix, &m);
   AddMetrics(ComputeDoubledWall(mask, truth_mask), prefix, &m);
@@ -49,8 +50,10 @@ RunScores ScoreRun(const sim::World& world, const slam::EkfSlam& ekf, const RunD
   std::map<std::string, Eigen::Vector2d> objects;
   for (const auto& f : world.features()) objects[f.body_name] = f.position_world.head<2>();
   for (const auto& l : ekf.landmarks()) {
-    EstimatedLandmark e{l.id, l.position_m.x(), l.position_m.y(), l.covariance, std::string(kNoObject)};
-    if (auto it = s.landmark_labels.find(l.id); it != s.landmark_labels.end()) e.truth_object = it->second;
+    EstimatedLandmark e{l.id, l.position_m.x(), l.position_m.y(), l.covariance,
+                        std::string(kNoObject)};
+    if (auto it = s.landmark_labels.find(l.id); it != s.landmark_labels.end())
+      e.truth_object = it->second;
     s.estimated_landmarks.push_back(e);
   }
   s.landmarks = ComputeLandmarkMetrics(s.estimated_landmarks, objects);

@@ -16,14 +16,15 @@
 namespace salsa::harness {
 
 struct RunScores {
-  std::map<std::string, double> metrics;          // name -> value (NaN: undefined)
-  std::map<int, std::string> landmark_labels;     // landmark id -> truth object
+  std::map<std::string, double> metrics;       // name -> value (NaN: undefined)
+  std::map<int, std::string> landmark_labels;  // landmark id -> truth object
   LandmarkMetrics landmarks;
   std::vector<EstimatedLandmark> estimated_landmarks;
-  std::vector<geometry::Pose2> smoothed;          // one per tick
+  std::vector<geometry::Pose2> smoothed;  // one per tick
   std::vector<Eigen::Matrix3d> smoothed_cov;
   TrajectoryMetrics slam, dead_reckoning, smoothed_metrics;
-  cv::Mat truth_map, online_map, smoothed_map, dead_reckoning_map;  // map_server values, grid layout
+  cv::Mat truth_map, online_map, smoothed_map,
+      dead_reckoning_map;  // map_server values, grid layout
 };
 
 RunScores ScoreRun(const sim::World& world, const slam::EkfSlam& ekf, const RunData& data);

@@ -4,10 +4,10 @@
 
 #include "core/geometry/angles.h"
 #include "core/slam/consistency.h"
+#include "harness/interrupt.h"
 #include "harness/io/csv_writer.h"
 #include "harness/io/number_format.h"
 #include "harness/io/ros_map_writer.h"
-#include "harness/interrupt.h"
 #include "harness/io/tum_writer.h"
 #include "harness/run_figures.h"
 
@@ -17,14 +17,17 @@ namespace {
 std::vector<TimedPose> Timed(const RunData& d, const std::vector<geometry::Pose2>& track) {
   std::vector<TimedPose> out;
   out.reserve(track.size());
-  for (std::size_t i = 0; i < track.size() && i < d.t_s.size(); ++i) out.push_back({d.t_s[i], track[i]});
+  for (std::size_t i = 0; i < track.size() && i < d.t_s.size(); ++i)
+    out.push_back({d.t_s[i], track[i]});
   return out;
 }
 
-void WriteMap(const OutputDir& out, const std::string& stem, const cv::Mat& image, const sim::TruthGrid& g) {
+void WriteMap(const OutputDir& out, const std::string& stem, const cv::Mat& image,
+              const sim::TruthGrid& g) {
   ThrowIfInterrupted();
   out.WriteText(stem + ".pgm", FormatRosPgm(image));
-  out.WriteText(stem + ".yaml", FormatRosMapYaml(stem + ".pgm", {g.cell_m, g.origin_x_m, g.origin_y_m}));
+  out.WriteText(stem + ".yaml",
+                FormatRosMapYaml(stem + ".pgm", {g.cell_m, g.origin_x_m, g.origin_y_m}));
 }
 
 nlohmann::ordered_json PoseJson(const geometry::Pose2& p) {
@@ -58,29 +61,48 @@ void WriteLoopClosures(const OutputDir& out, const RunData& data) {
          {"pose_before", PoseJson(e.pose_before)},
          {"pose_after", PoseJson(e.pose_after)},
          {"truth_pose", PoseJson(ev.truth_pose)},
-         {"position_error_before_m", RoundToSignificant(PositionError(e.pose_before, ev.truth_pose), 6)},
-         {"position_error_after_m", RoundToSignificant(PositionError(e.pose_after, ev.truth_pose), 6)},
+         {"position_error_before_m",
+          RoundToSignificant(PositionError(e.pose_before, ev.truth_pose), 6)},
+         {"position_error_after_m",
+          RoundToSignificant(PositionError(e.pose_after, ev.truth_pose), 6)},
          {"correction_m", RoundToSignificant(PositionError(e.pose_before, e.pose_after), 6)},
          {"image", image}});
     out.WriteImage(image, DrawLoopClosureEvidence(ev));
   }
   out.WriteJson("loop_closures/loop_closures.json",
                 {{"loop_closures", list},
-                 {"note", "each image: the landmark's first view (left) and the closing view (right), "
-                          "SIFT keypoints that match by the ratio test joined"}});
+                 {"note",
+                  "each image: the landmark's first view (left) and the closing view (right), "
+                  "SIFT keypoints that match by the ratio test joined"}});
 }
 
 }  // namespace
 
 const std::vector<std::string>& RunOutputNames() {
-  static const std::vector<std::string> names = {
-      "report.json", "junit.xml", "index.html",
-      "truth.tum", "estimate.tum", "smoothed.tum", "dead_reckoning.tum",
-      "map_online.pgm", "map_online.yaml", "map_smoothed.pgm", "map_smoothed.yaml",
-      "map_dead_reckoning.pgm", "map_dead_reckoning.yaml", "map_truth.pgm", "map_truth.yaml",
-      "odometry.csv", "observations.csv", "landmarks.csv", "nees_pose.csv",
-      "map.png", "map_online.png", "map_dead_reckoning.png", "errors.png",
-      "loop_closures/loop_closures.json"};
+  static const std::vector<std::string> names = {"report.json",
+                                                 "junit.xml",
+                                                 "index.html",
+                                                 "truth.tum",
+                                                 "estimate.tum",
+                                                 "smoothed.tum",
+                                                 "dead_reckoning.tum",
+                                                 "map_online.pgm",
+                                                 "map_online.yaml",
+                                                 "map_smoothed.pgm",
+                                                 "map_smoothed.yaml",
+                                                 "map_dead_reckoning.pgm",
+                                                 "map_dead_reckoning.yaml",
+                                                 "map_truth.pgm",
+                                                 "map_truth.yaml",
+                                                 "odometry.csv",
+                                                 "observations.csv",
+                                                 "landmarks.csv",
+                                                 "nees_pose.csv",
+                                                 "map.png",
+                                                 "map_online.png",
+                                                 "map_dead_reckoning.png",
+                                                 "errors.png",
+                                                 "loop_closures/loop_closures.json"};
   return names;
 }
 
@@ -112,7 +134,8 @@ void WriteRunOutputs(const OutputDir& out, const Scenario& sc, const sim::World&
   out.WriteText("landmarks.csv", FormatLandmarksCsv(rows));
   std::vector<NeesRow> nees;
   for (std::size_t i = 0; i < data.truth.size(); ++i) {
-    nees.push_back({data.t_s[i], slam::PoseNees(data.estimate[i], data.estimate_cov[i], data.truth[i])});
+    nees.push_back(
+        {data.t_s[i], slam::PoseNees(data.estimate[i], data.estimate_cov[i], data.truth[i])});
   }
   out.WriteText("nees_pose.csv", FormatNeesCsv(nees));
   WriteLoopClosures(out, data);

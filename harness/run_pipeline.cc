@@ -30,7 +30,8 @@ double MsSince(Clock::time_point t0) {
 }
 
 mapping::GridBounds BoundsOf(const sim::TruthGrid& g) {
-  return {g.origin_x_m, g.origin_y_m, g.origin_x_m + g.width * g.cell_m, g.origin_y_m + g.height * g.cell_m};
+  return {g.origin_x_m, g.origin_y_m, g.origin_x_m + g.width * g.cell_m,
+          g.origin_y_m + g.height * g.cell_m};
 }
 
 // The frames whose detection stages are written: evenly spread, never the first.
@@ -56,9 +57,15 @@ class TickProcessor {
  public:
   TickProcessor(const Scenario& sc, const sim::World& world, slam::EkfSlam& ekf, RunData& data,
                 const PipelineOptions& opt, int total_frames)
-      : sc_(sc), features_(world.features()), ekf_(ekf), data_(data), opt_(opt),
-        detector_(sc.detector), measurer_(RigFor(world), sc.stereo),
-        dead_reckoning_(ToCore(sc.robot.start)), progress_("run: frame", total_frames) {}
+      : sc_(sc),
+        features_(world.features()),
+        ekf_(ekf),
+        data_(data),
+        opt_(opt),
+        detector_(sc.detector),
+        measurer_(RigFor(world), sc.stereo),
+        dead_reckoning_(ToCore(sc.robot.start)),
+        progress_("run: frame", total_frames) {}
 
   void Process(TickEvent& ev);
   void Finish() { progress_.Finish(); }
@@ -94,7 +101,8 @@ void TickProcessor::Process(TickEvent& ev) {
 }
 
 void TickProcessor::Predict(const Tick& t) {
-  const sim::OdometryReading& reading = sc_.oracle.perfect_odometry ? t.truth_increment : t.odometry;
+  const sim::OdometryReading& reading =
+      sc_.oracle.perfect_odometry ? t.truth_increment : t.odometry;
   const geometry::OdometryIncrement u = ToCore(reading);
   const auto t0 = Clock::now();
   ekf_.Predict(u);
@@ -106,8 +114,8 @@ void TickProcessor::Predict(const Tick& t) {
 
 void TickProcessor::Laser(sim::LaserScan& scan) {
   const auto t0 = Clock::now();
-  const mapping::ScanView view{scan.ranges_m, scan.angle_min_rad, scan.angle_increment_rad, scan.max_range_m,
-                               {}};
+  const mapping::ScanView view{
+      scan.ranges_m, scan.angle_min_rad, scan.angle_increment_rad, scan.max_range_m, {}};
   data_.online_grid->Integrate(ekf_.pose(), view);
   data_.dead_reckoning_grid->Integrate(dead_reckoning_, view);
   data_.times.grid_ms += MsSince(t0);
@@ -119,22 +127,26 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
   const geometry::Pose2 truth = ToCore(t.truth_pose);
   // The left image through the whole detector, then SIFT on the part of the
   // right image where the selected features' matches can lie.
-  const bool panel = std::find(data_.panel_frames.begin(), data_.panel_frames.end(), t.camera_frame) !=
-                     data_.panel_frames.end();
+  const bool panel = std::find(data_.panel_frames.begin(), data_.panel_frames.end(),
+                               t.camera_frame) != data_.panel_frames.end();
   saliency::DetectionDebug debug;
-  const saliency::DetectionResult detection = detector_.Detect(frame.left_bgr, panel ? &debug : nullptr);
+  const saliency::DetectionResult detection =
+      detector_.Detect(frame.left_bgr, panel ? &debug : nullptr);
   data_.times.detect_ms += detection.timings.total_ms;  // the detector's own clock
   auto t0 = Clock::now();
   std::vector<cv::Rect> boxes;
   for (const auto& f : detection.features) boxes.push_back(f.bbox);
-  const cv::Rect region = stereo::RightSearchRegion(boxes, frame.right_bgr.size(), sc_.stereo.max_disparity_px);
+  const cv::Rect region =
+      stereo::RightSearchRegion(boxes, frame.right_bgr.size(), sc_.stereo.max_disparity_px);
   cv::Mat right_grey;
   cv::cvtColor(frame.right_bgr, right_grey, cv::COLOR_BGR2GRAY);
-  const stereo::RightFeatures right = stereo::ComputeRightFeatures(right_grey, region, sc_.detector.sift);
+  const stereo::RightFeatures right =
+      stereo::ComputeRightFeatures(right_grey, region, sc_.detector.sift);
   data_.times.stereo_ms += MsSince(t0);
   if (panel) {
     WriteDetectOutputs(frame.left_bgr, detection, debug, detector_.options(),
-                       opt_.panel_dir / fmt::format("frame_{:05d}", t.camera_frame), opt_.before_panel_file);
+                       opt_.panel_dir / fmt::format("frame_{:05d}", t.camera_frame),
+                       opt_.before_panel_file);
   }
   ScoreDetection(data_.detection, detection, frame);
 
@@ -166,7 +178,8 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
   slam::UpdateSummary summary;
   if (sc_.oracle.known_association) {
     std::vector<std::string> keys;
-    for (std::size_t i = 0; i < truth_objects.size(); ++i) keys.push_back(truth_index[i] >= 0 ? truth_objects[i] : "");
+    for (std::size_t i = 0; i < truth_objects.size(); ++i)
+      keys.push_back(truth_index[i] >= 0 ? truth_objects[i] : "");
     summary = ekf_.UpdateWithKnownAssociation(observations, keys);
   } else {
     summary = ekf_.Update(observations);
@@ -176,9 +189,10 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
   for (std::size_t i = 0; i < observations.size(); ++i) {
     const auto& o = observations[i];
     const auto& outcome = summary.outcomes[i];
-    data_.observation_log.push_back({t.t_s, t.camera_frame, o.range_m, o.bearing_rad, o.covariance(0, 0),
-                                     o.covariance(0, 1), o.covariance(1, 1), outcome.landmark_id,
-                                     truth_objects[i], std::string(slam::DecisionName(outcome.decision)),
+    data_.observation_log.push_back({t.t_s, t.camera_frame, o.range_m, o.bearing_rad,
+                                     o.covariance(0, 0), o.covariance(0, 1), o.covariance(1, 1),
+                                     outcome.landmark_id, truth_objects[i],
+                                     std::string(slam::DecisionName(outcome.decision)),
                                      outcome.mahalanobis_sq, outcome.descriptor_matches});
     data_.labelled.push_back({outcome.landmark_id, truth_objects[i]});
     const auto& f = detection.features[o.feature_index];
@@ -187,8 +201,8 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
                                                 f.descriptors};
     }
     if (truth_index[i] >= 0) {
-      data_.stereo_samples.push_back({truth, features_[truth_index[i]].position_world.head<2>(), o.range_m,
-                                      o.bearing_rad, o.covariance});
+      data_.stereo_samples.push_back({truth, features_[truth_index[i]].position_world.head<2>(),
+                                      o.range_m, o.bearing_rad, o.covariance});
     }
   }
   for (const auto& lc : summary.loop_closures) {
@@ -233,9 +247,11 @@ void Finish(TickProcessor& processor, RunData& data, Clock::time_point start) {
 
 }  // namespace
 
-RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf, const PipelineOptions& opt) {
+RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf,
+                    const PipelineOptions& opt) {
   const auto start = Clock::now();
-  if (opt.threads != 1 && opt.threads != 2) throw std::invalid_argument("RunPipeline: threads must be 1 or 2");
+  if (opt.threads != 1 && opt.threads != 2)
+    throw std::invalid_argument("RunPipeline: threads must be 1 or 2");
   RunData data;
   data.threads = opt.threads;
   SensorLoop loop(sc);
@@ -248,8 +264,9 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf, c
   data.scan_angle_min_rad = sc.laser.AngleMinRad();
   data.scan_angle_increment_rad = sc.laser.AngleIncrementRad();
   data.scan_max_range_m = sc.laser.max_range_m;
-  data.panel_frames = opt.panel_dir.empty() ? std::vector<int>{}
-                                            : PanelFrames(loop.total_camera_frames(), opt.detection_panels);
+  data.panel_frames = opt.panel_dir.empty()
+                          ? std::vector<int>{}
+                          : PanelFrames(loop.total_camera_frames(), opt.detection_panels);
 
   // The simulation (which owns the GL context) stays on this thread and runs
   // ahead by up to a few ticks; a second thread processes the ticks in order.
@@ -264,7 +281,8 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf, c
     Finish(processor, data, start);
     return data;
   }
-  BoundedQueue<TickEvent> queue(static_cast<std::size_t>(3 * *sim::TicksPerSample(sc.drive.tick_hz, sc.camera.rate_hz)));
+  BoundedQueue<TickEvent> queue(
+      static_cast<std::size_t>(3 * *sim::TicksPerSample(sc.drive.tick_hz, sc.camera.rate_hz)));
   std::exception_ptr failure;
   std::thread worker([&] {
     try {

@@ -24,9 +24,9 @@
 namespace salsa::harness {
 
 struct PipelineOptions {
-  int detection_panels = 3;                 // frames whose detector stages are written
-  std::filesystem::path panel_dir;          // where (empty: none written)
-  int threads = 2;                          // 1: simulate and process on one thread; 2: on two
+  int detection_panels = 3;         // frames whose detector stages are written
+  std::filesystem::path panel_dir;  // where (empty: none written)
+  int threads = 2;                  // 1: simulate and process on one thread; 2: on two
   // Called (on the processing thread) with each panel file's path before it is
   // written: `salsa run` records it and polls Ctrl-C there. May throw.
   std::function<void(const std::filesystem::path&)> before_panel_file;

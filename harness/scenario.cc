@@ -25,12 +25,14 @@ void BindRobot(YamlSection& s, RobotSpec* robot) {
     st.Field("y_m", &robot->start.y_m);
     st.Field("heading_deg", &heading_deg);
     if (std::abs(heading_deg) > 360.0) {
-      st.Fail(st.Key("heading_deg"), core::WithValue("must be in [-360, 360] degrees", heading_deg));
+      st.Fail(st.Key("heading_deg"),
+              core::WithValue("must be in [-360, 360] degrees", heading_deg));
     }
     robot->start.theta_rad = geometry::DegToRad(heading_deg);
   });
   s.Field("radius_m", &robot->radius_m);
-  if (!(robot->radius_m > 0.0 && robot->radius_m <= 2.0)) s.Fail(s.Key("radius_m"), "must be in (0, 2] m");
+  if (!(robot->radius_m > 0.0 && robot->radius_m <= 2.0))
+    s.Fail(s.Key("radius_m"), "must be in (0, 2] m");
 }
 
 double Number(const YamlSection& s, const YAML::Node& n, const std::string& key) {
@@ -60,7 +62,8 @@ void BindPath(YamlSection& s, std::vector<sim::Waypoint>* path) {
 
 void BindThresholds(YamlSection& s, std::vector<Threshold>* out) {
   s.Custom("thresholds", [&](const YAML::Node& n, const std::string& key) {
-    if (!n.IsMap()) s.Fail(key, "must map metric names to {max: v} or {min: v}, got " + Describe(n));
+    if (!n.IsMap())
+      s.Fail(key, "must map metric names to {max: v} or {min: v}, got " + Describe(n));
     for (const auto& kv : n) {
       const std::string metric = Printable(kv.first.Scalar());
       const std::string mk = key + "." + metric;
@@ -70,10 +73,17 @@ void BindThresholds(YamlSection& s, std::vector<Threshold>* out) {
       // A timing metric's bare key (real_time_factor) is checked as timing.<key>.
       Threshold t{ThresholdMetricName(metric), std::nullopt, std::nullopt};
       YamlSection b(kv.second, mk, s.file());
-      if (!kv.second.IsMap()) s.Fail(mk, "must be {max: v} or {min: v}, got " + Describe(kv.second));
+      if (!kv.second.IsMap())
+        s.Fail(mk, "must be {max: v} or {min: v}, got " + Describe(kv.second));
       double v = 0;
-      if (b.Has("min")) { b.Field("min", &v); t.min = v; }
-      if (b.Has("max")) { b.Field("max", &v); t.max = v; }
+      if (b.Has("min")) {
+        b.Field("min", &v);
+        t.min = v;
+      }
+      if (b.Has("max")) {
+        b.Field("max", &v);
+        t.max = v;
+      }
       b.Finish();
       if (auto err = t.Validate()) s.Fail(mk, *err);
       out->push_back(t);
@@ -93,7 +103,8 @@ Scenario Bind(const YAML::Node& root, const std::filesystem::path& file) {
   YamlSection top(root, "", file);
   std::string scene;
   top.Field("scene", &scene);
-  if (scene.empty()) top.Fail("scene", "is required (the scene file, relative to the scenario file)");
+  if (scene.empty())
+    top.Fail("scene", "is required (the scene file, relative to the scenario file)");
   sc.scene_path = (file.parent_path() / scene).lexically_normal();
   top.Field("description", &sc.description);
   top.Field("seed", &sc.seed);

@@ -25,8 +25,8 @@
 namespace salsa::harness {
 
 struct RobotSpec {
-  sim::Pose2D start;       // YAML robot.start: {x_m, y_m, heading_deg}
-  double radius_m = 0.2;   // the robot's footprint radius: waypoints and segments keep this clear
+  sim::Pose2D start;      // YAML robot.start: {x_m, y_m, heading_deg}
+  double radius_m = 0.2;  // the robot's footprint radius: waypoints and segments keep this clear
 };
 
 // Ablation inputs taken from the simulator's ground truth, under names that
@@ -44,7 +44,7 @@ struct Scenario {
   std::uint64_t seed = 1;            // every noise stream derives its seed from this
 
   RobotSpec robot;
-  std::vector<sim::Waypoint> path;   // driven in order after the start
+  std::vector<sim::Waypoint> path;  // driven in order after the start
 
   sim::StereoCameraOptions camera;
   sim::LaserOptions laser;

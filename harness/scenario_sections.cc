@@ -67,7 +67,8 @@ void BindDetector(YamlSection& s, saliency::DetectorOptions* o) {
   // reading, every choice beyond it off). `parallel` is kept: it is threading.
   enum class Preset { kDefaults, kPaper };
   Preset preset = Preset::kDefaults;
-  EnumField<Preset>(s, "preset", &preset, {{"defaults", Preset::kDefaults}, {"paper", Preset::kPaper}});
+  EnumField<Preset>(s, "preset", &preset,
+                    {{"defaults", Preset::kDefaults}, {"paper", Preset::kPaper}});
   if (preset == Preset::kPaper) {
     const bool parallel = o->parallel;
     *o = saliency::DetectorOptions::Paper();
@@ -88,12 +89,12 @@ void BindDetector(YamlSection& s, saliency::DetectorOptions* o) {
   s.Field("close_kernel_px", &o->close_kernel_px);
   s.Field("min_contour_area_px", &o->min_contour_area_px);
   s.Field("max_contour_area_frac", &o->max_contour_area_frac);
-  EnumField<saliency::ContourLevels>(s, "contour_levels", &o->contour_levels,
-                                     {{"outer", saliency::ContourLevels::kOuter},
-                                      {"all", saliency::ContourLevels::kAll}});
-  EnumField<saliency::CandidateForm>(s, "candidate_form", &o->candidate_form,
-                                     {{"union", saliency::CandidateForm::kUnion},
-                                      {"split", saliency::CandidateForm::kSplit}});
+  EnumField<saliency::ContourLevels>(
+      s, "contour_levels", &o->contour_levels,
+      {{"outer", saliency::ContourLevels::kOuter}, {"all", saliency::ContourLevels::kAll}});
+  EnumField<saliency::CandidateForm>(
+      s, "candidate_form", &o->candidate_form,
+      {{"union", saliency::CandidateForm::kUnion}, {"split", saliency::CandidateForm::kSplit}});
   s.Field("contour_attach_frac", &o->contour_attach_frac);
   s.Field("contour_only_candidates", &o->contour_only_candidates);
   s.Field("min_saturation_for_hue", &o->min_saturation_for_hue);
@@ -104,9 +105,10 @@ void BindDetector(YamlSection& s, saliency::DetectorOptions* o) {
   s.Field("min_region_px", &o->min_region_px);
   s.Field("sigma_entropy_frac", &o->sigma_entropy_frac);
   s.Field("scale_large_region_entropy", &o->scale_large_region_entropy);
-  EnumField<saliency::EntropyMode>(s, "entropy_mode", &o->entropy_mode,
-                                   {{"weighted", saliency::EntropyMode::kWeighted},
-                                    {"normalised_shannon", saliency::EntropyMode::kNormalisedShannon}});
+  EnumField<saliency::EntropyMode>(
+      s, "entropy_mode", &o->entropy_mode,
+      {{"weighted", saliency::EntropyMode::kWeighted},
+       {"normalised_shannon", saliency::EntropyMode::kNormalisedShannon}});
   s.Field("ring_px", &o->ring_px);
   s.Field("min_contrast_ratio", &o->min_contrast_ratio);
   s.Field("min_saliency", &o->min_saliency);
@@ -126,11 +128,12 @@ void BindStereo(YamlSection& s, stereo::StereoOptions* o) {
   EnumField<stereo::MedianSpace>(s, "median_space", &o->median_space,
                                  {{"pixel_disparity", stereo::MedianSpace::kPixelDisparity},
                                   {"camera_point", stereo::MedianSpace::kCameraPoint}});
-  EnumField<stereo::FeaturePoint>(s, "feature_point", &o->feature_point,
-                                  {{"region_ray_centroid", stereo::FeaturePoint::kRegionRayCentroid},
-                                   {"region_plane_centroid", stereo::FeaturePoint::kRegionPlaneCentroid},
-                                   {"region_centroid", stereo::FeaturePoint::kRegionCentroid},
-                                   {"matched_keypoints", stereo::FeaturePoint::kMatchedKeypoints}});
+  EnumField<stereo::FeaturePoint>(
+      s, "feature_point", &o->feature_point,
+      {{"region_ray_centroid", stereo::FeaturePoint::kRegionRayCentroid},
+       {"region_plane_centroid", stereo::FeaturePoint::kRegionPlaneCentroid},
+       {"region_centroid", stereo::FeaturePoint::kRegionCentroid},
+       {"matched_keypoints", stereo::FeaturePoint::kMatchedKeypoints}});
   s.Field("plane_min_matches", &o->plane_min_matches);
   s.Field("border_margin_px", &o->border_margin_px);
   s.Field("min_range_m", &o->min_range_m);
@@ -149,7 +152,8 @@ void BindStereo(YamlSection& s, stereo::StereoOptions* o) {
   s.Field("bearing_sigma_floor_rad", &o->bearing_sigma_floor_rad);
   if (s.Has("sift"))
     s.Fail(s.Key("sift"),
-           "SIFT is set once, for both images, by detector.sift_* (sift_nfeatures, sift_octave_layers, "
+           "SIFT is set once, for both images, by detector.sift_* (sift_nfeatures, "
+           "sift_octave_layers, "
            "sift_contrast_threshold, sift_edge_threshold, sift_sigma)");
 }
 

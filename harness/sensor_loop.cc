@@ -23,7 +23,8 @@ std::int64_t SensorLoop::CountTicks(const Scenario& scenario, double* path_lengt
     if (dry.tick() % 65536 == 0) ThrowIfInterrupted();
     if (dry.tick() > kMaxTicks) {
       throw InputError(fmt::format(
-          "{}: driving the path at drive.speed_mps = {} and drive.turn_rate_dps = {} takes more than {} ticks "
+          "{}: driving the path at drive.speed_mps = {} and drive.turn_rate_dps = {} takes more "
+          "than {} ticks "
           "of drive.tick_hz = {} ({:.0f} s); the limit keeps a run's logs bounded",
           scenario.file.string(), scenario.drive.speed_mps, scenario.drive.turn_rate_dps, kMaxTicks,
           scenario.drive.tick_hz, kMaxTicks / scenario.drive.tick_hz));

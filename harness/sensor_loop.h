@@ -15,15 +15,15 @@
 namespace salsa::harness {
 
 struct Tick {
-  std::int64_t index = 0;            // 0 is the start pose (no motion yet)
-  double t_s = 0.0;                  // index / tick_hz
-  sim::Pose2D truth_pose;            // exact pose at the end of the tick
+  std::int64_t index = 0;                // 0 is the start pose (no motion yet)
+  double t_s = 0.0;                      // index / tick_hz
+  sim::Pose2D truth_pose;                // exact pose at the end of the tick
   sim::OdometryReading truth_increment;  // exact motion during the tick (zero at tick 0)
   sim::OdometryReading odometry;         // what the encoders report (zero at tick 0)
-  double distance_m = 0.0;           // truth path length so far
-  bool camera = false;               // a stereo frame is taken at this tick
-  bool laser = false;                // a laser scan is taken at this tick
-  int camera_frame = -1;             // running index of the frame, when camera
+  double distance_m = 0.0;               // truth path length so far
+  bool camera = false;                   // a stereo frame is taken at this tick
+  bool laser = false;                    // a laser scan is taken at this tick
+  int camera_frame = -1;                 // running index of the frame, when camera
 };
 
 // The seeds of every noise stream a run draws from, for the report.

@@ -20,6 +20,8 @@ stereo::StereoRig RigFor(const sim::CameraIntrinsics& K, const sim::StereoMount&
   return rig;
 }
 
-stereo::StereoRig RigFor(const sim::World& world) { return RigFor(world.intrinsics(), world.camera_mount()); }
+stereo::StereoRig RigFor(const sim::World& world) {
+  return RigFor(world.intrinsics(), world.camera_mount());
+}
 
 }  // namespace salsa::harness

@@ -22,12 +22,15 @@ std::string PairKey(const SweepPlan& plan, const SweepTrial& t) {
   return plan.variants[t.variant].name + "\n" + t.scenario_name + "\n" + std::to_string(t.seed);
 }
 
-bool Usable(const TrialResult& r) { return r.ran && r.has_report && r.status != TrialStatus::kFailed; }
+bool Usable(const TrialResult& r) {
+  return r.ran && r.has_report && r.status != TrialStatus::kFailed;
+}
 
 std::vector<std::string> DefaultMetrics(const SweepPlan& base) {
   std::vector<std::string> out;
   for (const auto& g : base.gates) {
-    if (IsKnownMetric(g.metric) && std::find(out.begin(), out.end(), g.metric) == out.end()) out.push_back(g.metric);
+    if (IsKnownMetric(g.metric) && std::find(out.begin(), out.end(), g.metric) == out.end())
+      out.push_back(g.metric);
   }
   if (out.empty()) {
     out = {"final_position_error_m", "final_heading_error_deg", "ate_rmse_m",
@@ -36,7 +39,9 @@ std::vector<std::string> DefaultMetrics(const SweepPlan& base) {
   return out;
 }
 
-ordered_json Num(double v) { return std::isfinite(v) ? ordered_json(RoundToSignificant(v, 9)) : ordered_json(); }
+ordered_json Num(double v) {
+  return std::isfinite(v) ? ordered_json(RoundToSignificant(v, 9)) : ordered_json();
+}
 
 std::string Signed(double v) {
   if (!std::isfinite(v)) return "n/a";
@@ -45,7 +50,8 @@ std::string Signed(double v) {
 
 }  // namespace
 
-CompareResult CompareSweeps(const fs::path& base_dir, const fs::path& new_dir, const CompareOptions& options) {
+CompareResult CompareSweeps(const fs::path& base_dir, const fs::path& new_dir,
+                            const CompareOptions& options) {
   const SweepPlan base_plan = ReadPlan(base_dir), new_plan = ReadPlan(new_dir);
   const auto base = ReadTrialResults(base_dir, base_plan);
   const auto cand = ReadTrialResults(new_dir, new_plan);
@@ -62,18 +68,21 @@ CompareResult CompareSweeps(const fs::path& base_dir, const fs::path& new_dir, c
     throw InputError(base_dir.string() + " and " + new_dir.string() +
                      ": no trial in common (trials pair by variant, scenario and seed)");
   }
-  const std::vector<std::string> metrics = options.metrics.empty() ? DefaultMetrics(base_plan) : options.metrics;
+  const std::vector<std::string> metrics =
+      options.metrics.empty() ? DefaultMetrics(base_plan) : options.metrics;
   for (const auto& [m, tol] : options.tolerances) {
     if (std::find(metrics.begin(), metrics.end(), m) == metrics.end()) {
       throw InputError("--tolerance " + m + ": not a compared metric");
     }
   }
   for (const auto& name : metrics) {
-    if (!IsKnownMetric(name)) throw InputError("--metric " + name + ": unknown metric (see `salsa run --help`)");
+    if (!IsKnownMetric(name))
+      throw InputError("--metric " + name + ": unknown metric (see `salsa run --help`)");
     MetricComparison mc;
     mc.metric = name;
     mc.higher_is_better = MetricHigherIsBetter(name);
-    if (auto it = options.tolerances.find(name); it != options.tolerances.end()) mc.tolerance = it->second;
+    if (auto it = options.tolerances.find(name); it != options.tolerances.end())
+      mc.tolerance = it->second;
     std::vector<double> b, c;
     for (const auto& [rb, rc] : pairs) {
       const auto ib = rb->metrics.find(name), ic = rc->metrics.find(name);
@@ -95,18 +104,20 @@ CompareResult CompareSweeps(const fs::path& base_dir, const fs::path& new_dir, c
 
   ordered_json list = ordered_json::array();
   for (const auto& m : result.metrics) {
-    list.push_back({{"metric", m.metric},
-                    {"better", m.higher_is_better ? "higher" : "lower"},
-                    {"pairs", m.paired.n},
-                    {"unpaired", m.unpaired},
-                    {"base_median", Num(m.base_median)},
-                    {"new_median", Num(m.new_median)},
-                    {"median_difference", Num(m.paired.median_difference)},
-                    {"median_difference_ci95", {Num(m.paired.median_difference_ci.lo), Num(m.paired.median_difference_ci.hi)}},
-                    {"wilcoxon_p", Num(m.paired.test.p_value)},
-                    {"wilcoxon_exact", m.paired.test.exact},
-                    {"tolerance", m.tolerance},
-                    {"verdict", stats::VerdictName(m.verdict)}});
+    list.push_back(
+        {{"metric", m.metric},
+         {"better", m.higher_is_better ? "higher" : "lower"},
+         {"pairs", m.paired.n},
+         {"unpaired", m.unpaired},
+         {"base_median", Num(m.base_median)},
+         {"new_median", Num(m.new_median)},
+         {"median_difference", Num(m.paired.median_difference)},
+         {"median_difference_ci95",
+          {Num(m.paired.median_difference_ci.lo), Num(m.paired.median_difference_ci.hi)}},
+         {"wilcoxon_p", Num(m.paired.test.p_value)},
+         {"wilcoxon_exact", m.paired.test.exact},
+         {"tolerance", m.tolerance},
+         {"verdict", stats::VerdictName(m.verdict)}});
   }
   const OutputDir out(options.out_dir.empty() ? new_dir : options.out_dir);
   out.WriteJson("compare.json", {{"format", "salsa-sweep-compare-1"},
@@ -121,20 +132,25 @@ CompareResult CompareSweeps(const fs::path& base_dir, const fs::path& new_dir, c
   return result;
 }
 
-std::string FormatCompareMarkdown(const std::string& base, const std::string& candidate, const CompareResult& r) {
-  std::string s = fmt::format("### salsa sweep compare: `{}` → `{}` ({} paired trials)\n\n", base, candidate, r.pairs);
-  s += "| metric | better | base median | new median | Δ median (95 % CI) | Wilcoxon p | verdict |\n";
+std::string FormatCompareMarkdown(const std::string& base, const std::string& candidate,
+                                  const CompareResult& r) {
+  std::string s = fmt::format("### salsa sweep compare: `{}` → `{}` ({} paired trials)\n\n", base,
+                              candidate, r.pairs);
+  s += "| metric | better | base median | new median | Δ median (95 % CI) | Wilcoxon p | verdict "
+       "|\n";
   s += "|---|---|---|---|---|---|---|\n";
   for (const auto& m : r.metrics) {
     const auto& ci = m.paired.median_difference_ci;
-    s += fmt::format("| {} | {} | {} | {} | {} [{}, {}] | {} | **{}**{} |\n", m.metric,
-                     m.higher_is_better ? "higher" : "lower", FormatNumber(m.base_median, 4),
-                     FormatNumber(m.new_median, 4), Signed(m.paired.median_difference), Signed(ci.lo),
-                     Signed(ci.hi), FormatNumber(m.paired.test.p_value, 3), stats::VerdictName(m.verdict),
-                     m.tolerance > 0 ? fmt::format(" (tolerance {})", FormatNumber(m.tolerance)) : "");
+    s += fmt::format(
+        "| {} | {} | {} | {} | {} [{}, {}] | {} | **{}**{} |\n", m.metric,
+        m.higher_is_better ? "higher" : "lower", FormatNumber(m.base_median, 4),
+        FormatNumber(m.new_median, 4), Signed(m.paired.median_difference), Signed(ci.lo),
+        Signed(ci.hi), FormatNumber(m.paired.test.p_value, 3), stats::VerdictName(m.verdict),
+        m.tolerance > 0 ? fmt::format(" (tolerance {})", FormatNumber(m.tolerance)) : "");
   }
-  s += r.exit_code == 0 ? "\nNo metric is worse beyond its tolerance (p < 0.05).\n"
-                        : "\nWORSE: at least one metric is worse beyond its tolerance (p < 0.05).\n";
+  s += r.exit_code == 0
+           ? "\nNo metric is worse beyond its tolerance (p < 0.05).\n"
+           : "\nWORSE: at least one metric is worse beyond its tolerance (p < 0.05).\n";
   return s;
 }
 

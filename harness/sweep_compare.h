@@ -30,9 +30,9 @@ struct MetricComparison {
 };
 
 struct CompareOptions {
-  std::vector<std::string> metrics;           // empty: the defaults above
-  std::map<std::string, double> tolerances;   // metric -> tolerance in its unit (default 0)
-  std::filesystem::path out_dir;              // compare.json / compare.md; empty: NEW_DIR
+  std::vector<std::string> metrics;          // empty: the defaults above
+  std::map<std::string, double> tolerances;  // metric -> tolerance in its unit (default 0)
+  std::filesystem::path out_dir;             // compare.json / compare.md; empty: NEW_DIR
 };
 
 struct CompareResult {
@@ -41,10 +41,11 @@ struct CompareResult {
   int exit_code = 0;  // kExitThresholdMissed when a metric is worse
 };
 
-CompareResult CompareSweeps(const std::filesystem::path& base_dir, const std::filesystem::path& new_dir,
-                            const CompareOptions& options);
+CompareResult CompareSweeps(const std::filesystem::path& base_dir,
+                            const std::filesystem::path& new_dir, const CompareOptions& options);
 
 // compare.md: a table for a pull-request comment.
-std::string FormatCompareMarkdown(const std::string& base, const std::string& candidate, const CompareResult& r);
+std::string FormatCompareMarkdown(const std::string& base, const std::string& candidate,
+                                  const CompareResult& r);
 
 }  // namespace salsa::harness

@@ -20,30 +20,33 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Layout shared by every sweep figure.
-constexpr int kTitlePx = 34;     // title baseline band
-constexpr int kLegendRowPx = 24; // one row of the horizontal legend
-constexpr int kLeftPx = 96;      // y tick labels and the rotated y label
+constexpr int kTitlePx = 34;      // title baseline band
+constexpr int kLegendRowPx = 24;  // one row of the horizontal legend
+constexpr int kLeftPx = 96;       // y tick labels and the rotated y label
 constexpr int kRightPx = 28;
-constexpr int kTickLabelPx = 24; // x tick labels below the plot
-constexpr int kXLabelPx = 30;    // x axis title
-constexpr int kKeyRowPx = 18;    // one row of a variant key
+constexpr int kTickLabelPx = 24;  // x tick labels below the plot
+constexpr int kXLabelPx = 30;     // x axis title
+constexpr int kKeyRowPx = 18;     // one row of a variant key
 constexpr double kTickScale = 0.45;
 
-const cv::Scalar kBoxFill{245, 226, 200};     // light blue
-const cv::Scalar kBoxEdge{110, 80, 40};       // dark blue-grey
-const cv::Scalar kMedian{0, 0, 0};            // black
-const cv::Scalar kPoints = figure::kLandmark; // teal
-const cv::Scalar kBound = figure::kEstimate;  // red, dashed
-const cv::Scalar kAnees{200, 90, 20};         // blue
+const cv::Scalar kBoxFill{245, 226, 200};         // light blue
+const cv::Scalar kBoxEdge{110, 80, 40};           // dark blue-grey
+const cv::Scalar kMedian{0, 0, 0};                // black
+const cv::Scalar kPoints = figure::kLandmark;     // teal
+const cv::Scalar kBound = figure::kEstimate;      // red, dashed
+const cv::Scalar kAnees{200, 90, 20};             // blue
 const cv::Scalar kChi2 = figure::kDeadReckoning;  // grey, dashed
 const cv::Scalar kReference = figure::kTruth;     // green
 const cv::Scalar kParetoFront = figure::kEstimate;
 const cv::Scalar kParetoOther{150, 150, 150};
 
-bool Finite(double v) { return std::isfinite(v); }
+bool Finite(double v) {
+  return std::isfinite(v);
+}
 
 struct Range {
-  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  double lo = std::numeric_limits<double>::infinity(),
+         hi = -std::numeric_limits<double>::infinity();
   void Add(double v) {
     if (Finite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   }
@@ -96,7 +99,9 @@ PlotArea MakeArea(const cv::Rect& rect, const Axis& x, const Axis& y) {
   return p;
 }
 
-cv::Point2d Px(const PlotArea& p, double x, double y) { return {p.XToPixel(x), p.YToPixel(y)}; }
+cv::Point2d Px(const PlotArea& p, double x, double y) {
+  return {p.XToPixel(x), p.YToPixel(y)};
+}
 
 int TextWidth(const std::string& s, double scale) {
   int baseline = 0;
@@ -114,7 +119,8 @@ void PutVerticalText(cv::Mat& img, const std::string& text, cv::Point centre, do
   cv::Rect dst(centre.x - turned.cols / 2, centre.y - turned.rows / 2, turned.cols, turned.rows);
   const cv::Rect clipped = dst & cv::Rect(0, 0, img.cols, img.rows);
   if (clipped.empty()) return;
-  turned(cv::Rect(clipped.x - dst.x, clipped.y - dst.y, clipped.width, clipped.height)).copyTo(img(clipped));
+  turned(cv::Rect(clipped.x - dst.x, clipped.y - dst.y, clipped.width, clipped.height))
+      .copyTo(img(clipped));
 }
 
 // One entry of the horizontal legend under the title.
@@ -127,10 +133,18 @@ struct Key {
 void DrawKeySwatch(cv::Mat& img, cv::Point c, const Key& k) {
   const cv::Point2d l(c.x - 12, c.y), r(c.x + 12, c.y);
   switch (k.kind) {
-    case Key::Kind::kLine: figure::DrawPolyline(img, {l, r}, k.colour, 2, false); break;
-    case Key::Kind::kDashed: figure::DrawPolyline(img, {l, r}, k.colour, 2, true); break;
-    case Key::Kind::kDot: cv::circle(img, c, 3, k.colour, cv::FILLED, cv::LINE_AA); break;
-    case Key::Kind::kBigDot: cv::circle(img, c, 6, k.colour, cv::FILLED, cv::LINE_AA); break;
+    case Key::Kind::kLine:
+      figure::DrawPolyline(img, {l, r}, k.colour, 2, false);
+      break;
+    case Key::Kind::kDashed:
+      figure::DrawPolyline(img, {l, r}, k.colour, 2, true);
+      break;
+    case Key::Kind::kDot:
+      cv::circle(img, c, 3, k.colour, cv::FILLED, cv::LINE_AA);
+      break;
+    case Key::Kind::kBigDot:
+      cv::circle(img, c, 6, k.colour, cv::FILLED, cv::LINE_AA);
+      break;
     case Key::Kind::kBox:
       cv::rectangle(img, {c.x - 10, c.y - 7}, {c.x + 10, c.y + 7}, kBoxFill, cv::FILLED);
       cv::rectangle(img, {c.x - 10, c.y - 7}, {c.x + 10, c.y + 7}, kBoxEdge, 1);
@@ -215,26 +229,29 @@ void DrawBounds(cv::Mat& img, const PlotArea& p, const std::vector<BoundLine>& b
   for (const auto& b : bounds) {
     const double v = p.YToPixel(b.value);
     if (!Finite(v)) continue;
-    figure::DrawPolyline(img, {{static_cast<double>(p.rect.x), v}, {p.rect.x + p.rect.width - 1.0, v}}, kBound, 2,
-                         true);
+    figure::DrawPolyline(img,
+                         {{static_cast<double>(p.rect.x), v}, {p.rect.x + p.rect.width - 1.0, v}},
+                         kBound, 2, true);
   }
 }
 
 // Labels for variants: the names when each fits `max_px`, else "v1", "v2", ...
 // with a key. Returns whether the key is needed.
-bool VariantLabels(const std::vector<std::string>& names, int max_px, std::vector<std::string>* labels) {
+bool VariantLabels(const std::vector<std::string>& names, int max_px,
+                   std::vector<std::string>* labels) {
   bool fit = true;
   for (const auto& n : names) fit = fit && TextWidth(n, kTickScale) <= max_px;
   labels->clear();
-  for (size_t i = 0; i < names.size(); ++i) labels->push_back(fit ? names[i] : fmt::format("v{}", i + 1));
+  for (size_t i = 0; i < names.size(); ++i)
+    labels->push_back(fit ? names[i] : fmt::format("v{}", i + 1));
   return !fit;
 }
 
 // The key of numbered variants: one "vN  name" per row.
 void DrawVariantKey(cv::Mat& img, const std::vector<std::string>& names, int top) {
   for (size_t i = 0; i < names.size(); ++i) {
-    figure::PutText(img, fmt::format("v{} = {}", i + 1, names[i]), {kLeftPx, top + 14 + static_cast<int>(i) * kKeyRowPx},
-                    kTickScale);
+    figure::PutText(img, fmt::format("v{} = {}", i + 1, names[i]),
+                    {kLeftPx, top + 14 + static_cast<int>(i) * kKeyRowPx}, kTickScale);
   }
 }
 
@@ -256,8 +273,8 @@ std::vector<double> FiniteOnly(const std::vector<double>& v) {
 std::string FilePart(const std::string& s) {
   std::string out;
   for (char c : s) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-                    c == '_' || c == '-';
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '-';
     out += ok ? c : '_';
   }
   return out.empty() ? "_" : out;
@@ -351,14 +368,16 @@ cv::Mat DrawBoxPlot(const BoxPlotInput& in, PlotArea* area) {
   for (size_t i = 0; i < n; ++i) {
     const double cx = p.XToPixel(static_cast<double>(i));
     const std::string& s = labels[i];
-    figure::PutText(img, s, {static_cast<int>(std::lround(cx)) - TextWidth(s, kTickScale) / 2, bottom + 20},
+    figure::PutText(img, s,
+                    {static_cast<int>(std::lround(cx)) - TextWidth(s, kTickScale) / 2, bottom + 20},
                     kTickScale);
-    cv::line(img, {static_cast<int>(std::lround(cx)), bottom}, {static_cast<int>(std::lround(cx)), bottom + 5},
-             figure::kBlack, 1);
+    cv::line(img, {static_cast<int>(std::lround(cx)), bottom},
+             {static_cast<int>(std::lround(cx)), bottom + 5}, figure::kBlack, 1);
     const BoxStats& b = boxes[i];
     if (b.n == 0) {
-      figure::PutText(img, "no data", {static_cast<int>(std::lround(cx)) - TextWidth("no data", kTickScale) / 2,
-                                       p.rect.y + p.rect.height / 2},
+      figure::PutText(img, "no data",
+                      {static_cast<int>(std::lround(cx)) - TextWidth("no data", kTickScale) / 2,
+                       p.rect.y + p.rect.height / 2},
                       kTickScale);
       continue;
     }
@@ -370,16 +389,20 @@ cv::Mat DrawBoxPlot(const BoxPlotInput& in, PlotArea* area) {
     figure::DrawPolyline(img, {{cx - half / 2, ylo}, {cx + half / 2, ylo}}, kBoxEdge, 1, false);
     figure::DrawPolyline(img, {{cx - half / 2, yhi}, {cx + half / 2, yhi}}, kBoxEdge, 1, false);
     // The box.
-    const std::vector<cv::Point> box = {figure::Fixed({cx - half, y3}), figure::Fixed({cx + half, y3}),
-                                        figure::Fixed({cx + half, y1}), figure::Fixed({cx - half, y1})};
-    cv::fillPoly(img, std::vector<std::vector<cv::Point>>{box}, kBoxFill, cv::LINE_AA, figure::kShift);
-    cv::polylines(img, std::vector<std::vector<cv::Point>>{box}, true, kBoxEdge, 1, cv::LINE_AA, figure::kShift);
+    const std::vector<cv::Point> box = {
+        figure::Fixed({cx - half, y3}), figure::Fixed({cx + half, y3}),
+        figure::Fixed({cx + half, y1}), figure::Fixed({cx - half, y1})};
+    cv::fillPoly(img, std::vector<std::vector<cv::Point>>{box}, kBoxFill, cv::LINE_AA,
+                 figure::kShift);
+    cv::polylines(img, std::vector<std::vector<cv::Point>>{box}, true, kBoxEdge, 1, cv::LINE_AA,
+                  figure::kShift);
     // The trials, jittered across the box.
     size_t k = 0;
     for (double v : in.values[i]) {
       if (!Finite(v)) continue;
       const cv::Point2d c(cx + Jitter(k++) * 1.4 * half, p.YToPixel(v));
-      cv::circle(img, figure::Fixed(c), 3 << figure::kShift, kPoints, cv::FILLED, cv::LINE_AA, figure::kShift);
+      cv::circle(img, figure::Fixed(c), 3 << figure::kShift, kPoints, cv::FILLED, cv::LINE_AA,
+                 figure::kShift);
     }
     const double ym = p.YToPixel(b.median);
     figure::DrawPolyline(img, {{cx - half, ym}, {cx + half, ym}}, kMedian, 2, false);
@@ -406,14 +429,16 @@ cv::Mat DrawAneesFigure(const AneesFigureInput& in, PlotArea* area) {
   const bool log = !positive.Empty() && all.lo > 0.0 && positive.hi / positive.lo > 30.0;
 
   const int width = std::max(400, in.size_px.width), height = std::max(300, in.size_px.height);
-  std::vector<Key> keys = {{Key::Kind::kLine, kAnees, fmt::format("ANEES (pose, mean of {} runs)", in.runs)},
-                           {Key::Kind::kDashed, kChi2,
-                            fmt::format("95 % bounds [{}, {}]", FormatNumber(in.bounds.lo, 3),
-                                        FormatNumber(in.bounds.hi, 3))},
-                           {Key::Kind::kLine, kReference, "3 (consistent)"}};
+  std::vector<Key> keys = {
+      {Key::Kind::kLine, kAnees, fmt::format("ANEES (pose, mean of {} runs)", in.runs)},
+      {Key::Kind::kDashed, kChi2,
+       fmt::format("95 % bounds [{}, {}]", FormatNumber(in.bounds.lo, 3),
+                   FormatNumber(in.bounds.hi, 3))},
+      {Key::Kind::kLine, kReference, "3 (consistent)"}};
   const auto key_rows = KeyRows(keys, width - kLeftPx - kRightPx);
   const int top = kTitlePx + static_cast<int>(key_rows.size()) * kLegendRowPx + 10;
-  const cv::Rect rect(kLeftPx, top, width - kLeftPx - kRightPx, height - top - kTickLabelPx - kXLabelPx);
+  const cv::Rect rect(kLeftPx, top, width - kLeftPx - kRightPx,
+                      height - top - kTickLabelPx - kXLabelPx);
 
   Range xr;
   xr.Add(0.0), xr.Add(std::max<double>(1.0, static_cast<double>(in.anees.size()) - 1.0));
@@ -430,7 +455,9 @@ cv::Mat DrawAneesFigure(const AneesFigureInput& in, PlotArea* area) {
   DrawXLabel(img, p, "tick index (ticks at the scenario's drive.tick_hz)");
   const auto hline = [&](double v, const cv::Scalar& c, bool dashed) {
     const double py = p.YToPixel(v);
-    if (Finite(py)) figure::DrawPolyline(img, {{static_cast<double>(rect.x), py}, {rect.x + rect.width - 1.0, py}}, c, 2, dashed);
+    if (Finite(py))
+      figure::DrawPolyline(
+          img, {{static_cast<double>(rect.x), py}, {rect.x + rect.width - 1.0, py}}, c, 2, dashed);
   };
   hline(3.0, kReference, false);
   hline(in.bounds.lo, kChi2, true);
@@ -438,7 +465,8 @@ cv::Mat DrawAneesFigure(const AneesFigureInput& in, PlotArea* area) {
   std::vector<cv::Point2d> pts;
   for (size_t k = 0; k < in.anees.size(); ++k) {
     const double v = in.anees[k];
-    pts.push_back(Finite(v) && (!log || v > 0.0) ? Px(p, static_cast<double>(k), v) : cv::Point2d(kNaN, kNaN));
+    pts.push_back(Finite(v) && (!log || v > 0.0) ? Px(p, static_cast<double>(k), v)
+                                                 : cv::Point2d(kNaN, kNaN));
   }
   figure::DrawPolyline(img, pts, kAnees, 1, false);
   cv::rectangle(img, rect, figure::kBlack, 1);
@@ -466,7 +494,8 @@ cv::Mat DrawGridFigure(const GridFigureInput& in, PlotArea* area) {
   for (const auto& b : in.bounds) keys.push_back({Key::Kind::kDashed, kBound, "gate " + b.label});
   const auto key_rows = KeyRows(keys, width - kLeftPx - kRightPx);
   const int top = kTitlePx + static_cast<int>(key_rows.size()) * kLegendRowPx + 10;
-  const cv::Rect rect(kLeftPx, top, width - kLeftPx - kRightPx, height - top - kTickLabelPx - kXLabelPx);
+  const cv::Rect rect(kLeftPx, top, width - kLeftPx - kRightPx,
+                      height - top - kTickLabelPx - kXLabelPx);
   // x: the grid values with a margin of 8 % either side.
   double span = xr.hi - xr.lo;
   if (!(span > 0.0)) span = std::max(1.0, std::abs(xr.hi));
@@ -500,8 +529,8 @@ cv::Mat DrawGridFigure(const GridFigureInput& in, PlotArea* area) {
       figure::DrawPolyline(img, {{cx - 8, lo}, {cx + 8, lo}}, kBoxEdge, 2, false);
       figure::DrawPolyline(img, {{cx - 8, hi}, {cx + 8, hi}}, kBoxEdge, 2, false);
     }
-    cv::circle(img, figure::Fixed(Px(p, in.x[i], in.median[i])), 5 << figure::kShift, kAnees, cv::FILLED,
-               cv::LINE_AA, figure::kShift);
+    cv::circle(img, figure::Fixed(Px(p, in.x[i], in.median[i])), 5 << figure::kShift, kAnees,
+               cv::FILLED, cv::LINE_AA, figure::kShift);
   }
   cv::rectangle(img, rect, figure::kBlack, 1);
   if (area) *area = p;
@@ -521,7 +550,8 @@ std::vector<int> ParetoFront(const std::vector<ParetoPoint>& points) {
     }
     if (!dominated) front.push_back(static_cast<int>(i));
   }
-  std::stable_sort(front.begin(), front.end(), [&](int a, int b) { return points[a].x < points[b].x; });
+  std::stable_sort(front.begin(), front.end(),
+                   [&](int a, int b) { return points[a].x < points[b].x; });
   return front;
 }
 
@@ -544,7 +574,8 @@ cv::Mat DrawParetoFigure(const ParetoFigureInput& in, PlotArea* area) {
                            {Key::Kind::kBigDot, kParetoFront, "Pareto-optimal (joined)"}};
   const auto key_rows = KeyRows(keys, width - kLeftPx - kRightPx);
   const int top = kTitlePx + static_cast<int>(key_rows.size()) * kLegendRowPx + 10;
-  const cv::Rect rect(kLeftPx, top, width - kLeftPx - kRightPx, height - key_h - top - kTickLabelPx - kXLabelPx);
+  const cv::Rect rect(kLeftPx, top, width - kLeftPx - kRightPx,
+                      height - key_h - top - kTickLabelPx - kXLabelPx);
   Range xpad = xr;
   const double span = xr.hi - xr.lo > 0.0 ? xr.hi - xr.lo : std::max(0.1, std::abs(xr.hi) * 0.2);
   xpad.Add(xr.lo - 0.1 * span), xpad.Add(xr.hi + 0.25 * span);  // room for labels on the right
@@ -566,10 +597,12 @@ cv::Mat DrawParetoFigure(const ParetoFigureInput& in, PlotArea* area) {
     if (!Finite(q.x) || !Finite(q.y)) continue;
     const bool f = on_front.count(static_cast<int>(i)) > 0;
     const cv::Point2d c = Px(p, q.x, q.y);
-    cv::circle(img, figure::Fixed(c), (f ? 7 : 5) << figure::kShift, f ? kParetoFront : kParetoOther, cv::FILLED,
-               cv::LINE_AA, figure::kShift);
-    figure::PutHaloText(img, labels[i], {static_cast<int>(std::lround(c.x)) + 10, static_cast<int>(std::lround(c.y)) - 8},
-                        kTickScale);
+    cv::circle(img, figure::Fixed(c), (f ? 7 : 5) << figure::kShift,
+               f ? kParetoFront : kParetoOther, cv::FILLED, cv::LINE_AA, figure::kShift);
+    figure::PutHaloText(
+        img, labels[i],
+        {static_cast<int>(std::lround(c.x)) + 10, static_cast<int>(std::lround(c.y)) - 8},
+        kTickScale);
   }
   cv::rectangle(img, rect, figure::kBlack, 1);
   if (keyed) DrawVariantKey(img, names, height - key_h);
@@ -590,7 +623,9 @@ std::vector<std::string> SweepFigureMetrics(const SweepPlan& plan) {
 std::optional<std::vector<double>> SingleNumericGridAxis(const SweepPlan& plan, std::string* key) {
   if (plan.variants.empty()) return std::nullopt;
   std::vector<double> values;
-  const std::string k = plan.variants.front().overrides.empty() ? std::string() : plan.variants.front().overrides[0].dotted_key;
+  const std::string k = plan.variants.front().overrides.empty()
+                            ? std::string()
+                            : plan.variants.front().overrides[0].dotted_key;
   for (const auto& v : plan.variants) {
     if (v.overrides.size() != 1 || v.overrides[0].dotted_key != k) return std::nullopt;
     const std::string& s = v.overrides[0].value;
@@ -623,10 +658,12 @@ std::vector<std::string> WriteSweepFigures(const OutputDir& out, const SweepPlan
     in.names = names;
     in.values.assign(names.size(), {});
     for (const auto& r : results) {
-      if (!r.has_report || !r.trial || r.trial->variant < 0 || r.trial->variant >= static_cast<int>(names.size()))
+      if (!r.has_report || !r.trial || r.trial->variant < 0 ||
+          r.trial->variant >= static_cast<int>(names.size()))
         continue;
       const auto it = r.metrics.find(m);
-      if (it != r.metrics.end() && Finite(it->second)) in.values[r.trial->variant].push_back(it->second);
+      if (it != r.metrics.end() && Finite(it->second))
+        in.values[r.trial->variant].push_back(it->second);
     }
     for (const auto& g : plan.gates) {
       if (g.metric != m) continue;
@@ -673,10 +710,12 @@ std::vector<std::string> WriteSweepFigures(const OutputDir& out, const SweepPlan
     ParetoFigureInput in;
     in.x_label = "median real-time factor (simulated s / wall s; higher is faster)";
     in.y_label = "median " + accuracy;
-    in.title = fmt::format("accuracy against speed: median {} and real-time factor per variant", accuracy);
+    in.title =
+        fmt::format("accuracy against speed: median {} and real-time factor per variant", accuracy);
     std::vector<std::vector<double>> rtf(variants.size());
     for (const auto& r : results) {
-      if (r.has_report && r.trial && r.trial->variant >= 0 && r.trial->variant < static_cast<int>(rtf.size()))
+      if (r.has_report && r.trial && r.trial->variant >= 0 &&
+          r.trial->variant < static_cast<int>(rtf.size()))
         rtf[r.trial->variant].push_back(TrialRtf(r));
     }
     for (size_t v = 0; v < variants.size(); ++v) {
@@ -694,8 +733,9 @@ std::vector<std::string> WriteSweepFigures(const OutputDir& out, const SweepPlan
       in.anees = a.anees;
       in.bounds = a.bounds;
       in.runs = a.runs;
-      in.title = fmt::format("ANEES of {} on {} (time average {}, {})", variants[v].name, a.scenario,
-                             FormatNumber(a.anees_mean, 3), a.within() ? "within bounds" : "OUTSIDE bounds");
+      in.title = fmt::format("ANEES of {} on {} (time average {}, {})", variants[v].name,
+                             a.scenario, FormatNumber(a.anees_mean, 3),
+                             a.within() ? "within bounds" : "OUTSIDE bounds");
       write(fmt::format("figures/anees_{}_{}.png", v, FilePart(a.scenario)), DrawAneesFigure(in));
     }
   }

@@ -65,18 +65,18 @@ struct BoundLine {
 // The five numbers a box shows, over the finite values (NaN fields when none).
 struct BoxStats {
   int n = 0;
-  double q1 = 0.0, median = 0.0, q3 = 0.0;   // type-7 quantiles 0.25, 0.5, 0.75
-  double whisker_lo = 0.0, whisker_hi = 0.0; // furthest values within 1.5 IQR of the box
+  double q1 = 0.0, median = 0.0, q3 = 0.0;    // type-7 quantiles 0.25, 0.5, 0.75
+  double whisker_lo = 0.0, whisker_hi = 0.0;  // furthest values within 1.5 IQR of the box
   double min = 0.0, max = 0.0;
 };
 BoxStats ComputeBoxStats(const std::vector<double>& values);
 
 struct BoxPlotInput {
   std::string title;
-  std::string y_label;                        // the metric's name (carries its unit)
-  std::vector<std::string> names;             // one per box (variant)
-  std::vector<std::vector<double>> values;    // per box; non-finite values are ignored
-  std::vector<BoundLine> bounds;              // dashed
+  std::string y_label;                      // the metric's name (carries its unit)
+  std::vector<std::string> names;           // one per box (variant)
+  std::vector<std::vector<double>> values;  // per box; non-finite values are ignored
+  std::vector<BoundLine> bounds;            // dashed
   cv::Size size_px{900, 560};
 };
 // An empty Mat when no box has a finite value.
@@ -84,9 +84,9 @@ cv::Mat DrawBoxPlot(const BoxPlotInput& in, PlotArea* area = nullptr);
 
 struct AneesFigureInput {
   std::string title;
-  std::vector<double> anees;     // per tick; non-finite values break the line
-  stats::Interval bounds;        // 95 % bounds of the ANEES (dashed)
-  int runs = 0;                  // runs averaged, for the legend
+  std::vector<double> anees;  // per tick; non-finite values break the line
+  stats::Interval bounds;     // 95 % bounds of the ANEES (dashed)
+  int runs = 0;               // runs averaged, for the legend
   cv::Size size_px{900, 480};
 };
 // An empty Mat when no value is finite.
@@ -94,12 +94,12 @@ cv::Mat DrawAneesFigure(const AneesFigureInput& in, PlotArea* area = nullptr);
 
 struct GridFigureInput {
   std::string title;
-  std::string x_label;                    // the grid key
-  std::string y_label;                    // the metric
-  std::vector<double> x;                  // the grid values
-  std::vector<double> median;             // per x
-  std::vector<stats::Interval> median_ci; // per x; NaN ends draw no bar
-  std::vector<BoundLine> bounds;          // gates on the median (dashed)
+  std::string x_label;                     // the grid key
+  std::string y_label;                     // the metric
+  std::vector<double> x;                   // the grid values
+  std::vector<double> median;              // per x
+  std::vector<stats::Interval> median_ci;  // per x; NaN ends draw no bar
+  std::vector<BoundLine> bounds;           // gates on the median (dashed)
   cv::Size size_px{900, 520};
 };
 // An empty Mat when no median is finite.
@@ -130,7 +130,8 @@ std::vector<std::string> SweepFigureMetrics(const SweepPlan& plan);
 // The numeric values of the plan's single grid axis, one per variant, when
 // it has exactly one axis and each value is a number; nullopt otherwise.
 // `key` receives the axis key.
-std::optional<std::vector<double>> SingleNumericGridAxis(const SweepPlan& plan, std::string* key = nullptr);
+std::optional<std::vector<double>> SingleNumericGridAxis(const SweepPlan& plan,
+                                                         std::string* key = nullptr);
 
 // Writes every figure above that has data under out/figures/ and returns
 // their paths relative to out ("figures/box_ate_rmse_m.png", ...), in the

@@ -16,7 +16,8 @@ void AddGeneratedScenarios(SweepSpec* spec, const std::filesystem::path& sweep_d
     const std::uint64_t seed = g.seeds[i];
     const auto options = MakeGenerateOptions(seed, g.rooms, "", {}, g.options);
     const std::filesystem::path dir =
-        std::filesystem::absolute(sweep_dir / "apartments" / std::to_string(seed)).lexically_normal();
+        std::filesystem::absolute(sweep_dir / "apartments" / std::to_string(seed))
+            .lexically_normal();
     const bool reuse = ApartmentFolderMatches(dir, options);
     if (!reuse) WriteApartmentFolder(GenerateApartment(options), dir);
     std::printf("sweep plan: apartment %zu/%zu (seed %llu, %s set) %s\n", i + 1, n,

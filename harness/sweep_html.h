@@ -40,7 +40,9 @@ std::string FormatSweepIndexHtml(const SweepPlan& plan, const std::vector<TrialR
 // Writes out/index.html, linking those of plan.json, summary.json, trials.csv,
 // timing.csv and junit.xml that exist in the folder. EnvironmentError when it
 // cannot write.
-void WriteSweepIndexHtml(const OutputDir& out, const SweepPlan& plan, const std::vector<TrialResult>& results,
-                         const std::vector<VariantSummary>& variants, const std::vector<std::string>& figures);
+void WriteSweepIndexHtml(const OutputDir& out, const SweepPlan& plan,
+                         const std::vector<TrialResult>& results,
+                         const std::vector<VariantSummary>& variants,
+                         const std::vector<std::string>& figures);
 
 }  // namespace salsa::harness

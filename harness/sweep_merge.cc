@@ -28,12 +28,14 @@ std::string StatusText(const TrialResult& r) {
 }
 
 std::string Property(const std::string& name, const std::string& value) {
-  return "        <property name=\"" + XmlEscape(name) + "\" value=\"" + XmlEscape(value) + "\"/>\n";
+  return "        <property name=\"" + XmlEscape(name) + "\" value=\"" + XmlEscape(value) +
+         "\"/>\n";
 }
 
-std::string Testcase(const std::string& variant, const std::string& name, const std::string& properties,
-                     const std::string& failure) {
-  std::string out = "    <testcase classname=\"sweep." + XmlEscape(variant) + "\" name=\"" + XmlEscape(name) + "\">\n";
+std::string Testcase(const std::string& variant, const std::string& name,
+                     const std::string& properties, const std::string& failure) {
+  std::string out = "    <testcase classname=\"sweep." + XmlEscape(variant) + "\" name=\"" +
+                    XmlEscape(name) + "\">\n";
   out += "      <properties>\n" + properties + "      </properties>\n";
   if (!failure.empty()) {
     const std::string m = XmlEscape(failure);
@@ -45,17 +47,19 @@ std::string Testcase(const std::string& variant, const std::string& name, const 
 std::string AneesCsv(const AneesGroup& a) {
   std::string out = "tick,anees_pose,lower95,upper95\n";
   for (std::size_t k = 0; k < a.anees.size(); ++k) {
-    out += std::to_string(k) + "," + FormatNumber(a.anees[k]) + "," + FormatNumber(a.bounds.lo) + "," +
-           FormatNumber(a.bounds.hi) + "\n";
+    out += std::to_string(k) + "," + FormatNumber(a.anees[k]) + "," + FormatNumber(a.bounds.lo) +
+           "," + FormatNumber(a.bounds.hi) + "\n";
   }
   return out;
 }
 
 void PrintSummary(const std::vector<VariantSummary>& variants) {
   for (const auto& v : variants) {
-    std::printf("variant %s: %d trials, %d completed, %d met their thresholds (pass rate %s, 95 %% [%s, %s])",
-                v.name.c_str(), v.planned, v.completed, v.passed, FormatNumber(v.pass_rate, 3).c_str(),
-                FormatNumber(v.pass_rate_ci.lo, 3).c_str(), FormatNumber(v.pass_rate_ci.hi, 3).c_str());
+    std::printf(
+        "variant %s: %d trials, %d completed, %d met their thresholds (pass rate %s, 95 %% [%s, "
+        "%s])",
+        v.name.c_str(), v.planned, v.completed, v.passed, FormatNumber(v.pass_rate, 3).c_str(),
+        FormatNumber(v.pass_rate_ci.lo, 3).c_str(), FormatNumber(v.pass_rate_ci.hi, 3).c_str());
     if (v.failed + v.not_run > 0) std::printf("; %d failed, %d not run", v.failed, v.not_run);
     std::printf("\n");
     for (const auto& g : v.gates) {
@@ -95,8 +99,8 @@ std::string FormatTrialsCsv(const SweepPlan& plan, const std::vector<TrialResult
   out += "\n";
   for (const auto& r : results) {
     const SweepTrial& t = *r.trial;
-    out += t.id + "," + std::to_string(t.index) + "," + CsvField(plan.variants[t.variant].name) + "," +
-           CsvField(t.scenario_name) + "," + std::to_string(t.seed) + "," +
+    out += t.id + "," + std::to_string(t.index) + "," + CsvField(plan.variants[t.variant].name) +
+           "," + CsvField(t.scenario_name) + "," + std::to_string(t.seed) + "," +
            (r.ran ? std::to_string(r.exit_code) : "") + "," + StatusText(r);
     for (const auto& m : metrics) {
       const auto it = r.metrics.find(m);
@@ -113,18 +117,21 @@ std::string FormatSweepJunit(const std::vector<VariantSummary>& variants) {
   int tests = 0, failures = 0;
   for (const auto& v : variants) {
     for (const auto& g : v.gates) {
-      const std::string props = Property("value", FormatNumber(g.value)) + Property("ci95_lo", FormatNumber(g.interval.lo)) +
-                                Property("ci95_hi", FormatNumber(g.interval.hi)) + Property("bound", g.bound) +
-                                Property("detail", g.detail);
-      const std::string failure =
-          g.passed ? "" : fmt::format("{} = {} is not {} ({})", g.name, FormatNumber(g.value), g.bound, g.detail);
+      const std::string props = Property("value", FormatNumber(g.value)) +
+                                Property("ci95_lo", FormatNumber(g.interval.lo)) +
+                                Property("ci95_hi", FormatNumber(g.interval.hi)) +
+                                Property("bound", g.bound) + Property("detail", g.detail);
+      const std::string failure = g.passed ? ""
+                                           : fmt::format("{} = {} is not {} ({})", g.name,
+                                                         FormatNumber(g.value), g.bound, g.detail);
       cases += Testcase(v.name, g.name, props, failure);
       ++tests;
       failures += g.passed ? 0 : 1;
     }
     std::string failure;
     if (v.failed + v.not_run > 0) {
-      failure = fmt::format("{} of {} trials failed and {} did not run", v.failed, v.planned, v.not_run);
+      failure =
+          fmt::format("{} of {} trials failed and {} did not run", v.failed, v.planned, v.not_run);
       for (const auto& f : v.failed_trials) failure += "; failed: " + f;
     }
     const std::string props = Property("planned", std::to_string(v.planned)) +
@@ -137,7 +144,8 @@ std::string FormatSweepJunit(const std::vector<VariantSummary>& variants) {
   }
   const std::string counts = fmt::format(" tests=\"{}\" failures=\"{}\"", tests, failures);
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"salsa sweep\"" + counts +
-         ">\n  <testsuite name=\"salsa sweep\"" + counts + " errors=\"0\">\n" + cases + "  </testsuite>\n</testsuites>\n";
+         ">\n  <testsuite name=\"salsa sweep\"" + counts + " errors=\"0\">\n" + cases +
+         "  </testsuite>\n</testsuites>\n";
 }
 
 MergeResult MergeSweep(const std::filesystem::path& sweep_dir, bool print) {
@@ -158,8 +166,10 @@ MergeResult MergeSweep(const std::filesystem::path& sweep_dir, bool print) {
   if (versions.size() > 1 && print) {
     std::string list;
     for (const auto& v : versions) list += (list.empty() ? "" : ", ") + v;
-    std::fprintf(stderr, "sweep merge: warning: the trials were run by %zu different salsa builds (%s); "
-                 "rerun them with one build to compare like with like\n", versions.size(), list.c_str());
+    std::fprintf(stderr,
+                 "sweep merge: warning: the trials were run by %zu different salsa builds (%s); "
+                 "rerun them with one build to compare like with like\n",
+                 versions.size(), list.c_str());
   }
   out.WriteJson("summary.json", summary);
   for (std::size_t v = 0; v < m.variants.size(); ++v) {
@@ -179,8 +189,10 @@ MergeResult MergeSweep(const std::filesystem::path& sweep_dir, bool print) {
     for (const auto& g : v.gates) ok = ok && g.passed;
   }
   if (print) PrintSummary(m.variants);
-  if (print) std::printf("%s; wrote %s\n", ok ? "sweep: every gate holds" : "sweep: FAILED (a gate missed or a trial failed)",
-              sweep_dir.c_str());
+  if (print)
+    std::printf("%s; wrote %s\n",
+                ok ? "sweep: every gate holds" : "sweep: FAILED (a gate missed or a trial failed)",
+                sweep_dir.c_str());
   m.exit_code = ok ? kExitPassed : kExitThresholdMissed;
   return m;
 }

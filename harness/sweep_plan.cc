@@ -94,7 +94,8 @@ SweepPlan MakePlan(const SweepSpec& spec) {
         t.index = static_cast<int>(plan.trials.size());
         t.variant = static_cast<int>(v);
         t.scenario = spec.scenarios[s];
-        t.scenario_name = s < spec.scenario_names.size() ? spec.scenario_names[s] : spec.scenarios[s].stem().string();
+        t.scenario_name = s < spec.scenario_names.size() ? spec.scenario_names[s]
+                                                         : spec.scenarios[s].stem().string();
         t.scenario_hash = hashes[s];
         t.seed = seed;
         t.overrides = spec.set;
@@ -113,15 +114,13 @@ SweepPlan MakePlan(const SweepSpec& spec) {
 
 std::string FormatPlanJson(const SweepPlan& plan) {
   ordered_json variants = ordered_json::array();
-  for (const auto& v : plan.variants) variants.push_back({{"name", v.name}, {"overrides", OverridesJson(v.overrides)}});
+  for (const auto& v : plan.variants)
+    variants.push_back({{"name", v.name}, {"overrides", OverridesJson(v.overrides)}});
   ordered_json gates = ordered_json::array();
   for (const auto& g : plan.gates) gates.push_back(GateJson(g));
-  const ordered_json head = {{"format", kPlanFormat},
-                             {"spec", plan.spec_file.string()},
-                             {"plan_hash", plan.plan_hash},
-                             {"trial_count", plan.trials.size()},
-                             {"variants", variants},
-                             {"gates", gates}};
+  const ordered_json head = {{"format", kPlanFormat},       {"spec", plan.spec_file.string()},
+                             {"plan_hash", plan.plan_hash}, {"trial_count", plan.trials.size()},
+                             {"variants", variants},        {"gates", gates}};
   std::string out = head.dump(2);
   out.pop_back();  // the closing brace: the trials follow, one per line
   out += ",\n  \"trials\": [";
@@ -129,8 +128,9 @@ std::string FormatPlanJson(const SweepPlan& plan) {
   for (std::size_t i = 0; i < plan.trials.size(); ++i) {
     const SweepTrial& t = plan.trials[i];
     out += i ? ",\n    " : "\n    ";
-    out += "{\"index\": " + std::to_string(t.index) + ", \"id\": \"" + t.id + "\", \"variant\": " +
-           std::to_string(t.variant) + ", \"scenario\": " + json(t.scenario.string()).dump() +
+    out += "{\"index\": " + std::to_string(t.index) + ", \"id\": \"" + t.id +
+           "\", \"variant\": " + std::to_string(t.variant) +
+           ", \"scenario\": " + json(t.scenario.string()).dump() +
            ", \"scenario_name\": " + json(t.scenario_name).dump() + ", \"scenario_hash\": \"" +
            t.scenario_hash + "\", \"seed\": " + std::to_string(t.seed) + ", \"overrides\": [";
     for (std::size_t k = 0; k < t.overrides.size(); ++k) {
@@ -145,7 +145,8 @@ std::string FormatPlanJson(const SweepPlan& plan) {
 SweepPlan PlanFromJson(const json& j, const std::string& where) {
   try {
     if (j.at("format").get<std::string>() != kPlanFormat) {
-      throw InputError(where + ": format '" + j.at("format").get<std::string>() + "', expected " + kPlanFormat);
+      throw InputError(where + ": format '" + j.at("format").get<std::string>() + "', expected " +
+                       kPlanFormat);
     }
     SweepPlan plan;
     plan.spec_file = j.at("spec").get<std::string>();
@@ -168,12 +169,14 @@ SweepPlan PlanFromJson(const json& j, const std::string& where) {
       if (t.index != static_cast<int>(plan.trials.size()) || t.variant < 0 ||
           t.variant >= static_cast<int>(plan.variants.size()) ||
           t.id != TrialId(t.scenario_hash, t.scenario_name, t.seed, t.overrides)) {
-        throw InputError(fmt::format("{}: trial {} is not consistent (edited by hand?)", where, t.index));
+        throw InputError(
+            fmt::format("{}: trial {} is not consistent (edited by hand?)", where, t.index));
       }
       ids += t.id;
       plan.trials.push_back(std::move(t));
     }
-    if (ContentHash(ids) != plan.plan_hash) throw InputError(where + ": plan_hash does not match its trials");
+    if (ContentHash(ids) != plan.plan_hash)
+      throw InputError(where + ": plan_hash does not match its trials");
     return plan;
   } catch (const json::exception& e) {
     throw InputError(where + ": not a sweep plan (" + std::string(e.what()) + ")");
@@ -189,7 +192,9 @@ SweepPlan ReadPlan(const fs::path& dir) {
   const fs::path file = dir / "plan.json";
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) {
-    throw InputError(dir.string() + ": not a sweep folder (no plan.json; `salsa sweep plan SPEC --out DIR` makes one)");
+    throw InputError(
+        dir.string() +
+        ": not a sweep folder (no plan.json; `salsa sweep plan SPEC --out DIR` makes one)");
   }
   std::ifstream in(file, std::ios::binary);
   json j;

@@ -35,12 +35,12 @@ struct SweepTrial {
   std::string scenario_name;       // the file's stem
   std::string scenario_hash;       // FileContentHash of the scenario when planned
   std::uint64_t seed = 0;
-  std::vector<Override> overrides; // set, grid values, seed=<seed>
+  std::vector<Override> overrides;  // set, grid values, seed=<seed>
 };
 
 struct SweepPlan {
   std::filesystem::path spec_file;
-  std::string plan_hash;           // ContentHash of every trial id in order
+  std::string plan_hash;  // ContentHash of every trial id in order
   std::vector<SweepVariant> variants;
   std::vector<SweepTrial> trials;
   std::vector<SweepGate> gates;

@@ -34,7 +34,8 @@ std::vector<double> ReadNees(const fs::path& file) {
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
     const auto comma = line.find(',');
-    if (comma == std::string::npos) throw InputError(file.string() + ": malformed row '" + line + "'");
+    if (comma == std::string::npos)
+      throw InputError(file.string() + ": malformed row '" + line + "'");
     try {
       out.push_back(std::stod(line.substr(comma + 1)));
     } catch (const std::exception&) {
@@ -63,15 +64,18 @@ std::vector<TrialResult> ReadTrialResults(const fs::path& sweep_dir, const Sweep
       const json tj = ReadJson(dir / "trial.json");
       try {
         if (tj.at("id").get<std::string>() != t.id) {
-          throw InputError((dir / "trial.json").string() + ": holds trial " + tj.at("id").get<std::string>());
+          throw InputError((dir / "trial.json").string() + ": holds trial " +
+                           tj.at("id").get<std::string>());
         }
         r.ran = true;
         r.exit_code = tj.at("exit_code").get<int>();
         r.status = StatusOfExit(r.exit_code);
         if (tj.contains("log_tail")) r.log_tail = tj.at("log_tail").get<std::string>();
-        if (tj.contains("salsa_version")) r.salsa_version = tj.at("salsa_version").get<std::string>();
+        if (tj.contains("salsa_version"))
+          r.salsa_version = tj.at("salsa_version").get<std::string>();
       } catch (const json::exception& e) {
-        throw InputError((dir / "trial.json").string() + ": not a trial record (" + std::string(e.what()) + ")");
+        throw InputError((dir / "trial.json").string() + ": not a trial record (" +
+                         std::string(e.what()) + ")");
       }
     }
     if (r.ran && fs::is_regular_file(dir / "report.json", ec)) {
@@ -84,9 +88,11 @@ std::vector<TrialResult> ReadTrialResults(const fs::path& sweep_dir, const Sweep
         }
         r.has_report = true;
       } catch (const json::exception& e) {
-        throw InputError((dir / "report.json").string() + ": not a salsa report (" + std::string(e.what()) + ")");
+        throw InputError((dir / "report.json").string() + ": not a salsa report (" +
+                         std::string(e.what()) + ")");
       }
-      if (fs::is_regular_file(dir / "nees_pose.csv", ec)) r.nees_pose = ReadNees(dir / "nees_pose.csv");
+      if (fs::is_regular_file(dir / "nees_pose.csv", ec))
+        r.nees_pose = ReadNees(dir / "nees_pose.csv");
     }
     out.push_back(std::move(r));
   }

@@ -49,11 +49,12 @@ void CheckScenarioUnchanged(const SweepTrial& t) {
   try {
     now = FileContentHash(t.scenario);
   } catch (const std::runtime_error& e) {
-    throw InputError(std::string(e.what()) + " (trial " + std::to_string(t.index) + " of the plan)");
+    throw InputError(std::string(e.what()) + " (trial " + std::to_string(t.index) +
+                     " of the plan)");
   }
   if (now != t.scenario_hash) {
-    throw InputError(t.scenario.string() + ": changed since the sweep was planned (hash " + now + ", planned " +
-                     t.scenario_hash + "); plan again into a new folder");
+    throw InputError(t.scenario.string() + ": changed since the sweep was planned (hash " + now +
+                     ", planned " + t.scenario_hash + "); plan again into a new folder");
   }
 }
 
@@ -89,8 +90,13 @@ std::vector<char*> CStrings(std::vector<std::string>& v) {
 
 pid_t Spawn(const fs::path& exe, const SweepTrial& t, const fs::path& staging, int trial_threads,
             std::vector<std::string> env) {
-  std::vector<std::string> args = {exe.string(), "run", t.scenario.string(), "--out", (staging / "run").string(),
-                                   "--threads", std::to_string(trial_threads)};
+  std::vector<std::string> args = {exe.string(),
+                                   "run",
+                                   t.scenario.string(),
+                                   "--out",
+                                   (staging / "run").string(),
+                                   "--threads",
+                                   std::to_string(trial_threads)};
   for (const auto& o : t.overrides) {
     args.push_back("--set");
     args.push_back(o.dotted_key + "=" + o.value);
@@ -99,7 +105,8 @@ pid_t Spawn(const fs::path& exe, const SweepTrial& t, const fs::path& staging, i
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
   posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
   auto argv = CStrings(args);
   auto envp = CStrings(env);
@@ -115,7 +122,8 @@ std::string LogTail(const fs::path& log, int lines) {
   std::vector<std::string> all;
   for (std::string l; std::getline(in, l);) all.push_back(l);
   std::string out;
-  for (std::size_t i = all.size() > static_cast<std::size_t>(lines) ? all.size() - lines : 0; i < all.size(); ++i) {
+  for (std::size_t i = all.size() > static_cast<std::size_t>(lines) ? all.size() - lines : 0;
+       i < all.size(); ++i) {
     out += all[i] + "\n";
   }
   return out;
@@ -138,12 +146,14 @@ void Finish(const fs::path& sweep_dir, const SweepPlan& plan, const Running& r, 
   nlohmann::ordered_json overrides = nlohmann::ordered_json::array();
   for (const auto& o : t.overrides) overrides.push_back(o.dotted_key + "=" + o.value);
   nlohmann::ordered_json j = {
-      {"id", t.id},          {"index", t.index},
+      {"id", t.id},
+      {"index", t.index},
       {"plan_hash", plan.plan_hash},
       {"variant", plan.variants[t.variant].name},
       {"scenario", t.scenario.string()},
       {"scenario_name", t.scenario_name},
-      {"seed", t.seed},      {"overrides", overrides},
+      {"seed", t.seed},
+      {"overrides", overrides},
       {"exit_code", exit_code},
       {"status", TrialStatusName(status)},
       {"salsa_version", Version()},
@@ -157,7 +167,9 @@ void Finish(const fs::path& sweep_dir, const SweepPlan& plan, const Running& r, 
   const fs::path final_dir = TrialDir(sweep_dir, t.id);
   fs::remove_all(final_dir, ec);
   fs::rename(r.staging, final_dir, ec);
-  if (ec) throw EnvironmentError("cannot move " + r.staging.string() + " to " + final_dir.string() + ": " + ec.message());
+  if (ec)
+    throw EnvironmentError("cannot move " + r.staging.string() + " to " + final_dir.string() +
+                           ": " + ec.message());
 }
 
 void StopAll(std::map<pid_t, Running>& running) {
@@ -175,9 +187,12 @@ void StopAll(std::map<pid_t, Running>& running) {
 
 const char* TrialStatusName(TrialStatus s) {
   switch (s) {
-    case TrialStatus::kPassed: return "passed";
-    case TrialStatus::kMissed: return "missed";
-    case TrialStatus::kFailed: return "failed";
+    case TrialStatus::kPassed:
+      return "passed";
+    case TrialStatus::kMissed:
+      return "missed";
+    case TrialStatus::kFailed:
+      return "failed";
   }
   return "failed";
 }
@@ -188,7 +203,9 @@ TrialStatus StatusOfExit(int exit_code) {
   return TrialStatus::kFailed;
 }
 
-fs::path TrialDir(const fs::path& sweep_dir, const std::string& id) { return sweep_dir / "trials" / id; }
+fs::path TrialDir(const fs::path& sweep_dir, const std::string& id) {
+  return sweep_dir / "trials" / id;
+}
 
 bool TrialDone(const fs::path& sweep_dir, const std::string& id) {
   std::error_code ec;
@@ -201,18 +218,23 @@ int TrialThreads(const SweepRunOptions& o) {
   return o.jobs > 1 ? 1 : 2;
 }
 
-SweepRunResult RunTrials(const fs::path& sweep_dir, const SweepPlan& plan, const std::vector<int>& indices,
-                         const SweepRunOptions& options) {
-  if (options.jobs < 1) throw InputError("-j " + std::to_string(options.jobs) + ": must be at least 1");
-  const fs::path exe = options.salsa_executable.empty() ? SelfExecutable() : options.salsa_executable;
+SweepRunResult RunTrials(const fs::path& sweep_dir, const SweepPlan& plan,
+                         const std::vector<int>& indices, const SweepRunOptions& options) {
+  if (options.jobs < 1)
+    throw InputError("-j " + std::to_string(options.jobs) + ": must be at least 1");
+  const fs::path exe =
+      options.salsa_executable.empty() ? SelfExecutable() : options.salsa_executable;
   if (options.trial_threads < 0 || options.trial_threads > 2) {
-    throw InputError("--trial-threads " + std::to_string(options.trial_threads) + ": must be 1 or 2");
+    throw InputError("--trial-threads " + std::to_string(options.trial_threads) +
+                     ": must be 1 or 2");
   }
   const int trial_threads = TrialThreads(options);
   const std::vector<std::string> env = ChildEnv(trial_threads);
   std::error_code ec;
   fs::create_directories(sweep_dir / "trials", ec);
-  if (ec) throw EnvironmentError("cannot create " + (sweep_dir / "trials").string() + ": " + ec.message());
+  if (ec)
+    throw EnvironmentError("cannot create " + (sweep_dir / "trials").string() + ": " +
+                           ec.message());
 
   SweepRunResult result;
   result.selected = static_cast<int>(indices.size());
@@ -237,7 +259,8 @@ SweepRunResult RunTrials(const fs::path& sweep_dir, const SweepPlan& plan, const
     }
     while (next < pending.size() && static_cast<int>(running.size()) < options.jobs) {
       const SweepTrial& t = *pending[next++];
-      Running r{&t, sweep_dir / "trials" / fmt::format(".partial-{}-{}-{}", t.id, HostName(), getpid()),
+      Running r{&t,
+                sweep_dir / "trials" / fmt::format(".partial-{}-{}-{}", t.id, HostName(), getpid()),
                 Clock::now()};
       fs::remove_all(r.staging, ec);
       fs::create_directories(r.staging, ec);
@@ -262,11 +285,16 @@ SweepRunResult RunTrials(const fs::path& sweep_dir, const SweepPlan& plan, const
     }
     Finish(sweep_dir, plan, r, code, options.keep_all);
     switch (StatusOfExit(code)) {
-      case TrialStatus::kPassed: ++result.passed; break;
-      case TrialStatus::kMissed: ++result.missed; break;
+      case TrialStatus::kPassed:
+        ++result.passed;
+        break;
+      case TrialStatus::kMissed:
+        ++result.missed;
+        break;
       case TrialStatus::kFailed:
         ++result.failed;
-        result.failed_ids.push_back(fmt::format("{} (trial {}, exit {})", r.trial->id, r.trial->index, code));
+        result.failed_ids.push_back(
+            fmt::format("{} (trial {}, exit {})", r.trial->id, r.trial->index, code));
         break;
     }
     progress.Update(++done, fmt::format("failed {}  running {}", result.failed, running.size()));

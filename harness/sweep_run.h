@@ -37,9 +37,9 @@ const char* TrialStatusName(TrialStatus s);
 TrialStatus StatusOfExit(int exit_code);
 
 struct SweepRunOptions {
-  int jobs = 1;           // child processes at once, >= 1
-  bool keep_all = false;  // keep every output of each run, not only the report
-  int trial_threads = 0;  // threads per trial, 1 or 2; 0: 1 when jobs > 1, else 2
+  int jobs = 1;                            // child processes at once, >= 1
+  bool keep_all = false;                   // keep every output of each run, not only the report
+  int trial_threads = 0;                   // threads per trial, 1 or 2; 0: 1 when jobs > 1, else 2
   std::filesystem::path salsa_executable;  // the `salsa` to run trials with; empty: this process's
 };
 

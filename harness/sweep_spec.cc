@@ -59,8 +59,10 @@ class SpecReader {
 };
 
 std::vector<fs::path> ReadScenarios(const YAML::Node& n, const SpecReader& r) {
-  if (!n.IsDefined()) r.Fail("scenarios", "is required (a list of scenario files, relative to the spec)");
-  if (!n.IsSequence() || n.size() == 0) r.Fail("scenarios", "must be a non-empty list of scenario files");
+  if (!n.IsDefined())
+    r.Fail("scenarios", "is required (a list of scenario files, relative to the spec)");
+  if (!n.IsSequence() || n.size() == 0)
+    r.Fail("scenarios", "must be a non-empty list of scenario files");
   std::vector<fs::path> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsScalar() || n[i].Scalar().empty()) {
@@ -165,7 +167,8 @@ std::vector<SweepGate> ReadGates(const YAML::Node& n, const SpecReader& r) {
     for (const auto& s : kv.second) {
       const std::string stat = s.first.Scalar();
       const auto* end = std::end(kGateStatistics);
-      if (std::find_if(std::begin(kGateStatistics), end, [&](const char* k) { return stat == k; }) == end) {
+      if (std::find_if(std::begin(kGateStatistics), end,
+                       [&](const char* k) { return stat == k; }) == end) {
         r.Fail(key + "." + stat, "unknown statistic (mean, median, p10, p90, min, max, sd)");
       }
       SweepGate g{metric, stat, {}, {}};
@@ -177,7 +180,8 @@ std::vector<SweepGate> ReadGates(const YAML::Node& n, const SpecReader& r) {
 }
 
 SweepGenerated ReadGenerated(const YAML::Node& n, const SpecReader& r) {
-  if (!n.IsMap()) r.Fail("generated", "must be a mapping: {set: test, seeds: 1000-1009, scenario: loop}");
+  if (!n.IsMap())
+    r.Fail("generated", "must be a mapping: {set: test, seeds: 1000-1009, scenario: loop}");
   SweepGenerated g;
   for (const auto& kv : n) {
     const std::string k = kv.first.Scalar();
@@ -195,7 +199,8 @@ SweepGenerated ReadGenerated(const YAML::Node& n, const SpecReader& r) {
     g.seeds = ParseSeedRange(Flow(n["seeds"]), r.file().string() + ": generated.seeds");
     for (std::uint64_t s : g.seeds) {
       if (s < lo || s > hi) {
-        r.Fail("generated.seeds", fmt::format("apartment {} is not in the {} set ({}-{})", s, g.set, lo, hi));
+        r.Fail("generated.seeds",
+               fmt::format("apartment {} is not in the {} set ({}-{})", s, g.set, lo, hi));
       }
     }
   } else {
@@ -206,11 +211,14 @@ SweepGenerated ReadGenerated(const YAML::Node& n, const SpecReader& r) {
     g.scenarios = {"loop"};
   } else {
     std::vector<std::string> names;
-    if (sc.IsScalar()) names.push_back(sc.Scalar());
-    else if (sc.IsSequence()) for (const auto& x : sc) names.push_back(x.IsScalar() ? x.Scalar() : "");
+    if (sc.IsScalar())
+      names.push_back(sc.Scalar());
+    else if (sc.IsSequence())
+      for (const auto& x : sc) names.push_back(x.IsScalar() ? x.Scalar() : "");
     if (names.empty()) r.Fail("generated.scenario", "must be loop, loop_reverse or a list of them");
     for (const auto& name : names) {
-      if (name != "loop" && name != "loop_reverse") r.Fail("generated.scenario", "'" + name + "': must be loop or loop_reverse");
+      if (name != "loop" && name != "loop_reverse")
+        r.Fail("generated.scenario", "'" + name + "': must be loop or loop_reverse");
       if (std::find(g.scenarios.begin(), g.scenarios.end(), name) != g.scenarios.end()) {
         r.Fail("generated.scenario", "'" + name + "' is listed twice");
       }
@@ -219,7 +227,8 @@ SweepGenerated ReadGenerated(const YAML::Node& n, const SpecReader& r) {
   }
   const YAML::Node opts = n["options"];
   if (opts.IsDefined()) {
-    if (!opts.IsMap()) r.Fail("generated.options", "must be a mapping of `salsa generate` options to values");
+    if (!opts.IsMap())
+      r.Fail("generated.options", "must be a mapping of `salsa generate` options to values");
     for (const auto& kv : opts) {
       const std::string k = kv.first.Scalar();
       if (!kv.second.IsScalar()) r.Fail("generated.options." + k, "must be a single value");
@@ -264,7 +273,8 @@ std::vector<std::uint64_t> ParseSeedRange(const std::string& text, const std::st
       throw InputError(fmt::format("{}: seed {} is listed twice", where, s));
     }
     out.push_back(s);
-    if (out.size() > kMaxSweepSeeds) throw InputError(fmt::format("{}: more than {} seeds", where, kMaxSweepSeeds));
+    if (out.size() > kMaxSweepSeeds)
+      throw InputError(fmt::format("{}: more than {} seeds", where, kMaxSweepSeeds));
   };
   auto add_item = [&](const std::string& item) {
     const auto dash = item.find('-', 1);
@@ -272,16 +282,21 @@ std::vector<std::uint64_t> ParseSeedRange(const std::string& text, const std::st
       add(r.Seed(item, where));
       return;
     }
-    const std::uint64_t a = r.Seed(item.substr(0, dash), where), b = r.Seed(item.substr(dash + 1), where);
-    if (b < a) throw InputError(where + ": '" + item + "' is an empty range (the first seed is above the last)");
-    if (b - a >= kMaxSweepSeeds) throw InputError(fmt::format("{}: more than {} seeds", where, kMaxSweepSeeds));
+    const std::uint64_t a = r.Seed(item.substr(0, dash), where),
+                        b = r.Seed(item.substr(dash + 1), where);
+    if (b < a)
+      throw InputError(where + ": '" + item +
+                       "' is an empty range (the first seed is above the last)");
+    if (b - a >= kMaxSweepSeeds)
+      throw InputError(fmt::format("{}: more than {} seeds", where, kMaxSweepSeeds));
     for (std::uint64_t s = a; s <= b; ++s) add(s);
   };
   if (n.IsScalar()) {
     add_item(n.Scalar());
   } else if (n.IsSequence() && n.size() > 0) {
     for (const auto& item : n) {
-      if (!item.IsScalar()) throw InputError(where + ": a list of seeds holds integers or 'a-b' ranges");
+      if (!item.IsScalar())
+        throw InputError(where + ": a list of seeds holds integers or 'a-b' ranges");
       add_item(item.Scalar());
     }
   } else {
@@ -299,8 +314,10 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const fs::path& file) {
     throw InputError(file.string() + ": not valid YAML: " + e.what());
   }
   CheckYamlKeys(root, file);
-  if (!root.IsMap()) throw InputError(file.string() + ": a sweep spec is a mapping (scenarios:, seeds:, ...)");
-  static const std::set<std::string> kKeys = {"scenarios", "seeds", "grid", "set", "gates", "generated"};
+  if (!root.IsMap())
+    throw InputError(file.string() + ": a sweep spec is a mapping (scenarios:, seeds:, ...)");
+  static const std::set<std::string> kKeys = {"scenarios", "seeds", "grid",
+                                              "set",       "gates", "generated"};
   for (const auto& kv : root) {
     if (!kv.first.IsScalar() || !kKeys.count(kv.first.Scalar())) {
       r.Fail(kv.first.IsScalar() ? kv.first.Scalar() : "<key>",
@@ -310,7 +327,8 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const fs::path& file) {
   SweepSpec spec;
   spec.file = file;
   if (root["generated"].IsDefined()) spec.generated = ReadGenerated(root["generated"], r);
-  if (!spec.generated || root["scenarios"].IsDefined()) spec.scenarios = ReadScenarios(root["scenarios"], r);
+  if (!spec.generated || root["scenarios"].IsDefined())
+    spec.scenarios = ReadScenarios(root["scenarios"], r);
   for (const auto& sc : spec.scenarios) spec.scenario_names.push_back(sc.stem().string());
   const YAML::Node seeds = root["seeds"];
   if (!seeds.IsDefined()) r.Fail("seeds", "is required (e.g. seeds: 1-20)");
@@ -320,12 +338,15 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const fs::path& file) {
   spec.gates = ReadGates(root["gates"], r);
 
   std::uint64_t trials = spec.scenarios.size() * spec.seeds.size();
-  if (spec.generated) trials += spec.generated->seeds.size() * spec.generated->scenarios.size() * spec.seeds.size();
+  if (spec.generated)
+    trials += spec.generated->seeds.size() * spec.generated->scenarios.size() * spec.seeds.size();
   for (const auto& axis : spec.grid) {
     trials *= axis.values.size();
-    if (trials > kMaxSweepTrials) r.Fail("grid", fmt::format("plans more than {} trials", kMaxSweepTrials));
+    if (trials > kMaxSweepTrials)
+      r.Fail("grid", fmt::format("plans more than {} trials", kMaxSweepTrials));
   }
-  if (trials > kMaxSweepTrials) r.Fail("seeds", fmt::format("plans more than {} trials", kMaxSweepTrials));
+  if (trials > kMaxSweepTrials)
+    r.Fail("seeds", fmt::format("plans more than {} trials", kMaxSweepTrials));
   return spec;
 }
 

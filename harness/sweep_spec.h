@@ -24,14 +24,17 @@
 namespace salsa::harness {
 
 // The statistics a metric gate may bound (stats::Summary's fields).
-inline constexpr const char* kGateStatistics[] = {"mean", "median", "p10", "p90", "min", "max", "sd"};
+inline constexpr const char* kGateStatistics[] = {"mean", "median", "p10", "p90",
+                                                  "min",  "max",    "sd"};
 
 struct SweepGate {
-  std::string metric;     // a report.json metric, "pass_rate" or "anees_pose"
-  std::string statistic;  // one of kGateStatistics; "rate" for pass_rate; "within_chi2_95" for anees_pose
+  std::string metric;  // a report.json metric, "pass_rate" or "anees_pose"
+  std::string
+      statistic;  // one of kGateStatistics; "rate" for pass_rate; "within_chi2_95" for anees_pose
   std::optional<double> min, max;  // bounds (within_chi2_95 has neither)
 
-  std::string Name() const;  // "final_position_error_m.median", "pass_rate", "anees_pose.within_chi2_95"
+  std::string Name()
+      const;  // "final_position_error_m.median", "pass_rate", "anees_pose.within_chi2_95"
 };
 
 struct SweepAxis {
@@ -42,8 +45,8 @@ struct SweepAxis {
 // `generated:`: apartments that `salsa generate` makes when the sweep is
 // planned (into <sweep>/apartments/<seed>/), each adding its scenarios.
 struct SweepGenerated {
-  std::string set;                     // "train" (0-999) or "test" (1000-1049)
-  std::vector<std::uint64_t> seeds;    // apartment seeds, all inside the set (default: the whole set)
+  std::string set;                   // "train" (0-999) or "test" (1000-1049)
+  std::vector<std::uint64_t> seeds;  // apartment seeds, all inside the set (default: the whole set)
   std::vector<std::string> scenarios;  // "loop" and/or "loop_reverse" (default loop)
   int rooms = 3;                       // options: {rooms: K}
   std::vector<Override> options;       // options: any other `salsa generate --set` key
@@ -51,13 +54,15 @@ struct SweepGenerated {
 
 struct SweepSpec {
   std::filesystem::path file;
-  std::vector<std::filesystem::path> scenarios;  // resolved against the spec's folder: absolute, normalised
-  std::vector<std::string> scenario_names;       // per scenario: its file stem ("loop"), or "apartment_1000/loop"
-  std::optional<SweepGenerated> generated;       // apartments to add at planning (AddGeneratedScenarios)
-  std::vector<std::uint64_t> seeds;              // in the spec's order, no duplicates
-  std::vector<SweepAxis> grid;                   // in the spec's order; the last varies fastest
-  std::vector<Override> set;                     // in the spec's order
-  std::vector<SweepGate> gates;                  // in the spec's order
+  std::vector<std::filesystem::path>
+      scenarios;  // resolved against the spec's folder: absolute, normalised
+  std::vector<std::string>
+      scenario_names;  // per scenario: its file stem ("loop"), or "apartment_1000/loop"
+  std::optional<SweepGenerated> generated;  // apartments to add at planning (AddGeneratedScenarios)
+  std::vector<std::uint64_t> seeds;         // in the spec's order, no duplicates
+  std::vector<SweepAxis> grid;              // in the spec's order; the last varies fastest
+  std::vector<Override> set;                // in the spec's order
+  std::vector<SweepGate> gates;             // in the spec's order
 };
 
 // Limits that keep a typo from planning a billion trials.

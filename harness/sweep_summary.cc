@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <optional>
 #include <thread>
-#include <cmath>
 
 #include "harness/io/number_format.h"
 #include "harness/metrics/metric_names.h"
@@ -19,7 +19,9 @@ namespace {
 
 using nlohmann::ordered_json;
 
-bool Completed(const TrialResult& r) { return r.ran && r.has_report && r.status != TrialStatus::kFailed; }
+bool Completed(const TrialResult& r) {
+  return r.ran && r.has_report && r.status != TrialStatus::kFailed;
+}
 
 // `draws`: shared bootstrap draws per number of finite values (filled on demand by the caller).
 MetricStats StatsOf(const std::vector<double>& all, const stats::BootstrapIndices* draws) {
@@ -33,8 +35,9 @@ MetricStats StatsOf(const std::vector<double>& all, const stats::BootstrapIndice
     }
   }
   m.summary = stats::Summarise(v);
-  const stats::MeanMedianCi ci =
-      draws && draws->n() == v.size() ? stats::BootstrapMeanMedianCi(v, *draws) : stats::BootstrapMeanMedianCi(v);
+  const stats::MeanMedianCi ci = draws && draws->n() == v.size()
+                                     ? stats::BootstrapMeanMedianCi(v, *draws)
+                                     : stats::BootstrapMeanMedianCi(v);
   m.mean_ci = ci.mean;
   m.median_ci = ci.median;
   return m;
@@ -43,7 +46,8 @@ MetricStats StatsOf(const std::vector<double>& all, const stats::BootstrapIndice
 // Every metric's statistics, on up to two threads (the bootstraps dominate a
 // merge); each metric is independent and seeded alike, so the result does not
 // depend on the threads.
-std::map<std::string, MetricStats> StatsOfAll(const std::map<std::string, std::vector<double>>& values) {
+std::map<std::string, MetricStats> StatsOfAll(
+    const std::map<std::string, std::vector<double>>& values) {
   std::vector<const std::pair<const std::string, std::vector<double>>*> items;
   for (const auto& kv : values) items.push_back(&kv);
   std::vector<MetricStats> out(items.size());
@@ -151,9 +155,10 @@ GateResult Evaluate(const SweepGate& g, const VariantSummary& v) {
     if (v.anees.size() == 1) r.interval = v.anees[0].bounds;
     for (const auto& a : v.anees) {
       r.passed = r.passed && a.within();
-      r.detail += fmt::format("{}{}: ANEES {} over {} runs, bounds [{}, {}]", r.detail.empty() ? "" : "; ",
-                              a.scenario, FormatNumber(a.anees_mean, 4), a.runs, FormatNumber(a.bounds.lo, 4),
-                              FormatNumber(a.bounds.hi, 4));
+      r.detail +=
+          fmt::format("{}{}: ANEES {} over {} runs, bounds [{}, {}]", r.detail.empty() ? "" : "; ",
+                      a.scenario, FormatNumber(a.anees_mean, 4), a.runs,
+                      FormatNumber(a.bounds.lo, 4), FormatNumber(a.bounds.hi, 4));
     }
     return r;
   }
@@ -172,12 +177,17 @@ GateResult Evaluate(const SweepGate& g, const VariantSummary& v) {
   return r;
 }
 
-ordered_json Num(double v) { return std::isfinite(v) ? ordered_json(RoundToSignificant(v, 9)) : ordered_json(); }
-ordered_json Iv(const stats::Interval& i) { return ordered_json::array({Num(i.lo), Num(i.hi)}); }
+ordered_json Num(double v) {
+  return std::isfinite(v) ? ordered_json(RoundToSignificant(v, 9)) : ordered_json();
+}
+ordered_json Iv(const stats::Interval& i) {
+  return ordered_json::array({Num(i.lo), Num(i.hi)});
+}
 
 }  // namespace
 
-std::vector<VariantSummary> SummariseSweep(const SweepPlan& plan, const std::vector<TrialResult>& results) {
+std::vector<VariantSummary> SummariseSweep(const SweepPlan& plan,
+                                           const std::vector<TrialResult>& results) {
   std::vector<VariantSummary> out(plan.variants.size());
   for (std::size_t v = 0; v < plan.variants.size(); ++v) {
     VariantSummary& s = out[v];
@@ -194,8 +204,8 @@ std::vector<VariantSummary> SummariseSweep(const SweepPlan& plan, const std::vec
       }
       if (!Completed(r)) {
         ++s.failed;
-        s.failed_trials.push_back(fmt::format("{} ({} seed {}, exit {})", r.trial->id, r.trial->scenario_name,
-                                              r.trial->seed, r.exit_code));
+        s.failed_trials.push_back(fmt::format("{} ({} seed {}, exit {})", r.trial->id,
+                                              r.trial->scenario_name, r.trial->seed, r.exit_code));
         continue;
       }
       ++s.completed;
@@ -224,25 +234,45 @@ ordered_json SummaryJson(const SweepPlan& plan, const std::vector<VariantSummary
       if (it == v.metrics.end()) continue;
       const auto& m = it->second;
       const auto& x = m.summary;
-      metrics[name] = {{"n", x.n},          {"nan", m.nan},         {"mean", Num(x.mean)},
-                       {"sd", Num(x.sd)},   {"median", Num(x.median)}, {"p10", Num(x.p10)},
-                       {"p90", Num(x.p90)}, {"min", Num(x.min)},    {"max", Num(x.max)},
-                       {"mean_ci95", Iv(m.mean_ci)}, {"median_ci95", Iv(m.median_ci)}};
+      metrics[name] = {{"n", x.n},
+                       {"nan", m.nan},
+                       {"mean", Num(x.mean)},
+                       {"sd", Num(x.sd)},
+                       {"median", Num(x.median)},
+                       {"p10", Num(x.p10)},
+                       {"p90", Num(x.p90)},
+                       {"min", Num(x.min)},
+                       {"max", Num(x.max)},
+                       {"mean_ci95", Iv(m.mean_ci)},
+                       {"median_ci95", Iv(m.median_ci)}};
     }
     ordered_json anees = ordered_json::array();
     for (const auto& a : v.anees) {
-      anees.push_back({{"scenario", a.scenario}, {"runs", a.runs}, {"steps", a.steps},
-                       {"anees_mean", Num(a.anees_mean)}, {"bounds95", Iv(a.bounds)},
-                       {"steps_in_bounds_frac", Num(a.steps_in_bounds_frac)}, {"within", a.within()}});
+      anees.push_back({{"scenario", a.scenario},
+                       {"runs", a.runs},
+                       {"steps", a.steps},
+                       {"anees_mean", Num(a.anees_mean)},
+                       {"bounds95", Iv(a.bounds)},
+                       {"steps_in_bounds_frac", Num(a.steps_in_bounds_frac)},
+                       {"within", a.within()}});
     }
     ordered_json gates = ordered_json::array();
     for (const auto& g : v.gates) {
-      gates.push_back({{"gate", g.name}, {"value", Num(g.value)}, {"ci95", Iv(g.interval)},
-                       {"bound", g.bound}, {"passed", g.passed}, {"detail", g.detail}});
+      gates.push_back({{"gate", g.name},
+                       {"value", Num(g.value)},
+                       {"ci95", Iv(g.interval)},
+                       {"bound", g.bound},
+                       {"passed", g.passed},
+                       {"detail", g.detail}});
     }
     vs.push_back({{"variant", v.name},
-                  {"trials", {{"planned", v.planned}, {"completed", v.completed}, {"passed", v.passed},
-                              {"failed", v.failed}, {"not_run", v.not_run}, {"failed_trials", v.failed_trials}}},
+                  {"trials",
+                   {{"planned", v.planned},
+                    {"completed", v.completed},
+                    {"passed", v.passed},
+                    {"failed", v.failed},
+                    {"not_run", v.not_run},
+                    {"failed_trials", v.failed_trials}}},
                   {"pass_rate", {{"rate", Num(v.pass_rate)}, {"wilson_ci95", Iv(v.pass_rate_ci)}}},
                   {"gates", gates},
                   {"anees_pose", anees},
@@ -251,7 +281,8 @@ ordered_json SummaryJson(const SweepPlan& plan, const std::vector<VariantSummary
   return {{"format", "salsa-sweep-summary-1"},
           {"plan_hash", plan.plan_hash},
           {"trials", plan.trials.size()},
-          {"bootstrap", {{"resamples", stats::kDefaultResamples}, {"seed", stats::kDefaultBootstrapSeed}}},
+          {"bootstrap",
+           {{"resamples", stats::kDefaultResamples}, {"seed", stats::kDefaultBootstrapSeed}}},
           {"variants", vs}};
 }
 

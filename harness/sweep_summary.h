@@ -43,11 +43,11 @@ struct MetricStats {
 
 struct AneesGroup {
   std::string scenario;
-  int runs = 0, steps = 0;          // steps: ticks used
-  double anees_mean = 0.0;          // time average of ANEES_k
+  int runs = 0, steps = 0;  // steps: ticks used
+  double anees_mean = 0.0;  // time average of ANEES_k
   double steps_in_bounds_frac = 0.0;
-  stats::Interval bounds;           // AneesBounds(3, runs)
-  std::vector<double> anees;        // ANEES_k per tick
+  stats::Interval bounds;     // AneesBounds(3, runs)
+  std::vector<double> anees;  // ANEES_k per tick
   bool within() const { return bounds.Contains(anees_mean); }
 };
 
@@ -57,13 +57,13 @@ struct GateResult {
   stats::Interval interval;  // the statistic's 95 % interval where one exists
   std::string bound;         // "<= 0.05", ">= 0.9", "within chi2 95 %"
   bool passed = false;
-  std::string detail;        // e.g. per-scenario ANEES
+  std::string detail;  // e.g. per-scenario ANEES
 };
 
 struct VariantSummary {
   std::string name;
   int planned = 0, completed = 0, passed = 0, failed = 0, not_run = 0;
-  std::vector<std::string> failed_trials;   // "<id> (<scenario> seed N, exit E)"
+  std::vector<std::string> failed_trials;  // "<id> (<scenario> seed N, exit E)"
   stats::Interval pass_rate_ci;
   double pass_rate = 0.0;
   std::map<std::string, MetricStats> metrics;  // by name
@@ -71,8 +71,10 @@ struct VariantSummary {
   std::vector<GateResult> gates;
 };
 
-std::vector<VariantSummary> SummariseSweep(const SweepPlan& plan, const std::vector<TrialResult>& results);
+std::vector<VariantSummary> SummariseSweep(const SweepPlan& plan,
+                                           const std::vector<TrialResult>& results);
 
-nlohmann::ordered_json SummaryJson(const SweepPlan& plan, const std::vector<VariantSummary>& variants);
+nlohmann::ordered_json SummaryJson(const SweepPlan& plan,
+                                   const std::vector<VariantSummary>& variants);
 
 }  // namespace salsa::harness

@@ -41,10 +41,13 @@ TrialSelection Shard(int trial_count, long long k, long long n, std::string sour
 
 // Slurm and AWS Batch arrays: one trial per task, or shards when the array is smaller.
 TrialSelection Array(int trial_count, const std::string& id_var, const std::string& id,
-                     const std::optional<std::string>& count, const std::optional<std::string>& min) {
+                     const std::optional<std::string>& count,
+                     const std::optional<std::string>& min) {
   const long long base = min ? ParseIndex(*min, "array minimum") : 0;
   const long long i = ParseIndex(id, id_var);
-  if (i < base) throw InputError(id_var + "=" + id + " is below the array's first index " + std::to_string(base));
+  if (i < base)
+    throw InputError(id_var + "=" + id + " is below the array's first index " +
+                     std::to_string(base));
   if (count) {
     const long long n = ParseIndex(*count, id_var + " count");
     if (n >= 1 && n < trial_count) return Shard(trial_count, i - base, n, id_var);
@@ -72,19 +75,23 @@ TrialSelection SelectTrials(int trial_count, const std::optional<int>& index,
   }
   if (shard) {
     const auto slash = shard->find('/');
-    if (slash == std::string::npos) throw InputError("--shard '" + *shard + "': expected K/N, e.g. 0/4");
+    if (slash == std::string::npos)
+      throw InputError("--shard '" + *shard + "': expected K/N, e.g. 0/4");
     return Shard(trial_count, ParseIndex(shard->substr(0, slash), "--shard K"),
                  ParseIndex(shard->substr(slash + 1), "--shard N"), "--shard");
   }
-  if (auto v = env("SALSA_TRIAL_INDEX")) return One(trial_count, ParseIndex(*v, "SALSA_TRIAL_INDEX"), "SALSA_TRIAL_INDEX");
+  if (auto v = env("SALSA_TRIAL_INDEX"))
+    return One(trial_count, ParseIndex(*v, "SALSA_TRIAL_INDEX"), "SALSA_TRIAL_INDEX");
   if (auto v = env("SLURM_ARRAY_TASK_ID")) {
-    return Array(trial_count, "SLURM_ARRAY_TASK_ID", *v, env("SLURM_ARRAY_TASK_COUNT"), env("SLURM_ARRAY_TASK_MIN"));
+    return Array(trial_count, "SLURM_ARRAY_TASK_ID", *v, env("SLURM_ARRAY_TASK_COUNT"),
+                 env("SLURM_ARRAY_TASK_MIN"));
   }
   if (auto v = env("JOB_COMPLETION_INDEX")) {
     return One(trial_count, ParseIndex(*v, "JOB_COMPLETION_INDEX"), "JOB_COMPLETION_INDEX");
   }
   if (auto v = env("AWS_BATCH_JOB_ARRAY_INDEX")) {
-    return Array(trial_count, "AWS_BATCH_JOB_ARRAY_INDEX", *v, env("AWS_BATCH_JOB_ARRAY_SIZE"), std::nullopt);
+    return Array(trial_count, "AWS_BATCH_JOB_ARRAY_INDEX", *v, env("AWS_BATCH_JOB_ARRAY_SIZE"),
+                 std::nullopt);
   }
   if (auto v = env("CI_NODE_INDEX")) {
     const long long i = ParseIndex(*v, "CI_NODE_INDEX");

@@ -28,7 +28,8 @@ namespace salsa::harness {
 struct TrialSelection {
   std::vector<int> indices;  // ascending
   std::string source;        // "all", "--index", "--shard", or the variable that chose
-  std::string status_file;   // GTEST_SHARD_STATUS_FILE to touch, when sharded by GoogleTest's variables
+  std::string
+      status_file;  // GTEST_SHARD_STATUS_FILE to touch, when sharded by GoogleTest's variables
 };
 
 using EnvLookup = std::function<std::optional<std::string>(const char* name)>;
@@ -37,6 +38,7 @@ using EnvLookup = std::function<std::optional<std::string>(const char* name)>;
 std::optional<std::string> ProcessEnv(const char* name);
 
 TrialSelection SelectTrials(int trial_count, const std::optional<int>& index,
-                            const std::optional<std::string>& shard, const EnvLookup& env = ProcessEnv);
+                            const std::optional<std::string>& shard,
+                            const EnvLookup& env = ProcessEnv);
 
 }  // namespace salsa::harness

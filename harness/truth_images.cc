@@ -14,11 +14,16 @@ namespace salsa::harness {
 
 cv::Vec3b ObjectIdColour(int id) {
   switch (id) {
-    case sim::kNone: return {0, 0, 0};
-    case sim::kWall: return {200, 200, 200};
-    case sim::kFloor: return {90, 90, 90};
-    case sim::kOther: return {40, 90, 140};
-    default: break;
+    case sim::kNone:
+      return {0, 0, 0};
+    case sim::kWall:
+      return {200, 200, 200};
+    case sim::kFloor:
+      return {90, 90, 90};
+    case sim::kOther:
+      return {40, 90, 140};
+    default:
+      break;
   }
   if (id < 0) return {255, 0, 255};
   // Golden-ratio hue steps: neighbouring indices get far-apart hues.
@@ -48,7 +53,8 @@ cv::Mat ColourMask(const cv::Mat& ids) {
   return out;
 }
 
-nlohmann::ordered_json MaskLegend(const cv::Mat& ids, const std::vector<sim::FeatureObject>& features) {
+nlohmann::ordered_json MaskLegend(const cv::Mat& ids,
+                                  const std::vector<sim::FeatureObject>& features) {
   std::set<int> present;
   for (int r = 0; r < ids.rows; ++r) {
     const int* in = ids.ptr<int>(r);
@@ -57,16 +63,22 @@ nlohmann::ordered_json MaskLegend(const cv::Mat& ids, const std::vector<sim::Fea
   nlohmann::ordered_json legend = nlohmann::ordered_json::array();
   for (int id : present) {
     std::string name;
-    if (id >= 0 && id < static_cast<int>(features.size())) name = features[id].body_name;
-    else if (id == sim::kNone) name = "none";
-    else if (id == sim::kWall) name = "wall";
-    else if (id == sim::kFloor) name = "floor";
-    else name = "other";
+    if (id >= 0 && id < static_cast<int>(features.size()))
+      name = features[id].body_name;
+    else if (id == sim::kNone)
+      name = "none";
+    else if (id == sim::kWall)
+      name = "wall";
+    else if (id == sim::kFloor)
+      name = "floor";
+    else
+      name = "other";
     const cv::Vec3b c = ObjectIdColour(id);
     legend.push_back({{"id", id}, {"name", name}, {"bgr", {c[0], c[1], c[2]}}});
   }
-  return {{"encoding", "mask.png colour per object id; id >= 0 indexes the scene's feature_ bodies"},
-          {"colours", legend}};
+  return {
+      {"encoding", "mask.png colour per object id; id >= 0 indexes the scene's feature_ bodies"},
+      {"colours", legend}};
 }
 
 cv::Mat DepthMillimetres(const cv::Mat& depth_m) {
@@ -92,7 +104,9 @@ cv::Mat TruthGridImage(const sim::TruthGrid& g) {
   return img;
 }
 
-cv::Mat DepthPreview(const cv::Mat& depth_m) { return DrawDepthPreview(depth_m); }
+cv::Mat DepthPreview(const cv::Mat& depth_m) {
+  return DrawDepthPreview(depth_m);
+}
 
 cv::Mat DrawScanOverGrid(const sim::TruthGrid& g, const sim::LaserScan& scan, int s) {
   ScanFigureInput in;
@@ -106,12 +120,16 @@ cv::Mat DrawScanOverGrid(const sim::TruthGrid& g, const sim::LaserScan& scan, in
     const double a = p.theta_rad + scan.AngleRad(i);
     const Eigen::Vector2d dir(std::cos(a), std::sin(a));
     const double exact = i < scan.truth_ranges_m.size() ? scan.truth_ranges_m[i] : NAN;
-    if (std::isfinite(exact)) in.exact_returns_m.push_back(Eigen::Vector2d(p.x_m, p.y_m) + exact * dir);
-    if (std::isfinite(scan.ranges_m[i])) in.noisy_returns_m.push_back(Eigen::Vector2d(p.x_m, p.y_m) + scan.ranges_m[i] * dir);
+    if (std::isfinite(exact))
+      in.exact_returns_m.push_back(Eigen::Vector2d(p.x_m, p.y_m) + exact * dir);
+    if (std::isfinite(scan.ranges_m[i]))
+      in.noisy_returns_m.push_back(Eigen::Vector2d(p.x_m, p.y_m) + scan.ranges_m[i] * dir);
   }
   char title[160];
-  std::snprintf(title, sizeof title, "laser scan at x %.2f m, y %.2f m, heading %.0f deg over the true grid (%.2f m cells)",
-                p.x_m, p.y_m, geometry::RadToDeg(p.theta_rad), g.cell_m);
+  std::snprintf(
+      title, sizeof title,
+      "laser scan at x %.2f m, y %.2f m, heading %.0f deg over the true grid (%.2f m cells)", p.x_m,
+      p.y_m, geometry::RadToDeg(p.theta_rad), g.cell_m);
   in.title = title;
   return DrawScanFigure(in);
 }

@@ -2,6 +2,8 @@
 
 namespace salsa::harness {
 
-const char* Version() { return SALSA_VERSION; }
+const char* Version() {
+  return SALSA_VERSION;
+}
 
 }  // namespace salsa::harness

@@ -29,11 +29,13 @@ sim::World Load(const Scenario& sc, bool check_path, bool scored) {
     }
   }();
   {
-    if (scored) ValidateSceneForRun(sc, world);  // its errors first, not after the warnings they explain
+    if (scored)
+      ValidateSceneForRun(sc, world);  // its errors first, not after the warnings they explain
     for (const auto& w : world.warnings()) std::fprintf(stderr, "salsa: warning: %s\n", w.c_str());
     if (check_path) {
       ValidatePathInWorld(sc, world);
-      SensorLoop::CountTicks(sc);  // a drive beyond the tick limit is refused before anything is written
+      SensorLoop::CountTicks(
+          sc);  // a drive beyond the tick limit is refused before anything is written
     }
   }
   return world;
@@ -41,8 +43,12 @@ sim::World Load(const Scenario& sc, bool check_path, bool scored) {
 
 }  // namespace
 
-sim::World LoadWorld(const Scenario& sc, bool check_path) { return Load(sc, check_path, false); }
+sim::World LoadWorld(const Scenario& sc, bool check_path) {
+  return Load(sc, check_path, false);
+}
 
-sim::World LoadScoredWorld(const Scenario& sc) { return Load(sc, true, true); }
+sim::World LoadScoredWorld(const Scenario& sc) {
+  return Load(sc, true, true);
+}
 
 }  // namespace salsa::harness

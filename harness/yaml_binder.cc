@@ -11,7 +11,8 @@ namespace salsa::harness {
 
 std::string Describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "<empty>";
-  if (node.IsScalar()) return (IsQuotedScalar(node) ? "the quoted string '" : "'") + Printable(node.Scalar()) + "'";
+  if (node.IsScalar())
+    return (IsQuotedScalar(node) ? "the quoted string '" : "'") + Printable(node.Scalar()) + "'";
   if (node.IsSequence()) return "<a list>";
   return "<a mapping>";
 }

@@ -11,7 +11,8 @@ namespace {
 void Walk(const YAML::Node& node, const std::string& path, const std::filesystem::path& file) {
   auto where = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
   if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) Walk(node[i], path + "[" + std::to_string(i) + "]", file);
+    for (std::size_t i = 0; i < node.size(); ++i)
+      Walk(node[i], path + "[" + std::to_string(i) + "]", file);
     return;
   }
   if (!node.IsMap()) return;
@@ -33,9 +34,13 @@ void Walk(const YAML::Node& node, const std::string& path, const std::filesystem
 
 }  // namespace
 
-void CheckYamlKeys(const YAML::Node& root, const std::filesystem::path& file) { Walk(root, "", file); }
+void CheckYamlKeys(const YAML::Node& root, const std::filesystem::path& file) {
+  Walk(root, "", file);
+}
 
-bool IsQuotedScalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "!"; }
+bool IsQuotedScalar(const YAML::Node& node) {
+  return node.IsScalar() && node.Tag() == "!";
+}
 
 std::string Printable(const std::string& text, std::size_t max_chars) {
   std::string out;

@@ -13,6 +13,7 @@ pkgs=(
   slurm-wlm munge   # tests/cluster/slurm_sweep_test.sh (a private one-node Slurm cluster)
   chromium fonts-liberation python3   # tests/harness/html_chromium_test.sh
   mate-backgrounds plasma-workspace-wallpapers   # salsa generate: real photographs and artworks for posters
+  clang-format   # make format and the format test (.clang-format)
   clang libfuzzer-14-dev   # make sanitize / make fuzz: ASan + UBSan and the libFuzzer targets (tests/fuzz)
 )
 missing=()

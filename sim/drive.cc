@@ -11,13 +11,16 @@ namespace {
 constexpr double kArrived_m = 1e-12;  // waypoints closer than this count as reached
 }  // namespace
 
-PathDriver::PathDriver(const Pose2D& start, std::vector<Waypoint> waypoints, const DriveOptions& options)
+PathDriver::PathDriver(const Pose2D& start, std::vector<Waypoint> waypoints,
+                       const DriveOptions& options)
     : options_(options), waypoints_(std::move(waypoints)), pose_(start) {
   assert(!options_.Validate());
   segment_start_ = {start.x_m, start.y_m};
 }
 
-bool PathDriver::Done() const { return next_ >= waypoints_.size(); }
+bool PathDriver::Done() const {
+  return next_ >= waypoints_.size();
+}
 
 Pose2D PathDriver::Step() {
   double budget_s = 1.0 / options_.tick_hz;

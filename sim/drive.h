@@ -1,7 +1,7 @@
 // Path following for the kinematic robot. Strategy: for each waypoint, turn in
 // place (shortest way, at turn_rate_dps; a half turn, exactly pi, clockwise) to
-// face it, then drive straight to it (at speed_mps). Each tick advances exactly 1/tick_hz seconds of this motion,
-// carrying over from one phase to the next inside a tick, so the robot moves at
+// face it, then drive straight to it (at speed_mps). Each tick advances exactly 1/tick_hz seconds
+// of this motion, carrying over from one phase to the next inside a tick, so the robot moves at
 // constant speed; segment ends snap exactly onto the waypoint and headings onto
 // the segment direction, so no error accumulates. The last pose is the last
 // waypoint exactly (a loop whose last waypoint is the start returns to it).
@@ -39,7 +39,7 @@ class PathDriver {
   double time_s() const { return tick_ / options_.tick_hz; }   // tick() / tick_hz
   double distance_travelled_m() const { return distance_m_; }  // path length so far
   double turned_rad() const { return turned_rad_; }            // |rotation| so far
-  std::size_t next_waypoint() const { return next_; }          // index of the waypoint being approached
+  std::size_t next_waypoint() const { return next_; }  // index of the waypoint being approached
 
  private:
   // Moves for at most budget_s seconds; returns the time not used.

@@ -23,7 +23,9 @@ std::string Hex(EGLint code) {
   return buf;
 }
 
-std::string Str(const char* s) { return s ? s : ""; }
+std::string Str(const char* s) {
+  return s ? s : "";
+}
 
 }  // namespace
 
@@ -48,17 +50,35 @@ struct EglContext::Impl {
   std::optional<std::string> TryDisplay(EGLDisplay dpy) {
     if (dpy == EGL_NO_DISPLAY) return "no display (" + Hex(eglGetError()) + ")";
     EGLint major = 0, minor = 0;
-    if (!eglInitialize(dpy, &major, &minor)) return "eglInitialize failed (" + Hex(eglGetError()) + ")";
-    const EGLint config_attribs[] = {EGL_RED_SIZE,     8, EGL_GREEN_SIZE,   8, EGL_BLUE_SIZE, 8,
-                                     EGL_ALPHA_SIZE,   8, EGL_DEPTH_SIZE,   24, EGL_STENCIL_SIZE, 8,
-                                     EGL_COLOR_BUFFER_TYPE, EGL_RGB_BUFFER, EGL_SURFACE_TYPE,
-                                     EGL_PBUFFER_BIT,  EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    if (!eglInitialize(dpy, &major, &minor))
+      return "eglInitialize failed (" + Hex(eglGetError()) + ")";
+    const EGLint config_attribs[] = {EGL_RED_SIZE,
+                                     8,
+                                     EGL_GREEN_SIZE,
+                                     8,
+                                     EGL_BLUE_SIZE,
+                                     8,
+                                     EGL_ALPHA_SIZE,
+                                     8,
+                                     EGL_DEPTH_SIZE,
+                                     24,
+                                     EGL_STENCIL_SIZE,
+                                     8,
+                                     EGL_COLOR_BUFFER_TYPE,
+                                     EGL_RGB_BUFFER,
+                                     EGL_SURFACE_TYPE,
+                                     EGL_PBUFFER_BIT,
+                                     EGL_RENDERABLE_TYPE,
+                                     EGL_OPENGL_BIT,
+                                     EGL_NONE};
     EGLConfig config;
     EGLint n = 0;
     if (!eglChooseConfig(dpy, config_attribs, &config, 1, &n) || n < 1) {
-      return "eglChooseConfig found no RGBA8/depth24/stencil8 OpenGL config (" + Hex(eglGetError()) + ")";
+      return "eglChooseConfig found no RGBA8/depth24/stencil8 OpenGL config (" +
+             Hex(eglGetError()) + ")";
     }
-    if (!eglBindAPI(EGL_OPENGL_API)) return "eglBindAPI(EGL_OPENGL_API) failed (" + Hex(eglGetError()) + ")";
+    if (!eglBindAPI(EGL_OPENGL_API))
+      return "eglBindAPI(EGL_OPENGL_API) failed (" + Hex(eglGetError()) + ")";
     EGLContext ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, nullptr);
     if (ctx == EGL_NO_CONTEXT) return "eglCreateContext failed (" + Hex(eglGetError()) + ")";
     if (!eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) {
@@ -83,10 +103,10 @@ EglContext::EglContext() : impl_(std::make_unique<Impl>()) {
   std::vector<std::string> attempts;
   auto query_devices =
       reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-  auto query_device_string =
-      reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
-  auto platform_display =
-      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto query_device_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
+      eglGetProcAddress("eglQueryDeviceStringEXT"));
+  auto platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
 
   // 1. The device platform.
   if (query_devices && platform_display) {
@@ -102,7 +122,8 @@ EglContext::EglContext() : impl_(std::make_unique<Impl>()) {
       const long id = std::strtol(env, &end, 10);
       if (*end != '\0' || id < 0 || id >= count) {
         // A typo must not quietly give software rendering on a GPU machine.
-        throw EnvironmentError("MUJOCO_EGL_DEVICE_ID=" + std::string(env) + " is not an EGL device index" +
+        throw EnvironmentError("MUJOCO_EGL_DEVICE_ID=" + std::string(env) +
+                               " is not an EGL device index" +
                                (count > 0 ? " in [0, " + std::to_string(count - 1) + "]"
                                           : std::string(" (this machine has no EGL devices)")) +
                                "; unset it to let salsa choose the display");
@@ -116,14 +137,16 @@ EglContext::EglContext() : impl_(std::make_unique<Impl>()) {
       EGLDisplay dpy = platform_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
       if (auto err = impl_->TryDisplay(dpy)) {
         if (last - first == 1 && std::getenv("MUJOCO_EGL_DEVICE_ID")) {
-          throw EnvironmentError("MUJOCO_EGL_DEVICE_ID=" + std::to_string(i) + ": the device cannot render: " +
-                                 *err + "; unset it to let salsa choose the display");
+          throw EnvironmentError("MUJOCO_EGL_DEVICE_ID=" + std::to_string(i) +
+                                 ": the device cannot render: " + *err +
+                                 "; unset it to let salsa choose the display");
         }
         attempts.push_back("device " + std::to_string(i) + ": " + *err);
         continue;
       }
       impl_->info.egl_platform = "device:" + std::to_string(i);
-      if (query_device_string) impl_->info.egl_device = Str(query_device_string(devices[i], EGL_EXTENSIONS));
+      if (query_device_string)
+        impl_->info.egl_device = Str(query_device_string(devices[i], EGL_EXTENSIONS));
       return;
     }
   } else {
@@ -132,7 +155,8 @@ EglContext::EglContext() : impl_(std::make_unique<Impl>()) {
                              " names an EGL device, but this EGL has no device platform "
                              "(EGL_EXT_device_enumeration); unset it");
     }
-    attempts.push_back("device platform: EGL_EXT_device_enumeration/EGL_EXT_platform_base unavailable");
+    attempts.push_back(
+        "device platform: EGL_EXT_device_enumeration/EGL_EXT_platform_base unavailable");
   }
 
   // 2. Mesa's surfaceless platform.
@@ -170,6 +194,8 @@ void EglContext::MakeCurrent() const {
   }
 }
 
-const RendererInfo& EglContext::info() const { return impl_->info; }
+const RendererInfo& EglContext::info() const {
+  return impl_->info;
+}
 
 }  // namespace salsa::sim

@@ -12,16 +12,17 @@ namespace salsa::sim {
 
 // Object-id mask values (StereoFrame::object_ids). Values >= 0 are indices into
 // World::features().
-inline constexpr int kNone = -1;   // background: no geometry behind the pixel
-inline constexpr int kWall = -2;   // a geom whose own name, or an ancestor body's, starts with "wall"
+inline constexpr int kNone = -1;  // background: no geometry behind the pixel
+inline constexpr int kWall =
+    -2;  // a geom whose own name, or an ancestor body's, starts with "wall"
 inline constexpr int kOther = -3;  // any other geom (furniture, door frames, ...)
 inline constexpr int kFloor = -4;  // a plane geom, or a geom / ancestor body named exactly "floor"
 
 // A body named feature_<name>: a salient object (DESIGN.md, scene contract 3).
 struct FeatureObject {
-  std::string name;            // the body name without the "feature_" prefix
-  std::string body_name;       // the full body name, "feature_<name>"
-  int body_id = -1;            // MuJoCo body id
+  std::string name;       // the body name without the "feature_" prefix
+  std::string body_name;  // the full body name, "feature_<name>"
+  int body_id = -1;       // MuJoCo body id
   Eigen::Vector3d position_world = Eigen::Vector3d::Zero();  // world xyz of the body frame, metres
 };
 
@@ -40,10 +41,11 @@ struct VisibleObject {
 };
 
 struct StereoFrame {
-  cv::Mat left_bgr;    // CV_8UC3, height_px x width_px, top row first
-  cv::Mat right_bgr;   // CV_8UC3, same size, rectified with left (offset along camera x only)
-  cv::Mat depth_m;     // CV_32F, left camera z-depth in metres; +inf where object_ids == kNone
-  cv::Mat object_ids;  // CV_32S, per left pixel: feature index >= 0, or kNone / kWall / kOther / kFloor
+  cv::Mat left_bgr;   // CV_8UC3, height_px x width_px, top row first
+  cv::Mat right_bgr;  // CV_8UC3, same size, rectified with left (offset along camera x only)
+  cv::Mat depth_m;    // CV_32F, left camera z-depth in metres; +inf where object_ids == kNone
+  cv::Mat
+      object_ids;  // CV_32S, per left pixel: feature index >= 0, or kNone / kWall / kOther / kFloor
   std::vector<VisibleObject> visible;      // features with pixel_area > 0, by feature index
   Eigen::Isometry3d T_world_left_camera;   // OpenCV camera axes: x right, y down, z forward
   Eigen::Isometry3d T_world_right_camera;  // = T_world_left_camera * translation(baseline, 0, 0)

@@ -23,12 +23,13 @@
 namespace salsa::sim {
 
 struct OdometryOptions {
-  double alpha1 = 0.02;     // rotation variance from rotation, rad^2/rad^2, >= 0
-  double alpha2 = 0.0005;   // rotation variance from translation, rad^2/m^2, >= 0
-  double alpha3 = 0.01;     // translation variance from translation, m^2/m^2, >= 0
-  double alpha4 = 0.0001;   // translation variance from rotation, m^2/rad^2, >= 0
-  double scale_error = 0.02;               // systematic distance error, fraction (0.02 = +2 %), (-0.5, 0.5)
-  double heading_drift_rad_per_m = 0.01;   // systematic heading error per metre driven, rad/m, |.| < 1
+  double alpha1 = 0.02;       // rotation variance from rotation, rad^2/rad^2, >= 0
+  double alpha2 = 0.0005;     // rotation variance from translation, rad^2/m^2, >= 0
+  double alpha3 = 0.01;       // translation variance from translation, m^2/m^2, >= 0
+  double alpha4 = 0.0001;     // translation variance from rotation, m^2/rad^2, >= 0
+  double scale_error = 0.02;  // systematic distance error, fraction (0.02 = +2 %), (-0.5, 0.5)
+  double heading_drift_rad_per_m =
+      0.01;  // systematic heading error per metre driven, rad/m, |.| < 1
 
   // True when every noise term is zero (the readings are the exact increments).
   bool IsNoiseFree() const;

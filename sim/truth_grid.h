@@ -13,11 +13,11 @@ namespace salsa::sim {
 // non-robot geom with the plane z = laser height overlaps the cell's square by
 // more than a sliver (1e-9 m), so walls thinner than a cell still show.
 struct TruthGrid {
-  double cell_m = 0.1;       // cell side, metres
-  double origin_x_m = 0.0;   // world x of the grid's low-x edge, metres
-  double origin_y_m = 0.0;   // world y of the grid's low-y edge, metres
-  int width = 0;             // cells along x
-  int height = 0;            // cells along y
+  double cell_m = 0.1;                 // cell side, metres
+  double origin_x_m = 0.0;             // world x of the grid's low-x edge, metres
+  double origin_y_m = 0.0;             // world y of the grid's low-y edge, metres
+  int width = 0;                       // cells along x
+  int height = 0;                      // cells along y
   std::vector<std::uint8_t> occupied;  // width*height, index iy*width + ix, 1 = occupied
   // Bounds of all cross-sections (the world's extent at laser height), metres.
   double min_x_m = 0.0, min_y_m = 0.0, max_x_m = 0.0, max_y_m = 0.0;

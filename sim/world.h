@@ -31,10 +31,11 @@ struct WorldOptions {
 
 // The first thing in the way of a straight drive at laser height.
 struct Blocker {
-  int geom_id = -1;        // MuJoCo geom id
-  std::string geom_name;   // may be empty (unnamed geom)
-  std::string body_name;   // the geom's body ("world" for worldbody geoms)
-  double clearance_m = 0;  // smallest distance from the segment to the geom's cross-section (0: crosses it)
+  int geom_id = -1;       // MuJoCo geom id
+  std::string geom_name;  // may be empty (unnamed geom)
+  std::string body_name;  // the geom's body ("world" for worldbody geoms)
+  double clearance_m =
+      0;  // smallest distance from the segment to the geom's cross-section (0: crosses it)
 
   // "geom 'wall_a' of body 'world'" or "unnamed geom 12 of body 'feature_fridge'".
   std::string Describe() const;
@@ -53,7 +54,8 @@ struct PlaneExtent {
 inline constexpr double kMaxTruthGridCells = 25e6;
 // The cells of the truth grid over `e` at `cell_m` (one free cell of margin each side).
 inline double TruthGridCells(const PlaneExtent& e, double cell_m) {
-  return (std::ceil((e.max_x_m - e.min_x_m) / cell_m) + 3) * (std::ceil((e.max_y_m - e.min_y_m) / cell_m) + 3);
+  return (std::ceil((e.max_x_m - e.min_x_m) / cell_m) + 3) *
+         (std::ceil((e.max_y_m - e.min_y_m) / cell_m) + 3);
 }
 
 class World {

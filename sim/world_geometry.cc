@@ -2,9 +2,9 @@
 // and blocked-path checks.
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <iterator>
 #include <numbers>
+#include <sstream>
 
 #include "sim/errors.h"
 #include "sim/world.h"
@@ -44,23 +44,30 @@ std::vector<Vec2> ConvexHull(std::vector<Vec2> p) {
 // Is the geom-local point inside the (convex) primitive?
 bool InsideLocal(int type, const double* size, const Vec3& q) {
   switch (type) {
-    case mjGEOM_SPHERE: return q.squaredNorm() <= size[0] * size[0];
+    case mjGEOM_SPHERE:
+      return q.squaredNorm() <= size[0] * size[0];
     case mjGEOM_CAPSULE: {
       const double z = std::clamp(q.z(), -size[1], size[1]);
       return (q - Vec3(0, 0, z)).squaredNorm() <= size[0] * size[0];
     }
     case mjGEOM_ELLIPSOID:
-      return std::pow(q.x() / size[0], 2) + std::pow(q.y() / size[1], 2) + std::pow(q.z() / size[2], 2) <= 1.0;
-    case mjGEOM_CYLINDER: return std::abs(q.z()) <= size[1] && q.head<2>().squaredNorm() <= size[0] * size[0];
-    default: return false;
+      return std::pow(q.x() / size[0], 2) + std::pow(q.y() / size[1], 2) +
+                 std::pow(q.z() / size[2], 2) <=
+             1.0;
+    case mjGEOM_CYLINDER:
+      return std::abs(q.z()) <= size[1] && q.head<2>().squaredNorm() <= size[0] * size[0];
+    default:
+      return false;
   }
 }
 
 // Cross-section of a box (centre c, half sizes h, in the geom frame) with the plane z = height.
-std::vector<Vec2> BoxSection(const Vec3& p, const Eigen::Matrix3d& R, const LocalBox& box, double height) {
+std::vector<Vec2> BoxSection(const Vec3& p, const Eigen::Matrix3d& R, const LocalBox& box,
+                             double height) {
   Vec3 corner[8];
   for (int s = 0; s < 8; ++s) {
-    const Vec3 local = box.center + Vec3((s & 1) ? box.half.x() : -box.half.x(), (s & 2) ? box.half.y() : -box.half.y(),
+    const Vec3 local = box.center + Vec3((s & 1) ? box.half.x() : -box.half.x(),
+                                         (s & 2) ? box.half.y() : -box.half.y(),
                                          (s & 4) ? box.half.z() : -box.half.z());
     corner[s] = p + R * local;
   }
@@ -83,11 +90,15 @@ std::vector<Vec2> BoxSection(const Vec3& p, const Eigen::Matrix3d& R, const Loca
 // Cross-section of a round primitive by radial bisection from an interior point.
 std::vector<Vec2> RoundSection(int type, const double* size, double rbound, const Vec3& p,
                                const Eigen::Matrix3d& R, double height) {
-  auto inside = [&](const Vec2& xy) { return InsideLocal(type, size, R.transpose() * (Vec3(xy.x(), xy.y(), height) - p)); };
-  // Candidates for an interior point: below/above the centre, and where the local z axis meets the plane.
+  auto inside = [&](const Vec2& xy) {
+    return InsideLocal(type, size, R.transpose() * (Vec3(xy.x(), xy.y(), height) - p));
+  };
+  // Candidates for an interior point: below/above the centre, and where the local z axis meets the
+  // plane.
   std::vector<Vec2> candidates{p.head<2>()};
   const Vec3 axis = R.col(2);
-  if (std::abs(axis.z()) > 1e-9) candidates.push_back((p + axis * ((height - p.z()) / axis.z())).head<2>());
+  if (std::abs(axis.z()) > 1e-9)
+    candidates.push_back((p + axis * ((height - p.z()) / axis.z())).head<2>());
   for (const Vec2& c : candidates) {
     if (!inside(c)) continue;
     std::vector<Vec2> poly;
@@ -172,11 +183,21 @@ void World::Impl::BuildGeometry() {
     const double* s = m->geom_size + 3 * g;
     LocalBox& box = geom_box[g];
     switch (m->geom_type[g]) {
-      case mjGEOM_BOX: box.half = Vec3(s[0], s[1], s[2]); break;
-      case mjGEOM_SPHERE: box.half = Vec3(s[0], s[0], s[0]); break;
-      case mjGEOM_CAPSULE: box.half = Vec3(s[0], s[0], s[1] + s[0]); break;
-      case mjGEOM_CYLINDER: box.half = Vec3(s[0], s[0], s[1]); break;
-      case mjGEOM_ELLIPSOID: box.half = Vec3(s[0], s[1], s[2]); break;
+      case mjGEOM_BOX:
+        box.half = Vec3(s[0], s[1], s[2]);
+        break;
+      case mjGEOM_SPHERE:
+        box.half = Vec3(s[0], s[0], s[0]);
+        break;
+      case mjGEOM_CAPSULE:
+        box.half = Vec3(s[0], s[0], s[1] + s[0]);
+        break;
+      case mjGEOM_CYLINDER:
+        box.half = Vec3(s[0], s[0], s[1]);
+        break;
+      case mjGEOM_ELLIPSOID:
+        box.half = Vec3(s[0], s[1], s[2]);
+        break;
       case mjGEOM_MESH: {
         const int mesh = m->geom_dataid[g];
         Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
@@ -188,7 +209,8 @@ void World::Impl::BuildGeometry() {
         if (m->mesh_vertnum[mesh] > 0) box.center = 0.5 * (lo + hi), box.half = 0.5 * (hi - lo);
         break;
       }
-      default: box.half = Vec3::Constant(m->geom_rbound[g]);  // planes, height fields: not used
+      default:
+        box.half = Vec3::Constant(m->geom_rbound[g]);  // planes, height fields: not used
     }
   }
   sections = SectionsAt(options.laser.height_m);
@@ -255,7 +277,8 @@ TruthGrid World::RasterizeTruthGrid(double cell_m) const {
       << " m (laser.height_m): the laser and the occupancy grids need walls there";
     throw InputError(m.str());
   }
-  const double x0 = extent->min_x_m, y0 = extent->min_y_m, x1 = extent->max_x_m, y1 = extent->max_y_m;
+  const double x0 = extent->min_x_m, y0 = extent->min_y_m, x1 = extent->max_x_m,
+               y1 = extent->max_y_m;
   const double cells = TruthGridCells(*extent, cell_m);
   if (!(cells <= kMaxTruthGridCells)) {
     std::ostringstream m;
@@ -276,7 +299,8 @@ TruthGrid World::RasterizeTruthGrid(double cell_m) const {
   for (const auto& cs : w.sections) {
     double px0 = 1e300, py0 = 1e300, px1 = -1e300, py1 = -1e300;
     for (const Vec2& v : cs.polygon) {
-      px0 = std::min(px0, v.x()), py0 = std::min(py0, v.y()), px1 = std::max(px1, v.x()), py1 = std::max(py1, v.y());
+      px0 = std::min(px0, v.x()), py0 = std::min(py0, v.y()), px1 = std::max(px1, v.x()),
+      py1 = std::max(py1, v.y());
     }
     const int ix0 = std::max(0, grid.CellX(px0)), ix1 = std::min(grid.width - 1, grid.CellX(px1));
     const int iy0 = std::max(0, grid.CellY(py0)), iy1 = std::min(grid.height - 1, grid.CellY(py1));
@@ -285,7 +309,8 @@ TruthGrid World::RasterizeTruthGrid(double cell_m) const {
         std::uint8_t& cell = grid.occupied[static_cast<std::size_t>(iy) * grid.width + ix];
         if (cell) continue;
         const double cx = grid.origin_x_m + ix * cell_m, cy = grid.origin_y_m + iy * cell_m;
-        const std::vector<Vec2> square{{cx, cy}, {cx + cell_m, cy}, {cx + cell_m, cy + cell_m}, {cx, cy + cell_m}};
+        const std::vector<Vec2> square{
+            {cx, cy}, {cx + cell_m, cy}, {cx + cell_m, cy + cell_m}, {cx, cy + cell_m}};
         if (Overlap(cs.polygon, square)) cell = 1;
       }
     }
@@ -293,7 +318,8 @@ TruthGrid World::RasterizeTruthGrid(double cell_m) const {
   return grid;
 }
 
-std::optional<Blocker> World::FindBlocker(const Pose2D& a, const Pose2D& b, double clearance_m) const {
+std::optional<Blocker> World::FindBlocker(const Pose2D& a, const Pose2D& b,
+                                          double clearance_m) const {
   const Impl& w = *impl_;
   const Vec2 pa(a.x_m, a.y_m), pb(b.x_m, b.y_m);
   std::optional<Blocker> best;
@@ -315,14 +341,16 @@ std::optional<Blocker> World::FindBlocker(const Pose2D& a, const Pose2D& b, doub
   return best;
 }
 
-bool World::SegmentBlocked(const Pose2D& a, const Pose2D& b, double clearance_m, std::string* what) const {
+bool World::SegmentBlocked(const Pose2D& a, const Pose2D& b, double clearance_m,
+                           std::string* what) const {
   const auto blocker = FindBlocker(a, b, clearance_m);
   if (blocker && what) *what = blocker->Describe();
   return blocker.has_value();
 }
 
 std::string Blocker::Describe() const {
-  const std::string geom = geom_name.empty() ? "unnamed geom " + std::to_string(geom_id) : "geom '" + geom_name + "'";
+  const std::string geom =
+      geom_name.empty() ? "unnamed geom " + std::to_string(geom_id) : "geom '" + geom_name + "'";
   return geom + " of body '" + body_name + "'";
 }
 

@@ -46,10 +46,11 @@ struct World::Impl {
   Pose2D pose;
 
   std::vector<FeatureObject> features;
-  std::vector<int> geom_class;      // per geom: feature index, kWall, kOther, kFloor, or kNone (robot)
-  std::vector<LocalBox> geom_box;   // per geom: local bounding box
+  std::vector<int> geom_class;  // per geom: feature index, kWall, kOther, kFloor, or kNone (robot)
+  std::vector<LocalBox> geom_box;      // per geom: local bounding box
   std::vector<CrossSection> sections;  // at laser height, robot excluded
-  std::vector<CrossSection> body_sections;  // at the heights the robot's body spans (clearance checks)
+  std::vector<CrossSection>
+      body_sections;  // at the heights the robot's body spans (clearance checks)
   std::vector<std::string> warnings;
 
   Impl() = default;

@@ -42,7 +42,11 @@ LaserScan Cast(const World::Impl& w, GaussianStream* noise) {
 
 }  // namespace
 
-LaserScan World::CastLaser(GaussianStream& noise) const { return Cast(*impl_, &noise); }
-LaserScan World::CastLaserNoiseFree() const { return Cast(*impl_, nullptr); }
+LaserScan World::CastLaser(GaussianStream& noise) const {
+  return Cast(*impl_, &noise);
+}
+LaserScan World::CastLaserNoiseFree() const {
+  return Cast(*impl_, nullptr);
+}
 
 }  // namespace salsa::sim

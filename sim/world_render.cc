@@ -30,7 +30,8 @@ Eigen::Isometry3d CameraPose(const mjData* d, int cam) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   // MuJoCo cameras look along -Z with +Y up; OpenCV's look along +Z with +Y down.
   T.linear() = R_mj * Eigen::Vector3d(1, -1, -1).asDiagonal();
-  T.translation() = Eigen::Vector3d(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1], d->cam_xpos[3 * cam + 2]);
+  T.translation() =
+      Eigen::Vector3d(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1], d->cam_xpos[3 * cam + 2]);
   return T;
 }
 
@@ -74,7 +75,8 @@ StereoFrame World::RenderStereo() {
   seg_class[0] = kNone;
   for (int i = 0; i < w.scn.ngeom; ++i) {
     const mjvGeom& g = w.scn.geoms[i];
-    if (g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < w.m->ngeom) seg_class[i + 1] = w.geom_class[g.objid];
+    if (g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < w.m->ngeom)
+      seg_class[i + 1] = w.geom_class[g.objid];
   }
   f.object_ids.create(H, W, CV_32S);
   for (int r = 0; r < H; ++r) {
@@ -99,8 +101,9 @@ StereoFrame World::RenderStereo() {
     const int* ids = f.object_ids.ptr<int>(r);
     for (int c = 0; c < W; ++c) {
       const double dz = src[c];
-      dst[c] = ids[c] == kNone || dz >= 1.0 ? std::numeric_limits<float>::infinity()
-                                            : static_cast<float>(znear * zfar / (zfar - dz * (zfar - znear)));
+      dst[c] = ids[c] == kNone || dz >= 1.0
+                   ? std::numeric_limits<float>::infinity()
+                   : static_cast<float>(znear * zfar / (zfar - dz * (zfar - znear)));
     }
   }
 
@@ -140,12 +143,14 @@ StereoFrame World::RenderStereo() {
       Eigen::Matrix3d R;
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) R(a, b) = w.d->geom_xmat[9 * g + 3 * a + b];
-      const Eigen::Vector3d p(w.d->geom_xpos[3 * g], w.d->geom_xpos[3 * g + 1], w.d->geom_xpos[3 * g + 2]);
+      const Eigen::Vector3d p(w.d->geom_xpos[3 * g], w.d->geom_xpos[3 * g + 1],
+                              w.d->geom_xpos[3 * g + 2]);
       const LocalBox& box = w.geom_box[g];
       for (int s = 0; s < 8; ++s) {
-        const Eigen::Vector3d local = box.center + Eigen::Vector3d((s & 1) ? box.half.x() : -box.half.x(),
-                                                                   (s & 2) ? box.half.y() : -box.half.y(),
-                                                                   (s & 4) ? box.half.z() : -box.half.z());
+        const Eigen::Vector3d local =
+            box.center + Eigen::Vector3d((s & 1) ? box.half.x() : -box.half.x(),
+                                         (s & 2) ? box.half.y() : -box.half.y(),
+                                         (s & 4) ? box.half.z() : -box.half.z());
         const Eigen::Vector3d pc = T_cam_world * (p + R * local);
         ++corners;
         if (pc.z() <= 1e-6) continue;

@@ -34,6 +34,10 @@ add_test(NAME layering COMMAND bash ${CMAKE_SOURCE_DIR}/tests/layering_test.sh $
 add_test(NAME layering_negative COMMAND bash ${CMAKE_SOURCE_DIR}/tests/layering_negative_test.sh)
 set_tests_properties(layering layering_negative PROPERTIES LABELS unit)
 
+# Formatting: every tracked C++ file as .clang-format leaves it (`make format`).
+add_test(NAME format COMMAND bash ${CMAKE_SOURCE_DIR}/tests/format_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(format PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+
 # Accuracy: every shipped scenario is a test that runs `salsa run` and passes on
 # exit 0 (every threshold met). Outputs go to build/accuracy/<scenario>/.
 # A scenario listed in SALSA_ACCURACY_PENDING does not meet its thresholds yet:

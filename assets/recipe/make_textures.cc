@@ -16,18 +16,24 @@ namespace {
 bool Write(const std::filesystem::path& path, const cv::Mat3b& img) {
   std::filesystem::create_directories(path.parent_path());
   const bool ok = cv::imwrite(path.string(), img, {cv::IMWRITE_PNG_COMPRESSION, 9});
-  std::printf("%s %s (%dx%d)\n", ok ? "wrote" : "FAILED", path.string().c_str(), img.cols, img.rows);
+  std::printf("%s %s (%dx%d)\n", ok ? "wrote" : "FAILED", path.string().c_str(), img.cols,
+              img.rows);
   return ok;
 }
 
-cv::Mat3b T(const std::string& name, cv::Size size) { return salsa::recipe::Texture(name, size); }
-cv::Size P(double w_m, double h_m) { return salsa::recipe::ImageSize(w_m, h_m); }
+cv::Mat3b T(const std::string& name, cv::Size size) {
+  return salsa::recipe::Texture(name, size);
+}
+cv::Size P(double w_m, double h_m) {
+  return salsa::recipe::ImageSize(w_m, h_m);
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 2) {
-    std::fprintf(stderr, "usage: %s ASSETS_DIR   (writes posters/, objects/, materials/ under it)\n",
+    std::fprintf(stderr,
+                 "usage: %s ASSETS_DIR   (writes posters/, objects/, materials/ under it)\n",
                  argv[0]);
     return 2;
   }

@@ -83,7 +83,9 @@ double Fbm(double x, double y, std::uint32_t seed, int octaves) {
 // ---------------------------------------------------------------- drawing
 using Bgr = cv::Vec3b;
 
-cv::Scalar Rgb(int r, int g, int b) { return cv::Scalar(b, g, r); }
+cv::Scalar Rgb(int r, int g, int b) {
+  return cv::Scalar(b, g, r);
+}
 Bgr RgbV(int r, int g, int b) {
   return Bgr(static_cast<uchar>(b), static_cast<uchar>(g), static_cast<uchar>(r));
 }
@@ -136,8 +138,8 @@ cv::Scalar RandomColour(Rng& rng, int lo = 20, int hi = 235) {
 
 // A line of random "words" (lorem-like), for small print.
 std::string Words(Rng& rng, int n_words) {
-  static const char* kSyl[] = {"ka", "lo", "mi", "ra", "te", "su", "van", "dor", "el", "qui",
-                               "no", "bis", "tor", "ame", "sa", "pe", "lux", "vi", "or", "ne"};
+  static const char* kSyl[] = {"ka", "lo",  "mi",  "ra",  "te", "su", "van", "dor", "el", "qui",
+                               "no", "bis", "tor", "ame", "sa", "pe", "lux", "vi",  "or", "ne"};
   std::string out;
   for (int w = 0; w < n_words; ++w) {
     if (w) out += ' ';
@@ -205,7 +207,8 @@ cv::Mat3b Travel(cv::Size size) {
   }
   // A sailing boat.
   const int bx = w / 4, by = h * 3 / 5 + 30;
-  std::vector<cv::Point> hull = {{bx - 30, by}, {bx + 30, by}, {bx + 20, by + 10}, {bx - 20, by + 10}};
+  std::vector<cv::Point> hull = {
+      {bx - 30, by}, {bx + 30, by}, {bx + 20, by + 10}, {bx - 20, by + 10}};
   cv::fillConvexPoly(img, hull, Rgb(30, 20, 20), cv::LINE_AA);
   std::vector<cv::Point> sail = {{bx, by - 2}, {bx, by - 55}, {bx + 25, by - 2}};
   cv::fillConvexPoly(img, sail, Rgb(250, 245, 230), cv::LINE_AA);
@@ -214,7 +217,8 @@ cv::Mat3b Travel(cv::Size size) {
   // Lettering.
   cv::rectangle(img, cv::Rect(0, 0, w, 70), Rgb(250, 240, 215), cv::FILLED);
   FittedText(img, "VISIT", w / 2, 32, w - 120, cv::FONT_HERSHEY_TRIPLEX, 0.8, Rgb(120, 30, 60), 2);
-  FittedText(img, "PORTO AZUL", w / 2, 62, w - 30, cv::FONT_HERSHEY_TRIPLEX, 1.3, Rgb(200, 60, 40), 2);
+  FittedText(img, "PORTO AZUL", w / 2, 62, w - 30, cv::FONT_HERSHEY_TRIPLEX, 1.3, Rgb(200, 60, 40),
+             2);
   cv::rectangle(img, cv::Rect(0, h - 70, w, 70), Rgb(250, 240, 215), cv::FILLED);
   FittedText(img, "BY NIGHT TRAIN", w / 2, h - 42, w - 60, cv::FONT_HERSHEY_DUPLEX, 0.9,
              Rgb(20, 60, 110), 2);
@@ -271,8 +275,8 @@ cv::Mat3b Abstract(cv::Size size) {
   // Arcs.
   for (int i = 0; i < 8; ++i) {
     cv::ellipse(img, cv::Point(rng.Int(0, w), rng.Int(0, h)),
-                cv::Size(rng.Int(30, 120), rng.Int(30, 120)), rng.Int(0, 359), 0,
-                rng.Int(60, 240), pick(), rng.Int(2, 5), cv::LINE_AA);
+                cv::Size(rng.Int(30, 120), rng.Int(30, 120)), rng.Int(0, 359), 0, rng.Int(60, 240),
+                pick(), rng.Int(2, 5), cv::LINE_AA);
   }
   cv::putText(img, "W.K. 1923", cv::Point(w - 150, h - 22), cv::FONT_HERSHEY_SCRIPT_SIMPLEX, 0.8,
               Rgb(30, 30, 30), 1, cv::LINE_AA);
@@ -309,11 +313,12 @@ cv::Mat3b Chart(cv::Size size) {
     for (int s = 0; s < 3; ++s) {
       const int v = rng.Int(15, 95);
       const int bh = v * plot.height / 100;
-      cv::rectangle(img, cv::Rect(x0 + s * (slot - 8) / 3, plot.y + plot.height - bh,
-                                  (slot - 8) / 3, bh),
-                    bar_colours[s], cv::FILLED);
+      cv::rectangle(
+          img, cv::Rect(x0 + s * (slot - 8) / 3, plot.y + plot.height - bh, (slot - 8) / 3, bh),
+          bar_colours[s], cv::FILLED);
     }
-    line_pts.push_back({x0 + slot / 2 - 4, plot.y + plot.height - rng.Int(30, 90) * plot.height / 100});
+    line_pts.push_back(
+        {x0 + slot / 2 - 4, plot.y + plot.height - rng.Int(30, 90) * plot.height / 100});
     cv::putText(img, kMonths[m], {x0 - 2, plot.y + plot.height + 16}, cv::FONT_HERSHEY_SIMPLEX,
                 0.36, Rgb(30, 30, 30), 1, cv::LINE_AA);
   }
@@ -367,7 +372,8 @@ cv::Mat3b Movie(cv::Size size) {
               cv::LINE_AA);
   // Ground and a figure in a space suit.
   std::vector<cv::Point> ground;
-  for (int x = 0; x <= w; x += 8) ground.push_back({x, h * 66 / 100 - int(Fbm(x / 40.0, 1.0, 9u, 3) * 40)});
+  for (int x = 0; x <= w; x += 8)
+    ground.push_back({x, h * 66 / 100 - int(Fbm(x / 40.0, 1.0, 9u, 3) * 40)});
   ground.push_back({w, h});
   ground.push_back({0, h});
   cv::fillPoly(img, std::vector<std::vector<cv::Point>>{ground}, Rgb(20, 10, 25), cv::LINE_AA);
@@ -418,7 +424,8 @@ cv::Mat3b Map(cv::Size size) {
   cv::Mat1b mask(size);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      mask(y, x) = (Fbm(x / 110.0, y / 110.0, 77u, 5) + 0.18 * double(x) / w - 0.05) >= 0.52 ? 255 : 0;
+      mask(y, x) =
+          (Fbm(x / 110.0, y / 110.0, 77u, 5) + 0.18 * double(x) / w - 0.05) >= 0.52 ? 255 : 0;
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(mask, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
   cv::drawContours(img, contours, -1, Rgb(60, 50, 40), 1, cv::LINE_AA);
@@ -427,7 +434,7 @@ cv::Mat3b Map(cv::Size size) {
   for (int y = 0; y < h; y += 64) cv::line(img, {0, y}, {w, y}, Rgb(90, 80, 70), 1);
   // Towns and roads on land.
   static const char* kTowns[] = {"Aldmere", "Brisk", "Covehold", "Dunmarch", "Eastly",
-                                 "Farrow", "Galen", "Hythe", "Ilsey", "Jorvik"};
+                                 "Farrow",  "Galen", "Hythe",    "Ilsey",    "Jorvik"};
   std::vector<cv::Point> towns;
   for (int tries = 0; tries < 400 && towns.size() < 10; ++tries) {
     const cv::Point p(rng.Int(30, w - 90), rng.Int(40, h - 30));
@@ -484,8 +491,8 @@ cv::Mat3b Calendar(cv::Size size) {
   }
   const cv::Point bc(pic.x + pic.width / 2, pic.y + pic.height * 38 / 100);
   const int br = pic.height / 4;
-  const cv::Scalar stripes[] = {Rgb(220, 40, 40), Rgb(250, 200, 30), Rgb(40, 90, 200),
-                                Rgb(250, 250, 250), Rgb(40, 160, 80), Rgb(240, 120, 30)};
+  const cv::Scalar stripes[] = {Rgb(220, 40, 40),   Rgb(250, 200, 30), Rgb(40, 90, 200),
+                                Rgb(250, 250, 250), Rgb(40, 160, 80),  Rgb(240, 120, 30)};
   for (int i = 0; i < 6; ++i) {
     const int a = -90 + i * 30;
     cv::ellipse(img, bc, cv::Size(br, br), 0, a - 90, a - 60, stripes[i], cv::FILLED, cv::LINE_AA);
@@ -522,9 +529,14 @@ cv::Mat3b Calendar(cv::Size size) {
     const cv::Scalar c = col == 6 ? Rgb(200, 30, 30) : Rgb(30, 30, 30);
     cv::putText(img, std::to_string(day), {r.x + 4, r.y + 17}, cv::FONT_HERSHEY_SIMPLEX, 0.5, c, 1,
                 cv::LINE_AA);
-    if (day == 14 || day == 27) cv::circle(img, {r.x + cw / 2, r.y + ch / 2}, ch / 2 - 2, Rgb(30, 90, 220), 2, cv::LINE_AA);
-    if (day == 9) cv::putText(img, "dentist", {r.x + 3, r.y + ch - 5}, cv::FONT_HERSHEY_PLAIN, 0.7, Rgb(30, 90, 220), 1, cv::LINE_AA);
-    if (day == 21) cv::putText(img, "Ana b-day", {r.x + 2, r.y + ch - 5}, cv::FONT_HERSHEY_PLAIN, 0.6, Rgb(30, 90, 220), 1, cv::LINE_AA);
+    if (day == 14 || day == 27)
+      cv::circle(img, {r.x + cw / 2, r.y + ch / 2}, ch / 2 - 2, Rgb(30, 90, 220), 2, cv::LINE_AA);
+    if (day == 9)
+      cv::putText(img, "dentist", {r.x + 3, r.y + ch - 5}, cv::FONT_HERSHEY_PLAIN, 0.7,
+                  Rgb(30, 90, 220), 1, cv::LINE_AA);
+    if (day == 21)
+      cv::putText(img, "Ana b-day", {r.x + 2, r.y + ch - 5}, cv::FONT_HERSHEY_PLAIN, 0.6,
+                  Rgb(30, 90, 220), 1, cv::LINE_AA);
   }
   cv::circle(img, {w / 2, 8}, 4, Rgb(90, 90, 90), cv::FILLED, cv::LINE_AA);
   Border(img, 2, Rgb(120, 120, 120));
@@ -562,15 +574,19 @@ cv::Mat3b Landscape(cv::Size size) {
       if (x > lake_edge && y < horizon + h * 0.22) {
         const int my = 2 * horizon - y;
         // Rows at or below the horizon are not drawn yet: the horizon row mirrors the one above it.
-        const Bgr refl = my >= 0 && my < horizon ? img(my, x) : my >= horizon ? img(horizon - 1, x) : RgbV(70, 110, 160);
-        img(y, x) = Mix(Mix(refl, RgbV(40, 80, 120), 0.45), RgbV(220, 230, 240), t > 0.7 ? 0.3 : 0.0);
+        const Bgr refl = my >= 0 && my < horizon ? img(my, x)
+                         : my >= horizon         ? img(horizon - 1, x)
+                                                 : RgbV(70, 110, 160);
+        img(y, x) =
+            Mix(Mix(refl, RgbV(40, 80, 120), 0.45), RgbV(220, 230, 240), t > 0.7 ? 0.3 : 0.0);
       } else {
         img(y, x) = Mix(RgbV(70, 120, 40), RgbV(150, 170, 60), t);
       }
     }
   for (int x = 0; x < w; ++x)
     for (int y = std::max(0, near_hill[x]); y < horizon + 6; ++y)
-      if (x < w * 0.55) img(y, x) = Mix(RgbV(50, 95, 40), RgbV(90, 130, 50), Fbm(x / 9.0, y / 9.0, 61u, 3));
+      if (x < w * 0.55)
+        img(y, x) = Mix(RgbV(50, 95, 40), RgbV(90, 130, 50), Fbm(x / 9.0, y / 9.0, 61u, 3));
   // Trees.
   for (int i = 0; i < 26; ++i) {
     const int x = rng.Int(5, w * 45 / 100);
@@ -578,7 +594,8 @@ cv::Mat3b Landscape(cv::Size size) {
     const int th = rng.Int(25, 60) * (base - horizon + 60) / 120;
     std::vector<cv::Point> tree = {{x, base - th}, {x + th / 3, base}, {x - th / 3, base}};
     cv::line(img, {x, base}, {x, base + th / 6}, Rgb(70, 45, 25), std::max(1, th / 12));
-    cv::fillConvexPoly(img, tree, Rgb(rng.Int(20, 40), rng.Int(60, 90), rng.Int(25, 40)), cv::LINE_AA);
+    cv::fillConvexPoly(img, tree, Rgb(rng.Int(20, 40), rng.Int(60, 90), rng.Int(25, 40)),
+                       cv::LINE_AA);
   }
   // A red-roofed house.
   const int hx = w * 30 / 100, hy = horizon + 28;
@@ -600,11 +617,13 @@ cv::Mat3b Concert(cv::Size size) {
   cv::Mat3b img(size, RgbV(235, 30, 120));
   const int w = size.width, h = size.height;
   for (int i = -h; i < w + h; i += 28) {
-    std::vector<cv::Point> band = {{i, h}, {i + 14, h}, {i + 14 + h / 2, h / 2}, {i + h / 2, h / 2}};
+    std::vector<cv::Point> band = {
+        {i, h}, {i + 14, h}, {i + 14 + h / 2, h / 2}, {i + h / 2, h / 2}};
     cv::fillConvexPoly(img, band, Rgb(250, 90, 150), cv::LINE_AA);
   }
   const cv::Point c(w * 62 / 100, h * 33 / 100);
-  const cv::Scalar ring[] = {Rgb(20, 20, 30), Rgb(255, 230, 0), Rgb(0, 200, 220), Rgb(255, 255, 255)};
+  const cv::Scalar ring[] = {Rgb(20, 20, 30), Rgb(255, 230, 0), Rgb(0, 200, 220),
+                             Rgb(255, 255, 255)};
   for (int r = 150, k = 0; r > 6; r -= 14, ++k)
     cv::circle(img, c, r, ring[k % 4], cv::FILLED, cv::LINE_AA);
   // A guitar-ish silhouette: body ellipses and a neck.
@@ -612,8 +631,8 @@ cv::Mat3b Concert(cv::Size size) {
               cv::FILLED, cv::LINE_AA);
   cv::ellipse(img, cv::Point(w / 4 + 30, h * 48 / 100 - 30), cv::Size(30, 26), 30, 0, 360,
               Rgb(20, 20, 30), cv::FILLED, cv::LINE_AA);
-  cv::line(img, {w / 4 + 40, h * 48 / 100 - 44}, {w / 4 + 110, h * 48 / 100 - 150}, Rgb(20, 20, 30), 9,
-           cv::LINE_AA);
+  cv::line(img, {w / 4 + 40, h * 48 / 100 - 44}, {w / 4 + 110, h * 48 / 100 - 150}, Rgb(20, 20, 30),
+           9, cv::LINE_AA);
   cv::circle(img, {w / 4 + 12, h * 48 / 100 - 10}, 10, Rgb(255, 230, 0), cv::FILLED, cv::LINE_AA);
   const int ty = h * 66 / 100;
   cv::rectangle(img, cv::Rect(0, ty - 40, w, 122), Rgb(20, 20, 30), cv::FILLED);
@@ -651,13 +670,16 @@ cv::Mat3b Chess(cv::Size size) {
                 cv::FONT_HERSHEY_SIMPLEX, 0.5, Rgb(40, 30, 20), 1, cv::LINE_AA);
   }
   // Pieces: a disc with the piece letter, white or black.
-  struct Piece { int col, row; char letter; bool white; };
-  std::vector<Piece> pieces = {{6, 7, 'K', true},  {3, 7, 'Q', true},  {0, 7, 'R', true},
-                               {5, 5, 'N', true},  {2, 4, 'B', true},  {5, 6, 'P', true},
-                               {6, 6, 'P', true},  {7, 5, 'P', true},  {6, 0, 'K', false},
-                               {4, 0, 'R', false}, {1, 2, 'Q', false}, {6, 1, 'P', false},
-                               {5, 1, 'P', false}, {2, 3, 'N', false}, {7, 2, 'B', false},
-                               {0, 1, 'P', false}};
+  struct Piece {
+    int col, row;
+    char letter;
+    bool white;
+  };
+  std::vector<Piece> pieces = {
+      {6, 7, 'K', true},  {3, 7, 'Q', true},  {0, 7, 'R', true},  {5, 5, 'N', true},
+      {2, 4, 'B', true},  {5, 6, 'P', true},  {6, 6, 'P', true},  {7, 5, 'P', true},
+      {6, 0, 'K', false}, {4, 0, 'R', false}, {1, 2, 'Q', false}, {6, 1, 'P', false},
+      {5, 1, 'P', false}, {2, 3, 'N', false}, {7, 2, 'B', false}, {0, 1, 'P', false}};
   for (const Piece& p : pieces) {
     const cv::Point c(bx + p.col * sq + sq / 2, by + p.row * sq + sq / 2);
     cv::circle(img, c, sq / 2 - 6, p.white ? Rgb(252, 252, 248) : Rgb(25, 25, 25), cv::FILLED,
@@ -667,8 +689,9 @@ cv::Mat3b Chess(cv::Size size) {
                 p.white ? Rgb(25, 25, 25) : Rgb(252, 252, 248), 2);
   }
   // A move arrow.
-  cv::arrowedLine(img, {bx + 3 * sq + sq / 2, by + 7 * sq + sq / 2}, {bx + 7 * sq + sq / 2, by + 3 * sq + sq / 2},
-                  Rgb(30, 140, 60), 4, cv::LINE_AA, 0, 0.08);
+  cv::arrowedLine(img, {bx + 3 * sq + sq / 2, by + 7 * sq + sq / 2},
+                  {bx + 7 * sq + sq / 2, by + 3 * sq + sq / 2}, Rgb(30, 140, 60), 4, cv::LINE_AA, 0,
+                  0.08);
   cv::putText(img, "Problem No. 47  -  from the club championship", {bx, by + 8 * sq + 40},
               cv::FONT_HERSHEY_SIMPLEX, 0.42, Rgb(40, 30, 20), 1, cv::LINE_AA);
   (void)rng;
@@ -698,21 +721,25 @@ cv::Mat3b Botanical(cv::Size size) {
     const cv::Point p = stem[i];
     const int side = (i / 3) % 2 ? 1 : -1;
     const cv::Point c = p + cv::Point(side * 38, -8);
-    cv::ellipse(img, c, cv::Size(40, 14), side * -25, 0, 360, Rgb(70, 130, 50), cv::FILLED, cv::LINE_AA);
+    cv::ellipse(img, c, cv::Size(40, 14), side * -25, 0, 360, Rgb(70, 130, 50), cv::FILLED,
+                cv::LINE_AA);
     cv::ellipse(img, c, cv::Size(40, 14), side * -25, 0, 360, Rgb(30, 70, 25), 1, cv::LINE_AA);
     cv::line(img, p, c + cv::Point(side * 36, -16 * 1), Rgb(30, 70, 25), 1, cv::LINE_AA);
   }
   // Flower head: two rings of petals and a seeded centre.
   const cv::Point fc = stem.back();
   for (int k = 0; k < 10; ++k)
-    cv::ellipse(img, fc, cv::Size(62, 20), k * 36, 0, 360, Rgb(225, 90, 120), cv::FILLED, cv::LINE_AA);
+    cv::ellipse(img, fc, cv::Size(62, 20), k * 36, 0, 360, Rgb(225, 90, 120), cv::FILLED,
+                cv::LINE_AA);
   for (int k = 0; k < 10; ++k)
     cv::ellipse(img, fc, cv::Size(62, 20), k * 36, 0, 360, Rgb(150, 40, 70), 1, cv::LINE_AA);
   for (int k = 0; k < 8; ++k)
-    cv::ellipse(img, fc, cv::Size(36, 12), k * 45 + 20, 0, 360, Rgb(245, 170, 190), cv::FILLED, cv::LINE_AA);
+    cv::ellipse(img, fc, cv::Size(36, 12), k * 45 + 20, 0, 360, Rgb(245, 170, 190), cv::FILLED,
+                cv::LINE_AA);
   cv::circle(img, fc, 15, Rgb(240, 190, 40), cv::FILLED, cv::LINE_AA);
   for (int k = 0; k < 30; ++k)
-    cv::circle(img, fc + cv::Point(rng.Int(-11, 11), rng.Int(-11, 11)), 1, Rgb(120, 70, 20), cv::FILLED);
+    cv::circle(img, fc + cv::Point(rng.Int(-11, 11), rng.Int(-11, 11)), 1, Rgb(120, 70, 20),
+               cv::FILLED);
   // A detail inset: a seed pod in a circle.
   const cv::Point ic(w / 5, h * 70 / 100);
   cv::circle(img, ic, 38, Rgb(70, 50, 30), 1, cv::LINE_AA);
@@ -743,10 +770,11 @@ cv::Mat3b FridgeFront(cv::Size size) {
   // Handle recesses along the left edge of each door.
   cv::rectangle(img, cv::Rect(10, split - 90, 12, 70), Rgb(110, 115, 120), cv::FILLED);
   cv::rectangle(img, cv::Rect(10, split + 20, 12, 120), Rgb(110, 115, 120), cv::FILLED);
-  cv::putText(img, "FROSTLINE", {w / 2 - 52, 32}, cv::FONT_HERSHEY_DUPLEX, 0.6, Rgb(90, 100, 120), 1,
-              cv::LINE_AA);
+  cv::putText(img, "FROSTLINE", {w / 2 - 52, 32}, cv::FONT_HERSHEY_DUPLEX, 0.6, Rgb(90, 100, 120),
+              1, cv::LINE_AA);
   cv::rectangle(img, cv::Rect(w - 60, 44, 40, 16), Rgb(40, 120, 200), cv::FILLED);
-  cv::putText(img, "A++", {w - 55, 57}, cv::FONT_HERSHEY_SIMPLEX, 0.45, Rgb(255, 255, 255), 1, cv::LINE_AA);
+  cv::putText(img, "A++", {w - 55, 57}, cv::FONT_HERSHEY_SIMPLEX, 0.45, Rgb(255, 255, 255), 1,
+              cv::LINE_AA);
   // Shopping list note under a red magnet.
   const cv::Rect note(40, split + 30, 80, 96);
   cv::rectangle(img, note, Rgb(255, 240, 120), cv::FILLED);
@@ -754,28 +782,34 @@ cv::Mat3b FridgeFront(cv::Size size) {
   for (int i = 0; i < 6; ++i)
     cv::putText(img, kItems[i], {note.x + 6, note.y + 18 + i * 13}, cv::FONT_HERSHEY_PLAIN, 0.9,
                 Rgb(30, 40, 140), 1, cv::LINE_AA);
-  cv::circle(img, {note.x + note.width / 2, note.y + 4}, 7, Rgb(220, 30, 30), cv::FILLED, cv::LINE_AA);
+  cv::circle(img, {note.x + note.width / 2, note.y + 4}, 7, Rgb(220, 30, 30), cv::FILLED,
+             cv::LINE_AA);
   // Photo.
   const cv::Rect photo(w - 92, split + 60, 66, 48);
   cv::rectangle(img, photo, Rgb(255, 255, 255), cv::FILLED);
   const cv::Rect inner(photo.x + 4, photo.y + 4, photo.width - 8, photo.height - 14);
   VerticalGradient(img, inner, RgbV(80, 150, 230), RgbV(230, 200, 120));
-  cv::circle(img, {inner.x + 20, inner.y + inner.height - 8}, 7, Rgb(200, 70, 60), cv::FILLED, cv::LINE_AA);
-  cv::circle(img, {inner.x + 38, inner.y + inner.height - 10}, 9, Rgb(60, 90, 200), cv::FILLED, cv::LINE_AA);
+  cv::circle(img, {inner.x + 20, inner.y + inner.height - 8}, 7, Rgb(200, 70, 60), cv::FILLED,
+             cv::LINE_AA);
+  cv::circle(img, {inner.x + 38, inner.y + inner.height - 10}, 9, Rgb(60, 90, 200), cv::FILLED,
+             cv::LINE_AA);
   cv::rectangle(img, cv::Rect(photo.x + 24, photo.y - 5, 18, 9), Rgb(40, 170, 80), cv::FILLED);
   // Child's drawing: house, sun, stick figure.
   const cv::Rect drawing(36, split + 160, w - 70, 104);
   cv::rectangle(img, drawing, Rgb(255, 255, 255), cv::FILLED);
-  cv::circle(img, {drawing.x + drawing.width - 24, drawing.y + 22}, 13, Rgb(250, 200, 0), cv::FILLED, cv::LINE_AA);
+  cv::circle(img, {drawing.x + drawing.width - 24, drawing.y + 22}, 13, Rgb(250, 200, 0),
+             cv::FILLED, cv::LINE_AA);
   for (int k = 0; k < 8; ++k) {
     const cv::Point c(drawing.x + drawing.width - 24, drawing.y + 22);
-    static const int dx[] = {20, 14, 0, -14, -20, -14, 0, 14}, dy[] = {0, 14, 20, 14, 0, -14, -20, -14};
+    static const int dx[] = {20, 14, 0, -14, -20, -14, 0, 14},
+                     dy[] = {0, 14, 20, 14, 0, -14, -20, -14};
     cv::line(img, c + cv::Point(dx[k] * 3 / 4, dy[k] * 3 / 4), c + cv::Point(dx[k], dy[k]),
              Rgb(250, 170, 0), 2, cv::LINE_AA);
   }
   const cv::Point hb(drawing.x + 16, drawing.y + drawing.height - 12);
   cv::rectangle(img, cv::Rect(hb.x, hb.y - 40, 50, 40), Rgb(230, 60, 50), 2);
-  std::vector<cv::Point> roof = {{hb.x - 4, hb.y - 40}, {hb.x + 25, hb.y - 66}, {hb.x + 54, hb.y - 40}};
+  std::vector<cv::Point> roof = {
+      {hb.x - 4, hb.y - 40}, {hb.x + 25, hb.y - 66}, {hb.x + 54, hb.y - 40}};
   cv::polylines(img, roof, true, Rgb(120, 60, 30), 2, cv::LINE_AA);
   cv::rectangle(img, cv::Rect(hb.x + 18, hb.y - 20, 12, 20), Rgb(40, 80, 200), cv::FILLED);
   const cv::Point sf(drawing.x + 100, drawing.y + drawing.height - 40);
@@ -784,21 +818,26 @@ cv::Mat3b FridgeFront(cv::Size size) {
   cv::line(img, sf + cv::Point(-10, 14), sf + cv::Point(10, 14), Rgb(30, 30, 30), 2, cv::LINE_AA);
   cv::line(img, sf + cv::Point(0, 24), sf + cv::Point(-7, 34), Rgb(30, 30, 30), 2, cv::LINE_AA);
   cv::line(img, sf + cv::Point(0, 24), sf + cv::Point(7, 34), Rgb(30, 30, 30), 2, cv::LINE_AA);
-  cv::line(img, {drawing.x, drawing.y + drawing.height - 10}, {drawing.x + drawing.width, drawing.y + drawing.height - 10}, Rgb(40, 170, 60), 3);
+  cv::line(img, {drawing.x, drawing.y + drawing.height - 10},
+           {drawing.x + drawing.width, drawing.y + drawing.height - 10}, Rgb(40, 170, 60), 3);
   cv::circle(img, {drawing.x + 8, drawing.y + 8}, 6, Rgb(40, 90, 220), cv::FILLED, cv::LINE_AA);
-  cv::circle(img, {drawing.x + drawing.width - 8, drawing.y + drawing.height - 8}, 6, Rgb(240, 140, 20), cv::FILLED, cv::LINE_AA);
+  cv::circle(img, {drawing.x + drawing.width - 8, drawing.y + drawing.height - 8}, 6,
+             Rgb(240, 140, 20), cv::FILLED, cv::LINE_AA);
   // Letter magnets on the freezer door and a takeaway menu.
   const char letters[] = "SALSA";
   for (int i = 0; i < 5; ++i)
-    cv::putText(img, std::string(1, letters[i]), {30 + i * 26 + rng.Int(-3, 3), 100 + rng.Int(-6, 6)},
-                cv::FONT_HERSHEY_DUPLEX, 0.9, RandomColour(rng, 30, 220), 3, cv::LINE_AA);
+    cv::putText(img, std::string(1, letters[i]),
+                {30 + i * 26 + rng.Int(-3, 3), 100 + rng.Int(-6, 6)}, cv::FONT_HERSHEY_DUPLEX, 0.9,
+                RandomColour(rng, 30, 220), 3, cv::LINE_AA);
   const cv::Rect menu(w - 96, 100, 70, 60);
   cv::rectangle(img, menu, Rgb(250, 250, 250), cv::FILLED);
   cv::rectangle(img, cv::Rect(menu.x, menu.y, menu.width, 14), Rgb(200, 30, 40), cv::FILLED);
-  cv::putText(img, "PIZZA", {menu.x + 12, menu.y + 11}, cv::FONT_HERSHEY_SIMPLEX, 0.4, Rgb(255, 255, 255), 1, cv::LINE_AA);
+  cv::putText(img, "PIZZA", {menu.x + 12, menu.y + 11}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+              Rgb(255, 255, 255), 1, cv::LINE_AA);
   SmallPrint(img, rng, cv::Rect(menu.x + 4, menu.y + 16, menu.width - 8, menu.height - 18), 4,
              Rgb(60, 60, 60), 0.25);
-  cv::circle(img, {menu.x + menu.width - 6, menu.y + 4}, 6, Rgb(30, 30, 30), cv::FILLED, cv::LINE_AA);
+  cv::circle(img, {menu.x + menu.width - 6, menu.y + 4}, 6, Rgb(30, 30, 30), cv::FILLED,
+             cv::LINE_AA);
   // Ventilation grille at the bottom.
   for (int i = 0; i < 8; ++i)
     cv::line(img, {30, h - 40 + i * 4}, {w - 30, h - 40 + i * 4}, Rgb(150, 155, 160), 1);
@@ -832,16 +871,25 @@ cv::Mat3b FloorWood(cv::Size size) {
 namespace salsa::recipe {
 
 const std::vector<std::string>& PosterNames() {
-  static const std::vector<std::string> names = {"travel", "abstract", "chart", "movie", "map",
-                                                 "calendar", "landscape", "concert", "chess", "botanical"};
+  static const std::vector<std::string> names = {"travel", "abstract", "chart",     "movie",
+                                                 "map",    "calendar", "landscape", "concert",
+                                                 "chess",  "botanical"};
   return names;
 }
 
 double DesignAspect(const std::string& name) {
-  static const std::map<std::string, double> aspect = {
-      {"travel", 0.6 / 0.9},  {"abstract", 1.0},     {"chart", 0.9 / 0.6},   {"movie", 0.6 / 0.9},
-      {"map", 1.0 / 0.7},     {"calendar", 0.7 / 0.9}, {"landscape", 1.0 / 0.65}, {"concert", 0.6 / 0.85},
-      {"chess", 1.0},         {"botanical", 0.6 / 0.8}, {"fridge_front", 198.0 / 512.0}, {"floor_wood", 1.0}};
+  static const std::map<std::string, double> aspect = {{"travel", 0.6 / 0.9},
+                                                       {"abstract", 1.0},
+                                                       {"chart", 0.9 / 0.6},
+                                                       {"movie", 0.6 / 0.9},
+                                                       {"map", 1.0 / 0.7},
+                                                       {"calendar", 0.7 / 0.9},
+                                                       {"landscape", 1.0 / 0.65},
+                                                       {"concert", 0.6 / 0.85},
+                                                       {"chess", 1.0},
+                                                       {"botanical", 0.6 / 0.8},
+                                                       {"fridge_front", 198.0 / 512.0},
+                                                       {"floor_wood", 1.0}};
   const auto it = aspect.find(name);
   return it == aspect.end() ? 0.0 : it->second;
 }
@@ -872,7 +920,8 @@ cv::Mat3b Texture(const std::string& name, cv::Size size) {
   const double design = DesignAspect(name);
   if (design <= 0.0 || size.width < 1 || size.height < 1) return {};
   const double want = static_cast<double>(size.width) / size.height;
-  if (std::abs(want / design - 1.0) < 0.02 && std::max(size.width, size.height) >= 256) return Draw(name, size);
+  if (std::abs(want / design - 1.0) < 0.02 && std::max(size.width, size.height) >= 256)
+    return Draw(name, size);
   const cv::Size at = design >= 1.0 ? cv::Size(512, static_cast<int>(std::lround(512 / design)))
                                     : cv::Size(static_cast<int>(std::lround(512 * design)), 512);
   cv::Mat3b out;
@@ -880,6 +929,8 @@ cv::Mat3b Texture(const std::string& name, cv::Size size) {
   return out;
 }
 
-cv::Size ImageSize(double w_m, double h_m) { return PosterSize(w_m, h_m); }
+cv::Size ImageSize(double w_m, double h_m) {
+  return PosterSize(w_m, h_m);
+}
 
 }  // namespace salsa::recipe

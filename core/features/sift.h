@@ -25,7 +25,7 @@ struct SiftOptions {
 
 // SIFT keypoints and their 128-float descriptors (one row each) on an 8-bit
 // grey image; `descriptors` is 0×128 CV_32F when there are none.
-void DetectSift(const cv::Mat& grey, const SiftOptions& options, std::vector<cv::KeyPoint>* keypoints,
-                cv::Mat* descriptors);
+void DetectSift(const cv::Mat& grey, const SiftOptions& options,
+                std::vector<cv::KeyPoint>* keypoints, cv::Mat* descriptors);
 
 }  // namespace salsa::features

@@ -18,7 +18,11 @@ inline double WrapAngle(double a_rad) {
   return w;
 }
 
-inline constexpr double DegToRad(double deg) { return deg * kPi / 180.0; }
-inline constexpr double RadToDeg(double rad) { return rad * 180.0 / kPi; }
+inline constexpr double DegToRad(double deg) {
+  return deg * kPi / 180.0;
+}
+inline constexpr double RadToDeg(double rad) {
+  return rad * 180.0 / kPi;
+}
 
 }  // namespace salsa::geometry

@@ -8,9 +8,13 @@
 
 namespace salsa::mapping {
 
-double LogOddsToProbability(double log_odds) { return 1.0 - 1.0 / (1.0 + std::exp(log_odds)); }
+double LogOddsToProbability(double log_odds) {
+  return 1.0 - 1.0 / (1.0 + std::exp(log_odds));
+}
 
-double ProbabilityToLogOdds(double p) { return std::log(p / (1.0 - p)); }
+double ProbabilityToLogOdds(double p) {
+  return std::log(p / (1.0 - p));
+}
 
 OccupancyGrid::OccupancyGrid(const GridOptions& options, const GridBounds& bounds)
     : options_(options) {
@@ -142,9 +146,14 @@ OccupancyImage OccupancyGrid::ToImage() const {
     for (int ix = 0; ix < width_; ++ix) {
       std::uint8_t v = kPgmUnknown;
       switch (Classify({ix, iy})) {
-        case CellState::kFree: v = kPgmFree; break;
-        case CellState::kOccupied: v = kPgmOccupied; break;
-        case CellState::kUnknown: break;
+        case CellState::kFree:
+          v = kPgmFree;
+          break;
+        case CellState::kOccupied:
+          v = kPgmOccupied;
+          break;
+        case CellState::kUnknown:
+          break;
       }
       image.pixels[static_cast<size_t>(row) * width_ + ix] = v;
     }

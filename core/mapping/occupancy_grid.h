@@ -83,8 +83,8 @@ class OccupancyGrid {
   Eigen::Vector2d origin_m_;
   int width_ = 0;
   int height_ = 0;
-  std::vector<float> cells_;            // log-odds, row-major by iy
-  std::vector<std::uint32_t> stamp_;    // scan id of a cell's last update (once-per-scan)
+  std::vector<float> cells_;          // log-odds, row-major by iy
+  std::vector<std::uint32_t> stamp_;  // scan id of a cell's last update (once-per-scan)
   std::uint32_t scan_id_ = 0;
 };
 

@@ -18,7 +18,7 @@ struct ScanView {
   double angle_min_rad = 0.0;
   double angle_increment_rad = 0.0;
   double max_range_m = 8.0;
-  geometry::Pose2 T_robot_laser;     // the laser's mounting pose in the robot frame
+  geometry::Pose2 T_robot_laser;  // the laser's mounting pose in the robot frame
 };
 
 }  // namespace salsa::mapping

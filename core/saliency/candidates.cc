@@ -58,7 +58,8 @@ void SplitContours(const cv::Mat& cluster_mask, const std::vector<std::vector<cv
   *apart = cv::Mat::zeros(cluster_mask.size(), CV_8U);
   const std::vector<std::vector<cv::Point>> one(1);
   for (const auto& contour : contours) {
-    const cv::Rect box = cv::boundingRect(contour) & cv::Rect(0, 0, cluster_mask.cols, cluster_mask.rows);
+    const cv::Rect box =
+        cv::boundingRect(contour) & cv::Rect(0, 0, cluster_mask.cols, cluster_mask.rows);
     if (box.empty()) continue;
     cv::Mat filled = cv::Mat::zeros(box.size(), CV_8U);
     cv::drawContours(filled, std::vector<std::vector<cv::Point>>{contour}, 0, cv::Scalar(255),
@@ -67,7 +68,8 @@ void SplitContours(const cv::Mat& cluster_mask, const std::vector<std::vector<cv
     if (area == 0) continue;
     cv::Mat covered;
     cv::bitwise_and(filled, cluster_mask(box), covered);
-    cv::Mat target = cv::countNonZero(covered) >= attach_frac * area ? (*joined)(box) : (*apart)(box);
+    cv::Mat target =
+        cv::countNonZero(covered) >= attach_frac * area ? (*joined)(box) : (*apart)(box);
     target |= filled;
   }
   apart->setTo(0, *joined);
@@ -75,7 +77,8 @@ void SplitContours(const cv::Mat& cluster_mask, const std::vector<std::vector<cv
 
 }  // namespace
 
-Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options, StageTimings* timings) {
+Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options,
+                             StageTimings* timings) {
   assert(!grey.empty() && grey.type() == CV_8UC1);
   assert(!options.Validate().has_value());
   StageTimings local;
@@ -94,7 +97,8 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
   const auto clusters = ClusterKeypoints(out.keypoints, link_px, options.min_cluster_keypoints,
                                          options.cluster_core_neighbours);
   out.num_clusters = static_cast<int>(clusters.size());
-  out.cluster_mask = ClusterRegionMask(out.keypoints, clusters, options.hull_margin_px, grey.size());
+  out.cluster_mask =
+      ClusterRegionMask(out.keypoints, clusters, options.hull_margin_px, grey.size());
   t.clusters_ms = MsSince(t0);
 
   t0 = Clock::now();
@@ -109,7 +113,8 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
     LabelComponents(out.feature_mask, 0.0, out.labels, out.regions);
   } else {
     cv::Mat joined, apart;
-    SplitContours(out.cluster_mask, contours.contours, options.contour_attach_frac, &joined, &apart);
+    SplitContours(out.cluster_mask, contours.contours, options.contour_attach_frac, &joined,
+                  &apart);
     // Cluster regions with the contours that joined them, then the other contours'
     // pieces (small leftovers dropped), labelled after them.
     LabelComponents(joined, 0.0, out.labels, out.regions);

@@ -18,9 +18,10 @@ ContourRegions FilledContours(const cv::Mat& grey, const DetectorOptions& option
     cv::morphologyEx(edges, edges, cv::MORPH_CLOSE, kernel);
   }
   std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(edges, contours,
-                   options.contour_levels == ContourLevels::kOuter ? cv::RETR_EXTERNAL : cv::RETR_LIST,
-                   cv::CHAIN_APPROX_SIMPLE);
+  cv::findContours(
+      edges, contours,
+      options.contour_levels == ContourLevels::kOuter ? cv::RETR_EXTERNAL : cv::RETR_LIST,
+      cv::CHAIN_APPROX_SIMPLE);
   const double max_area = options.max_contour_area_frac * grey.total();
   for (size_t i = 0; i < contours.size(); ++i) {
     const double area = cv::contourArea(contours[i]);

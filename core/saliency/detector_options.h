@@ -12,8 +12,9 @@ namespace salsa::saliency {
 
 // How E_i is computed from the neighbouring centre points (PAPER_NOTES §3.1).
 enum class EntropyMode {
-  kWeighted,            // E_i = -Σ_j p_j ln p_j, p_j = exp(-d_j² / 2σ_e²) (the paper's form)
-  kNormalisedShannon,   // q_j = p_j / Σ_k p_k over the neighbours and the centre itself; E_i = -Σ_j q_j ln q_j
+  kWeighted,           // E_i = -Σ_j p_j ln p_j, p_j = exp(-d_j² / 2σ_e²) (the paper's form)
+  kNormalisedShannon,  // q_j = p_j / Σ_k p_k over the neighbours and the centre itself; E_i = -Σ_j
+                       // q_j ln q_j
 };
 
 // Which Canny outlines are contour candidates (§2.1).
@@ -45,15 +46,17 @@ struct DetectorOptions {
   // core keypoint's cluster, so a sparse chain of corners (a table edge, a chair) cannot
   // bridge a poster and the furniture below it. 1 = plain single linkage (the paper).
   int cluster_core_neighbours = 10;  // count
-  double hull_margin_px = 8.0;      // px; the cluster's convex hull is grown by this much
+  double hull_margin_px = 8.0;       // px; the cluster's convex hull is grown by this much
 
   // --- Contours (§2.1). ---
-  double canny_low = 50.0;             // grey levels; Canny hysteresis low threshold
-  double canny_high = 150.0;           // grey levels; Canny hysteresis high threshold
-  int close_kernel_px = 3;             // px; side of the square closing kernel on the edges, 1 = none
+  double canny_low = 50.0;    // grey levels; Canny hysteresis low threshold
+  double canny_high = 150.0;  // grey levels; Canny hysteresis high threshold
+  int close_kernel_px = 3;    // px; side of the square closing kernel on the edges, 1 = none
   double min_contour_area_px = 400.0;  // px²; smaller filled outer contours are dropped
-  double max_contour_area_frac = 0.5;  // of the image area; larger filled outer contours are dropped
-  ContourLevels contour_levels = ContourLevels::kAll;  // a choice beyond the paper (kOuter: the paper)
+  double max_contour_area_frac =
+      0.5;  // of the image area; larger filled outer contours are dropped
+  ContourLevels contour_levels =
+      ContourLevels::kAll;  // a choice beyond the paper (kOuter: the paper)
 
   // --- Candidates (§2.1). A choice beyond the paper: in a rendered room the outline of a
   // whole wall (floor, ceiling and corner edges) closes, and its union with the poster
@@ -76,15 +79,15 @@ struct DetectorOptions {
   double sigma_val = 12.0;     // V units (0–255); error bound σ_u of the value channel
 
   // --- Entropy (Eq. 4). ---
-  int entropy_levels = 16;               // count; each channel is quantised into this many levels
-  int min_region_px = 12;                // px; equal-level regions at least this big give a centre point
-  double sigma_entropy_frac = 0.03;      // × image width = σ_e in px; neighbours within 3σ_e
+  int entropy_levels = 16;  // count; each channel is quantised into this many levels
+  int min_region_px = 12;   // px; equal-level regions at least this big give a centre point
+  double sigma_entropy_frac = 0.03;  // × image width = σ_e in px; neighbours within 3σ_e
   EntropyMode entropy_mode = EntropyMode::kWeighted;  // form of E_i
   bool scale_large_region_entropy = true;  // a choice beyond the paper: a region larger than
                                            // π(3σ_e)² px is painted with E_i × that / its area
 
   // --- Selection (§4.2). ---
-  int ring_px = 10;                 // px; the surround is dilate(R, ring_px) \ R (elliptic kernel)
+  int ring_px = 10;  // px; the surround is dilate(R, ring_px) \ R (elliptic kernel)
   // min_contrast_ratio: the paper's 2. Once candidates no longer merge objects with walls
   // (kSplit), a poster on a bright side wall stands out by 1.5–2 only (docs/TUNING.md).
   double min_contrast_ratio = 1.5;  // keep R when s_in >= this × s_out

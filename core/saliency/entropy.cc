@@ -10,7 +10,8 @@ namespace salsa::saliency {
 namespace {
 
 template <typename T>
-void QuantiseRows(const cv::Mat& channel, int bins, int levels, const cv::Mat& valid, cv::Mat& out) {
+void QuantiseRows(const cv::Mat& channel, int bins, int levels, const cv::Mat& valid,
+                  cv::Mat& out) {
   std::vector<uchar> lut(static_cast<size_t>(bins));
   for (int g = 0; g < bins; ++g) lut[g] = static_cast<uchar>(g * levels / bins);
   for (int r = 0; r < channel.rows; ++r) {
@@ -160,10 +161,9 @@ std::vector<uchar> LevelTable(int bins, int levels) {
 cv::Mat EntropyMap(const cv::Mat& levels, int min_region_px, double sigma_px, EntropyMode mode,
                    bool scale_large_regions) {
   const LevelRegions regions = LabelLevelRegions(levels);
-  return PaintRegions(regions,
-                      NormalisedRegionEntropy(regions, min_region_px, sigma_px, mode,
-                                              scale_large_regions),
-                      levels.size());
+  return PaintRegions(
+      regions, NormalisedRegionEntropy(regions, min_region_px, sigma_px, mode, scale_large_regions),
+      levels.size());
 }
 
 EntropyMaps ComputeEntropy(const HsvImage& hsv, const DetectorOptions& options, bool channel_maps) {

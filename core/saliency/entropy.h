@@ -10,7 +10,8 @@
 // 0. With scale_large_region_entropy (a choice beyond the paper) a region larger
 // than the neighbourhood disc A = π(3σ_e)² is painted with E_i · A / area: its one
 // centre stands for the whole region, so a big flat wall whose centroid happens to
-// lie near a textured poster does not take the poster's entropy. The channel map is divided by its maximum; combined = normalise(E_H + E_S + E_V).
+// lie near a textured poster does not take the poster's entropy. The channel map is divided by its
+// maximum; combined = normalise(E_H + E_S + E_V).
 #pragma once
 
 #include <array>

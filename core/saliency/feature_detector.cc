@@ -25,8 +25,9 @@ DetectionResult FeatureDetector::Detect(const cv::Mat& image, DetectionDebug* de
   const auto t0 = std::chrono::steady_clock::now();
   if (image.empty()) throw std::invalid_argument("FeatureDetector::Detect: the image is empty");
   if (image.depth() != CV_8U) {
-    throw std::invalid_argument("FeatureDetector::Detect: the image must be 8-bit (CV_8U), got depth " +
-                                std::to_string(image.depth()));
+    throw std::invalid_argument(
+        "FeatureDetector::Detect: the image must be 8-bit (CV_8U), got depth " +
+        std::to_string(image.depth()));
   }
   cv::Mat bgr, grey;
   switch (image.channels()) {
@@ -43,8 +44,9 @@ DetectionResult FeatureDetector::Detect(const cv::Mat& image, DetectionDebug* de
       cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
       break;
     default:
-      throw std::invalid_argument("FeatureDetector::Detect: the image must have 1, 3 or 4 channels, got " +
-                                  std::to_string(image.channels()));
+      throw std::invalid_argument(
+          "FeatureDetector::Detect: the image must have 1, 3 or 4 channels, got " +
+          std::to_string(image.channels()));
   }
 
   StageTimings timings;

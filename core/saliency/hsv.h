@@ -12,8 +12,8 @@
 
 namespace salsa::saliency {
 
-inline constexpr int kHueBins = 360;  // hue values 0..359 (degrees)
-inline constexpr int kByteBins = 256; // saturation and value 0..255
+inline constexpr int kHueBins = 360;   // hue values 0..359 (degrees)
+inline constexpr int kByteBins = 256;  // saturation and value 0..255
 
 struct HsvImage {
   cv::Mat hue_deg;      // CV_16U, 0..359 degrees; 0 where hue_defined is 0

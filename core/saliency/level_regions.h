@@ -16,9 +16,9 @@ struct LevelRun {
 };
 
 struct LevelRegions {
-  std::vector<LevelRun> runs;        // row-major; excluded pixels are in no run
-  std::vector<int> area_px;          // per region: pixel count
-  std::vector<cv::Point2d> centroid; // per region: mean pixel position (x = column, y = row)
+  std::vector<LevelRun> runs;         // row-major; excluded pixels are in no run
+  std::vector<int> area_px;           // per region: pixel count
+  std::vector<cv::Point2d> centroid;  // per region: mean pixel position (x = column, y = row)
 };
 
 // Regions of levels (CV_8U); pixels equal to kExcludedLevel belong to none. O(pixels).

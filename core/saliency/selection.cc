@@ -17,7 +17,8 @@ struct Means {
 Means RegionAndRingMeans(const Candidate& c, const cv::Mat& sal, const cv::Mat& kernel, int ring) {
   const cv::Rect image(0, 0, sal.cols, sal.rows);
   const cv::Rect roi = cv::Rect(c.bbox.x - ring, c.bbox.y - ring, c.bbox.width + 2 * ring,
-                                c.bbox.height + 2 * ring) & image;
+                                c.bbox.height + 2 * ring) &
+                       image;
   cv::Mat inside = cv::Mat::zeros(roi.size(), CV_8U);
   c.mask.copyTo(inside(cv::Rect(c.bbox.x - roi.x, c.bbox.y - roi.y, c.bbox.width, c.bbox.height)));
   cv::Mat grown;
@@ -47,9 +48,9 @@ std::vector<cv::Point> OuterContour(const cv::Mat& local_mask, cv::Point offset)
   cv::findContours(local_mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE,
                    offset);
   if (contours.empty()) return {};
-  auto largest = std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
-    return cv::contourArea(a) < cv::contourArea(b);
-  });
+  auto largest = std::max_element(
+      contours.begin(), contours.end(),
+      [](const auto& a, const auto& b) { return cv::contourArea(a) < cv::contourArea(b); });
   return *largest;
 }
 
@@ -59,10 +60,10 @@ DetectionResult SelectCandidates(const Candidates& candidates, const cv::Mat& sa
                                  const DetectorOptions& options, StageTimings* timings) {
   const auto t0 = std::chrono::steady_clock::now();
   if (saliency.size() != candidates.labels.size()) {
-    throw std::invalid_argument("SelectCandidates: saliency map is " +
-                                std::to_string(saliency.cols) + "x" + std::to_string(saliency.rows) +
-                                ", candidates are " + std::to_string(candidates.labels.cols) + "x" +
-                                std::to_string(candidates.labels.rows));
+    throw std::invalid_argument(
+        "SelectCandidates: saliency map is " + std::to_string(saliency.cols) + "x" +
+        std::to_string(saliency.rows) + ", candidates are " +
+        std::to_string(candidates.labels.cols) + "x" + std::to_string(candidates.labels.rows));
   }
   cv::Mat sal;
   if (saliency.type() == CV_32FC1) {
@@ -70,8 +71,10 @@ DetectionResult SelectCandidates(const Candidates& candidates, const cv::Mat& sa
   } else if (saliency.type() == CV_8UC1) {
     saliency.convertTo(sal, CV_32F, 1.0 / 255.0);
   } else {
-    throw std::invalid_argument("SelectCandidates: saliency map must be CV_32FC1 in [0, 1] or "
-                                "CV_8UC1, got type " + std::to_string(saliency.type()));
+    throw std::invalid_argument(
+        "SelectCandidates: saliency map must be CV_32FC1 in [0, 1] or "
+        "CV_8UC1, got type " +
+        std::to_string(saliency.type()));
   }
   const int ring = options.ring_px;
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * ring + 1, 2 * ring + 1});

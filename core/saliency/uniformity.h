@@ -35,9 +35,9 @@ cv::Mat ApplyLut(const cv::Mat& channel, const std::vector<float>& lut, const cv
 enum HsvChannel { kHue = 0, kSat = 1, kVal = 2 };
 
 struct UniformityMaps {
-  cv::Mat combined;                  // CV_32F in [0, 1]: Eq. 3 normalised by its maximum
-  std::array<cv::Mat, 3> feature;    // CV_32F in [0, 1], H/S/V; only when asked
-  std::array<cv::Mat, 3> background; // CV_32F in [0, 1], H/S/V; only when asked
+  cv::Mat combined;                   // CV_32F in [0, 1]: Eq. 3 normalised by its maximum
+  std::array<cv::Mat, 3> feature;     // CV_32F in [0, 1], H/S/V; only when asked
+  std::array<cv::Mat, 3> background;  // CV_32F in [0, 1], H/S/V; only when asked
 };
 
 // Eq. 1–3: feature set = feature_mask != 0, background = the rest. Each LUT is

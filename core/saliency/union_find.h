@@ -24,8 +24,10 @@ inline int Find(std::vector<int>& parent, int x) {
 inline void Union(std::vector<int>& parent, int a, int b) {
   a = Find(parent, a);
   b = Find(parent, b);
-  if (a < b) parent[b] = a;
-  else if (b < a) parent[a] = b;
+  if (a < b)
+    parent[b] = a;
+  else if (b < a)
+    parent[a] = b;
 }
 
 }  // namespace salsa::saliency

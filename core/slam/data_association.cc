@@ -46,7 +46,8 @@ std::vector<AssociationProposal> AssociateObservations(
   std::vector<bool> in_association_gate(n_obs, false);
 
   const bool distinct_may_start = options.new_landmark_max_gated_matches >= 0;
-  std::vector<int> near_matches(n_obs, 0);  // most matches with a landmark inside the new-landmark gate
+  std::vector<int> near_matches(n_obs,
+                                0);  // most matches with a landmark inside the new-landmark gate
   std::vector<bool> off_anchor(n_obs, false);
   const double heading = state.pose().theta_rad;
 
@@ -64,8 +65,8 @@ std::vector<AssociationProposal> AssociateObservations(
       min_d2 = std::min(min_d2, d2);
       const bool gated = d2 <= options.association_gate_chi2;
       if (!gated && !(distinct_may_start && d2 <= options.new_landmark_gate_chi2)) continue;
-      DescriptorMatch m = MatchDescriptors(o.descriptors, database[j].descriptors,
-                                           options.descriptor_ratio);
+      DescriptorMatch m =
+          MatchDescriptors(o.descriptors, database[j].descriptors, options.descriptor_ratio);
       near_matches[i] = std::max(near_matches[i], m.matches);
       if (!gated) continue;
       in_association_gate[i] = true;

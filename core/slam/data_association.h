@@ -36,7 +36,7 @@
 namespace salsa::slam {
 
 struct AssociationProposal {
-  ObservationOutcome outcome;                 // decision, landmark_id (-1 for kNewLandmark), d2, matches
+  ObservationOutcome outcome;  // decision, landmark_id (-1 for kNewLandmark), d2, matches
   std::vector<bool> observation_row_matched;  // descriptor rows matched by the chosen landmark
 };
 

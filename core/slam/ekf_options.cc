@@ -24,7 +24,8 @@ std::optional<std::string> EkfOptions::Validate() const {
       OutOfRange("scale_bias_var_per_m", scale_bias_var_per_m, Closed(0, 1)),
       OutOfRange("heading_bias_var_per_m", heading_bias_var_per_m, Closed(0, 1)),
       OutOfRange("scale_bias_prior_sigma", scale_bias_prior_sigma, OpenLow(0, 1)),
-      OutOfRange("heading_bias_prior_sigma_rad_per_m", heading_bias_prior_sigma_rad_per_m, OpenLow(0, 1)),
+      OutOfRange("heading_bias_prior_sigma_rad_per_m", heading_bias_prior_sigma_rad_per_m,
+                 OpenLow(0, 1)),
   });
 }
 

@@ -47,15 +47,15 @@ namespace salsa::slam {
 //   rot_var_per_rad: the simulator's alpha1 0.02 per 50 Hz tick of a 45 deg/s turn
 //   (0.0157 rad) -> 0.02 * 0.0157 ~ 3e-4 rad^2/rad, doubled: 6e-4
 struct EkfOptions {
-  double alpha1 = 0.01;    // rad^2/rad^2: rotation noise from rotation
-  double alpha2 = 0.0005;  // rad^2/m^2: rotation noise from translation
-  double alpha3 = 0.005;   // m^2/m^2: translation noise from translation
-  double alpha4 = 0.0001;  // m^2/rad^2: translation noise from rotation
+  double alpha1 = 0.01;            // rad^2/rad^2: rotation noise from rotation
+  double alpha2 = 0.0005;          // rad^2/m^2: rotation noise from translation
+  double alpha3 = 0.005;           // m^2/m^2: translation noise from translation
+  double alpha4 = 0.0001;          // m^2/rad^2: translation noise from rotation
   double min_rot_var_rad2 = 1e-8;  // rad^2: floor added to each rotation variance per increment
   double min_trans_var_m2 = 1e-8;  // m^2: floor added to the translation variance per increment
-  double trans_var_per_m = 1e-3;    // m^2/m: translation variance per metre driven
-  double rot_var_per_m = 3e-4;      // rad^2/m: heading variance per metre driven
-  double rot_var_per_rad = 6e-4;    // rad^2/rad: rotation variance per radian turned
+  double trans_var_per_m = 1e-3;   // m^2/m: translation variance per metre driven
+  double rot_var_per_m = 3e-4;     // rad^2/m: heading variance per metre driven
+  double rot_var_per_rad = 6e-4;   // rad^2/rad: rotation variance per radian turned
 
   // Odometry bias states (see motion_model.h, CorrectOdometryBias). When on, EkfSlam
   // appends the scale error s and the heading drift h to the robot state,
@@ -65,10 +65,10 @@ struct EkfOptions {
   // odometry for the stretches without any. The per-metre terms above then need to
   // cover only the random part of the odometry error.
   bool estimate_odometry_bias = true;
-  double scale_bias_prior_sigma = 0.05;            // prior sigma of s (0.05 = 5 %), > 0
+  double scale_bias_prior_sigma = 0.05;              // prior sigma of s (0.05 = 5 %), > 0
   double heading_bias_prior_sigma_rad_per_m = 0.03;  // prior sigma of h, rad/m, > 0
-  double scale_bias_var_per_m = 1e-6;              // random walk of s: variance per metre driven
-  double heading_bias_var_per_m = 1e-7;            // random walk of h: (rad/m)^2 per metre driven
+  double scale_bias_var_per_m = 1e-6;                // random walk of s: variance per metre driven
+  double heading_bias_var_per_m = 1e-7;              // random walk of h: (rad/m)^2 per metre driven
 
   // Empty when valid; otherwise a message naming the first broken field.
   std::optional<std::string> Validate() const;

@@ -45,9 +45,8 @@ UpdateSummary EkfSlam::Update(std::span<const stereo::Observation> observations)
   return Apply(observations, proposals);
 }
 
-UpdateSummary EkfSlam::UpdateWithKnownAssociation(
-    std::span<const stereo::Observation> observations,
-    std::span<const std::string> oracle_object_keys) {
+UpdateSummary EkfSlam::UpdateWithKnownAssociation(std::span<const stereo::Observation> observations,
+                                                  std::span<const std::string> oracle_object_keys) {
   assert(observations.size() == oracle_object_keys.size());
   std::vector<AssociationProposal> proposals(observations.size());
   std::unordered_set<std::string> used;
@@ -64,7 +63,8 @@ UpdateSummary EkfSlam::UpdateWithKnownAssociation(
     } else if (auto it = oracle_landmarks_.find(key); it != oracle_landmarks_.end()) {
       oc.decision = AssociationDecision::kAssociated;
       oc.landmark_id = it->second;
-      oc.mahalanobis_sq = state_.Innovate(it->second, MeasurementOf(o), o.covariance).mahalanobis_sq;
+      oc.mahalanobis_sq =
+          state_.Innovate(it->second, MeasurementOf(o), o.covariance).mahalanobis_sq;
       DescriptorMatch m = MatchDescriptors(o.descriptors, database_[it->second].descriptors,
                                            options_.descriptor_ratio);
       oc.descriptor_matches = m.matches;
@@ -125,7 +125,8 @@ UpdateSummary EkfSlam::Apply(std::span<const stereo::Observation> observations,
     if (oc.decision != AssociationDecision::kNewLandmark) continue;
     const stereo::Observation& o = observations[i];
     const int index = state_.AddLandmark(MeasurementOf(o), o.covariance);
-    const int id = database_.Add(o.descriptors, frame_, travel_m_, RowOffsets(o, state_.pose().theta_rad));
+    const int id =
+        database_.Add(o.descriptors, frame_, travel_m_, RowOffsets(o, state_.pose().theta_rad));
     assert(index == id);
     oc.landmark_id = id;
     ++summary.new_landmarks;
@@ -137,7 +138,9 @@ UpdateSummary EkfSlam::Apply(std::span<const stereo::Observation> observations,
   return summary;
 }
 
-PoseTrack EkfSlam::Smooth() const { return SmoothTrajectory(history_, state_); }
+PoseTrack EkfSlam::Smooth() const {
+  return SmoothTrajectory(history_, state_);
+}
 
 PoseTrack EkfSlam::FilteredTrack() const {
   PoseTrack out;

@@ -23,8 +23,8 @@ namespace salsa::slam {
 
 struct LandmarkEstimate {
   int id = -1;
-  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();       // world frame
-  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();       // m^2
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  // world frame
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();  // m^2
   int descriptor_count = 0;
   int times_observed = 0;
   int first_seen_frame = -1;

@@ -54,14 +54,17 @@ EkfState EkfState::ForOptions(const Pose2& initial_pose, const Eigen::Matrix3d& 
                   sigma.cwiseAbs2().asDiagonal());
 }
 
-Pose2 EkfState::pose() const { return {X_(0), X_(1), X_(2)}; }
+Pose2 EkfState::pose() const {
+  return {X_(0), X_(1), X_(2)};
+}
 
 Eigen::Vector2d EkfState::odometry_bias() const {
   return estimates_odometry_bias() ? Eigen::Vector2d(X_.segment<2>(3)) : Eigen::Vector2d::Zero();
 }
 
 Eigen::Matrix2d EkfState::odometry_bias_covariance() const {
-  return estimates_odometry_bias() ? Eigen::Matrix2d(P_.block<2, 2>(3, 3)) : Eigen::Matrix2d::Zero();
+  return estimates_odometry_bias() ? Eigen::Matrix2d(P_.block<2, 2>(3, 3))
+                                   : Eigen::Matrix2d::Zero();
 }
 
 EkfState::PredictTerms EkfState::Predict(const geometry::OdometryIncrement& u_measured,
@@ -139,7 +142,8 @@ EkfState::Innovation EkfState::Update(int index, const Eigen::Vector2d& z,
   const Eigen::Matrix<double, 2, 3>& Hp = J.J_h_pose;
   const Eigen::Matrix2d& Hl = J.J_h_landmark;
 
-  const Eigen::MatrixXd M = P_.leftCols<3>() * Hp.transpose() + P_.middleCols<2>(j) * Hl.transpose();
+  const Eigen::MatrixXd M =
+      P_.leftCols<3>() * Hp.transpose() + P_.middleCols<2>(j) * Hl.transpose();
   Innovation in;
   in.S = Hp * M.topRows<3>() + Hl * M.middleRows<2>(j) + R;
   in.S = 0.5 * (in.S + in.S.transpose());

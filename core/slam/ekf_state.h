@@ -57,9 +57,9 @@ class EkfState {
 
   // The innovation of z = (range, bearing) against landmark `index`, before any update.
   struct Innovation {
-    Eigen::Vector2d nu;        // z - h(X), bearing wrapped
-    Eigen::Matrix2d S;         // H P H^T + R
-    double mahalanobis_sq = 0; // nu^T S^-1 nu
+    Eigen::Vector2d nu;         // z - h(X), bearing wrapped
+    Eigen::Matrix2d S;          // H P H^T + R
+    double mahalanobis_sq = 0;  // nu^T S^-1 nu
   };
   // O(1): uses only the pose and landmark blocks of P.
   Innovation Innovate(int index, const Eigen::Vector2d& z, const Eigen::Matrix2d& R) const;

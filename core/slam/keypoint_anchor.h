@@ -29,13 +29,13 @@ std::vector<Eigen::Vector2d> RowOffsets(const stereo::Observation& observation, 
 // The robot-frame anchored point: component-wise median over the observation rows
 // paired with a stored row (landmark_row[k] >= 0) of q_k - R(θ)ᵀ o_l. nullopt when
 // either side has no row geometry or fewer than min_pairs rows are paired.
-std::optional<Eigen::Vector2d> AnchoredPoint(const stereo::Observation& observation,
-                                             const std::vector<int>& landmark_row,
-                                             const std::vector<Eigen::Vector2d>& landmark_row_offsets_m,
-                                             double heading_rad, int min_pairs);
+std::optional<Eigen::Vector2d> AnchoredPoint(
+    const stereo::Observation& observation, const std::vector<int>& landmark_row,
+    const std::vector<Eigen::Vector2d>& landmark_row_offsets_m, double heading_rad, int min_pairs);
 
 // Δzᵀ R⁻¹ Δz, Δz = (range, bearing) of the observation minus that of the anchored
 // point (bearing wrapped), R the observation's covariance.
-double AnchorDisagreementChi2(const stereo::Observation& observation, const Eigen::Vector2d& anchored_robot_m);
+double AnchorDisagreementChi2(const stereo::Observation& observation,
+                              const Eigen::Vector2d& anchored_robot_m);
 
 }  // namespace salsa::slam

@@ -12,7 +12,7 @@ LandmarkDatabase::LandmarkDatabase(int max_descriptors, int anchor_descriptors)
 }
 
 int LandmarkDatabase::Add(const cv::Mat& descriptors, int frame, double travel_m,
-                           const std::vector<Eigen::Vector2d>& row_offsets_m) {
+                          const std::vector<Eigen::Vector2d>& row_offsets_m) {
   Landmark lm;
   lm.id = size();
   const int rows = descriptors.rows;
@@ -38,7 +38,8 @@ int LandmarkDatabase::Add(const cv::Mat& descriptors, int frame, double travel_m
   return landmarks_.back().id;
 }
 
-void LandmarkDatabase::Insert(Landmark& lm, const cv::Mat& row, const Eigen::Vector2d* offset) const {
+void LandmarkDatabase::Insert(Landmark& lm, const cv::Mat& row,
+                              const Eigen::Vector2d* offset) const {
   if (lm.descriptors.rows >= max_descriptors_ && lm.anchor_rows >= max_descriptors_)
     return;  // all rows are permanent: nothing is stored
   // Offsets are kept only while every row has one.
@@ -61,8 +62,8 @@ void LandmarkDatabase::Insert(Landmark& lm, const cv::Mat& row, const Eigen::Vec
 }
 
 void LandmarkDatabase::RecordSighting(int id, const cv::Mat& observation_descriptors,
-                                      const std::vector<bool>& observation_row_matched,
-                                      int frame, double travel_m,
+                                      const std::vector<bool>& observation_row_matched, int frame,
+                                      double travel_m,
                                       const std::vector<Eigen::Vector2d>& row_offsets_m) {
   Landmark& lm = landmarks_.at(id);
   const bool offsets = !row_offsets_m.empty();
@@ -71,8 +72,8 @@ void LandmarkDatabase::RecordSighting(int id, const cv::Mat& observation_descrip
   lm.last_seen_frame = frame;
   lm.last_seen_travel_m = travel_m;
   for (int r = 0; r < observation_descriptors.rows; ++r) {
-    const bool matched = r < static_cast<int>(observation_row_matched.size()) &&
-                         observation_row_matched[r];
+    const bool matched =
+        r < static_cast<int>(observation_row_matched.size()) && observation_row_matched[r];
     if (!matched) Insert(lm, observation_descriptors.row(r), offsets ? &row_offsets_m[r] : nullptr);
   }
 }

@@ -9,20 +9,20 @@
 namespace salsa::slam {
 
 struct Landmark {
-  int id = -1;                      // equals its index in EkfState (landmarks are never removed)
-  cv::Mat descriptors;              // CV_32F rows, at most max_descriptors
+  int id = -1;          // equals its index in EkfState (landmarks are never removed)
+  cv::Mat descriptors;  // CV_32F rows, at most max_descriptors
   // Per descriptor row, world-frame (x, y) offset of its keypoint from the
   // observation's point in the sighting that stored the row: where the object's
   // keypoints lie around the point that stands for it. Empty when a sighting came
   // without row points (then no row has one).
   std::vector<Eigen::Vector2d> row_offsets_m;
-  int anchor_rows = 0;              // leading rows from the first sighting, never evicted
-  int next_evict = 0;               // next non-anchor row to overwrite once the set is full
-  int times_observed = 0;           // sightings, the first one included
-  int first_seen_frame = -1;        // Update call index
+  int anchor_rows = 0;        // leading rows from the first sighting, never evicted
+  int next_evict = 0;         // next non-anchor row to overwrite once the set is full
+  int times_observed = 0;     // sightings, the first one included
+  int first_seen_frame = -1;  // Update call index
   int last_seen_frame = -1;
-  double first_seen_travel_m = 0;   // odometry distance travelled at the first sighting
-  double last_seen_travel_m = 0;    // ... at the latest sighting
+  double first_seen_travel_m = 0;  // odometry distance travelled at the first sighting
+  double last_seen_travel_m = 0;   // ... at the latest sighting
 };
 
 // Descriptor-set policy. A new landmark keeps the first sighting's rows (evenly

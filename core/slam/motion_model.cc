@@ -37,11 +37,11 @@ BiasCorrection CorrectOdometryBias(const geometry::OdometryIncrement& measured, 
   BiasCorrection c;
   c.u = {measured.drot1_rad, t, measured.drot2_rad - heading_drift_per_m * t};
   const double dt_ds = -measured.dtrans_m * inv * inv;
-  c.du_dbias << 0.0, 0.0,                    //
-      dt_ds, 0.0,                            //
+  c.du_dbias << 0.0, 0.0,  //
+      dt_ds, 0.0,          //
       -heading_drift_per_m * dt_ds, -t;
-  c.du_dmeasured << 1.0, 0.0, 0.0,           //
-      0.0, inv, 0.0,                         //
+  c.du_dmeasured << 1.0, 0.0, 0.0,  //
+      0.0, inv, 0.0,                //
       0.0, -heading_drift_per_m * inv, 1.0;
   return c;
 }

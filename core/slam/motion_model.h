@@ -15,7 +15,8 @@ namespace salsa::slam {
 geometry::Pose2 PredictPose(const geometry::Pose2& pose, const geometry::OdometryIncrement& u);
 
 // J_f_pose = d f / d (x, y, theta), evaluated at (pose, u).
-Eigen::Matrix3d MotionJacobianPose(const geometry::Pose2& pose, const geometry::OdometryIncrement& u);
+Eigen::Matrix3d MotionJacobianPose(const geometry::Pose2& pose,
+                                   const geometry::OdometryIncrement& u);
 
 // J_f_u = d f / d (drot1, dtrans, drot2), evaluated at (pose, u).
 Eigen::Matrix3d MotionJacobianControl(const geometry::Pose2& pose,
@@ -26,9 +27,9 @@ Eigen::Matrix3d MotionJacobianControl(const geometry::Pose2& pose,
 // driven, dtrans_meas = dtrans (1 + s), drot2_meas = drot2 + h dtrans. The corrected
 // increment inverts that: dtrans = dtrans_meas / (1 + s), drot2 = drot2_meas - h dtrans.
 struct BiasCorrection {
-  geometry::OdometryIncrement u;            // the corrected increment
-  Eigen::Matrix<double, 3, 2> du_dbias;     // d u / d (s, h)
-  Eigen::Matrix3d du_dmeasured;             // d u / d u_meas
+  geometry::OdometryIncrement u;         // the corrected increment
+  Eigen::Matrix<double, 3, 2> du_dbias;  // d u / d (s, h)
+  Eigen::Matrix3d du_dmeasured;          // d u / d u_meas
 };
 // scale must be > -1.
 BiasCorrection CorrectOdometryBias(const geometry::OdometryIncrement& measured, double scale,

@@ -18,7 +18,9 @@ Eigen::VectorXd RobotDelta(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return d;
 }
 
-Eigen::MatrixXd Sym(const Eigen::MatrixXd& m) { return 0.5 * (m + m.transpose()); }
+Eigen::MatrixXd Sym(const Eigen::MatrixXd& m) {
+  return 0.5 * (m + m.transpose());
+}
 
 }  // namespace
 
@@ -41,8 +43,7 @@ PoseHistoryNode MakeHistoryNode(const EkfState& state, bool condition_on_map) {
              : Eigen::MatrixXd(P.bottomRightCorner(m, m).ldlt().solve(P.bottomLeftCorner(m, r))))
             .transpose();
     node.map_mean = X.tail(m);
-    node.conditional_cov =
-        Sym(node.filtered_cov - node.map_regression * P.bottomLeftCorner(m, r));
+    node.conditional_cov = Sym(node.filtered_cov - node.map_regression * P.bottomLeftCorner(m, r));
   }
   return node;
 }
@@ -56,7 +57,8 @@ PoseHistoryNode PropagateHistoryNode(const PoseHistoryNode& previous, const EkfS
   node.map_mean = previous.map_mean;
   if (previous.map_regression.cols() > 0) {
     node.map_regression = F * previous.map_regression;
-    node.conditional_cov = Sym(F * previous.conditional_cov * F.transpose() + previous.process_noise);
+    node.conditional_cov =
+        Sym(F * previous.conditional_cov * F.transpose() + previous.process_noise);
   } else {  // no map yet (or pose-marginal): nothing to regress on; F * (0 x 0) is no product
     node.conditional_cov = node.filtered_cov;
   }
@@ -64,7 +66,7 @@ PoseHistoryNode PropagateHistoryNode(const PoseHistoryNode& previous, const EkfS
 }
 
 PoseTrack SmoothTrajectory(const std::vector<PoseHistoryNode>& history,
-                                    const EkfState& final_state) {
+                           const EkfState& final_state) {
   const Eigen::Index K = static_cast<Eigen::Index>(history.size());
   const Eigen::VectorXd& X = final_state.mean();
   const Eigen::MatrixXd& P = final_state.covariance();
@@ -92,7 +94,8 @@ PoseTrack SmoothTrajectory(const std::vector<PoseHistoryNode>& history,
     if (m > 0) mu += h.map_regression * (m_final.head(m) - h.map_mean);
     const Eigen::MatrixXd pred_cov = Sym(F * Sc * F.transpose() + h.process_noise);
     const Eigen::MatrixXd A =
-        Sc * F.transpose() * Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(pred_cov).pseudoInverse();
+        Sc * F.transpose() *
+        Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(pred_cov).pseudoInverse();
     const Eigen::VectorXd pred_mean = h.predicted_pose + F * (mu - h.filtered_pose);
     mean[k] = mu + A * RobotDelta(mean[k + 1], pred_mean);
     mean[k](2) = WrapAngle(mean[k](2));

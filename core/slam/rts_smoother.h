@@ -40,14 +40,14 @@ namespace salsa::slam {
 
 // What EkfSlam records at each Predict (at its start: the filtered estimate of node k).
 struct PoseHistoryNode {
-  Eigen::VectorXd filtered_pose;          // x_k|k: the robot block (robot_dim rows)
-  Eigen::MatrixXd filtered_cov;           // P_xx at k
-  Eigen::VectorXd predicted_pose;         // x_{k+1|k} = f(x_k|k, u)
-  Eigen::MatrixXd J_f_pose;               // Fx at x_k|k (d f / d robot block)
-  Eigen::MatrixXd process_noise;          // Fu Q Fu^T (and the bias random walk)
-  Eigen::MatrixXd map_regression;         // B, robot_dim x 2L_k (empty for pose-marginal)
-  Eigen::VectorXd map_mean;               // m_k|k, 2L_k (empty for pose-marginal)
-  Eigen::MatrixXd conditional_cov;        // Sc (= filtered_cov for pose-marginal)
+  Eigen::VectorXd filtered_pose;    // x_k|k: the robot block (robot_dim rows)
+  Eigen::MatrixXd filtered_cov;     // P_xx at k
+  Eigen::VectorXd predicted_pose;   // x_{k+1|k} = f(x_k|k, u)
+  Eigen::MatrixXd J_f_pose;         // Fx at x_k|k (d f / d robot block)
+  Eigen::MatrixXd process_noise;    // Fu Q Fu^T (and the bias random walk)
+  Eigen::MatrixXd map_regression;   // B, robot_dim x 2L_k (empty for pose-marginal)
+  Eigen::VectorXd map_mean;         // m_k|k, 2L_k (empty for pose-marginal)
+  Eigen::MatrixXd conditional_cov;  // Sc (= filtered_cov for pose-marginal)
 };
 
 // Fills a node from the state just before a prediction. condition_on_map: O(n^3)
@@ -62,14 +62,14 @@ PoseHistoryNode PropagateHistoryNode(const PoseHistoryNode& previous, const EkfS
 
 // A pose per node with its 3x3 covariance (x, y, theta): filtered or smoothed.
 struct PoseTrack {
-  std::vector<geometry::Pose2> poses;         // node 0 (initial) .. node K (current)
-  std::vector<Eigen::Matrix3d> covariances;   // same indexing
+  std::vector<geometry::Pose2> poses;        // node 0 (initial) .. node K (current)
+  std::vector<Eigen::Matrix3d> covariances;  // same indexing
 };
 
 // Smooths the chain. `history` holds one node per Predict whose predicted_pose,
 // J_f_pose and process_noise are those of that Predict; `final_state` is the current
 // filter. Returns history.size() + 1 poses.
 PoseTrack SmoothTrajectory(const std::vector<PoseHistoryNode>& history,
-                                    const EkfState& final_state);
+                           const EkfState& final_state);
 
 }  // namespace salsa::slam

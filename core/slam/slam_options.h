@@ -11,17 +11,19 @@ namespace salsa::slam {
 
 // What EkfSlam records at each Predict so that SmoothTrajectory can run afterwards.
 enum class SmootherHistory {
-  kNone,            // record nothing; Smooth() returns the filtered poses only
-  kPoseMarginal,    // pose mean/cov and Jacobians: O(1) per Predict, approximate (see rts_smoother.h)
-  kMapConditioned,  // plus the pose-on-map regression: O(n^3) per Predict, exact for the linearised model
+  kNone,          // record nothing; Smooth() returns the filtered poses only
+  kPoseMarginal,  // pose mean/cov and Jacobians: O(1) per Predict, approximate (see rts_smoother.h)
+  kMapConditioned,  // plus the pose-on-map regression: O(n^3) per Predict, exact for the linearised
+                    // model
 };
 
 struct SlamOptions {
   EkfOptions ekf;  // the odometry noise model (YAML: slam.ekf.*)
 
   // Data association (see data_association.h for the policy).
-  double association_gate_chi2 = 9.21;   // squared Mahalanobis distance, chi2(2) at 0.99
-  double new_landmark_gate_chi2 = 25.0;  // squared Mahalanobis distance; beyond it for every landmark, a new one may start
+  double association_gate_chi2 = 9.21;  // squared Mahalanobis distance, chi2(2) at 0.99
+  double new_landmark_gate_chi2 =
+      25.0;  // squared Mahalanobis distance; beyond it for every landmark, a new one may start
   // Count of ratio-test matches a candidate needs (0: position only). A stereo
   // observation carries 40-300 matched rows; with the per-metre odometry noise the
   // position gate is wide, and 3 matches let a wrong poster in (96 association
@@ -34,7 +36,7 @@ struct SlamOptions {
   // position is still poorly known). -1: never inside the gate (the observation
   // does neither, kNoDescriptorMatch).
   int new_landmark_max_gated_matches = 1;
-  double descriptor_ratio = 0.8;         // Lowe ratio: nearest / second-nearest L2 distance below this
+  double descriptor_ratio = 0.8;  // Lowe ratio: nearest / second-nearest L2 distance below this
   // A candidate whose observed point disagrees with the point its matched
   // keypoints imply for the landmark (keypoint_anchor.h) by more than this
   // (Δzᵀ R⁻¹ Δz, R the observation's covariance) is dropped: the region is a

@@ -10,10 +10,10 @@
 namespace salsa::stereo {
 
 struct StereoMatch {
-  int left = -1;               // row of the left keypoints / descriptors
-  int right = -1;              // row of the right keypoints / descriptors
-  double disparity_px = 0.0;   // u_left - u_right
-  double distance = 0.0;       // L2 descriptor distance
+  int left = -1;              // row of the left keypoints / descriptors
+  int right = -1;             // row of the right keypoints / descriptors
+  double disparity_px = 0.0;  // u_left - u_right
+  double distance = 0.0;      // L2 descriptor distance
 };
 
 // Accepted disparities d = u_left - u_right, inclusive.

@@ -17,9 +17,9 @@ struct FeatureKeypoints {
   int feature_index = -1;               // index of the feature in the frame's detection
   std::vector<cv::KeyPoint> keypoints;  // left image, pixels
   cv::Mat descriptors;
-  cv::Rect bbox;                        // the feature's region in the left image, pixels (empty: none)
-  cv::Mat mask;                         // CV_8U, bbox-local, non-zero inside (empty: the whole bbox)
-  cv::Size image_size;                  // of the left image, pixels (empty: unknown, no border test)
+  cv::Rect bbox;        // the feature's region in the left image, pixels (empty: none)
+  cv::Mat mask;         // CV_8U, bbox-local, non-zero inside (empty: the whole bbox)
+  cv::Size image_size;  // of the left image, pixels (empty: unknown, no border test)
 };
 
 }  // namespace salsa::stereo

@@ -18,8 +18,7 @@ Eigen::Matrix<double, 2, 3> JacobianRangeBearingWrtUvd(const StereoRig& rig,
                                                        const Eigen::Vector3d& uvd) {
   const Eigen::Vector3d p_robot = rig.T_robot_left_camera * TriangulatePixel(rig, uvd);
   const Eigen::Matrix<double, 2, 3> J_xy_camera = rig.T_robot_left_camera.linear().topRows<2>();
-  return JacobianRangeBearingWrtXy(p_robot.head<2>()) * J_xy_camera *
-         JacobianPointWrtUvd(rig, uvd);
+  return JacobianRangeBearingWrtXy(p_robot.head<2>()) * J_xy_camera * JacobianPointWrtUvd(rig, uvd);
 }
 
 Eigen::Matrix2d RangeBearingCovariance(const StereoRig& rig, const StereoOptions& options,

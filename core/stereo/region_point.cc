@@ -42,7 +42,8 @@ std::optional<DisparityPlane> FitSelected(const std::vector<Eigen::Vector3d>& uv
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   for (size_t i = 0; i < uvds.size(); ++i) {
     if (!use[i]) continue;
-    const Eigen::Vector3d row(1.0, (uvds[i].x() - mean.x()) / scale, (uvds[i].y() - mean.y()) / scale);
+    const Eigen::Vector3d row(1.0, (uvds[i].x() - mean.x()) / scale,
+                              (uvds[i].y() - mean.y()) / scale);
     A += row * row.transpose();
     rhs += row * uvds[i].z();
   }
@@ -109,7 +110,8 @@ std::optional<DisparityPlane> FitDisparityPlane(const std::vector<Eigen::Vector3
 }
 
 std::optional<Eigen::Vector3d> RegionPlaneCentroid(const FeatureKeypoints& f, const StereoRig& rig,
-                                                   const DisparityPlane& plane, double min_disparity_px) {
+                                                   const DisparityPlane& plane,
+                                                   double min_disparity_px) {
   if (f.bbox.empty()) return std::nullopt;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double weight = 0.0;

@@ -30,8 +30,8 @@ std::optional<Eigen::Vector2d> RegionRayCentroid(const FeatureKeypoints& f, cons
 // plane is affine in (u, v)).
 struct DisparityPlane {
   double a = 0.0, b = 0.0, c = 0.0;
-  int inliers = 0;          // matches within the final residual bound
-  double rms_px = 0.0;      // RMS residual of the inliers, pixels
+  int inliers = 0;      // matches within the final residual bound
+  double rms_px = 0.0;  // RMS residual of the inliers, pixels
 
   double At(double u, double v) const { return a + b * u + c * v; }
 };
@@ -50,6 +50,7 @@ std::optional<DisparityPlane> FitDisparityPlane(const std::vector<Eigen::Vector3
 // centre from any viewpoint. nullopt without a region, or when the plane's
 // disparity falls below min_disparity_px anywhere in the region.
 std::optional<Eigen::Vector3d> RegionPlaneCentroid(const FeatureKeypoints& f, const StereoRig& rig,
-                                                   const DisparityPlane& plane, double min_disparity_px);
+                                                   const DisparityPlane& plane,
+                                                   double min_disparity_px);
 
 }  // namespace salsa::stereo

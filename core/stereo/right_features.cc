@@ -11,13 +11,14 @@ RightFeatures ComputeRightFeatures(const cv::Mat& right_grey, const features::Si
   return out;
 }
 
-cv::Rect RightSearchRegion(const std::vector<cv::Rect>& left_boxes, cv::Size image, double max_disparity_px,
-                           int margin_px) {
+cv::Rect RightSearchRegion(const std::vector<cv::Rect>& left_boxes, cv::Size image,
+                           double max_disparity_px, int margin_px) {
   if (left_boxes.empty()) return {};
   cv::Rect u = left_boxes.front();
   for (const cv::Rect& b : left_boxes) u |= b;
   const int reach = static_cast<int>(std::ceil(max_disparity_px));
-  cv::Rect r(u.x - reach - margin_px, u.y - margin_px, u.width + reach + 2 * margin_px, u.height + 2 * margin_px);
+  cv::Rect r(u.x - reach - margin_px, u.y - margin_px, u.width + reach + 2 * margin_px,
+             u.height + 2 * margin_px);
   return r & cv::Rect(0, 0, image.width, image.height);
 }
 

@@ -44,7 +44,8 @@ void RowIndex::Query(double v, double row_tol, double u_min, double u_max,
   out->clear();
   if (index_.empty()) return;
   const int num_buckets = static_cast<int>(offsets_.size()) - 1;
-  const int b0 = std::max(0, static_cast<int>(std::floor((v - row_tol) / bucket_px_)) - first_bucket_);
+  const int b0 =
+      std::max(0, static_cast<int>(std::floor((v - row_tol) / bucket_px_)) - first_bucket_);
   const int b1 = std::min(num_buckets - 1,
                           static_cast<int>(std::floor((v + row_tol) / bucket_px_)) - first_bucket_);
   for (int b = b0; b <= b1; ++b) {

@@ -26,7 +26,7 @@ class RowIndex {
   std::vector<int> offsets_;  // bucket b spans [offsets_[b], offsets_[b + 1]) of the arrays below
   std::vector<float> x_;      // sorted by (bucket, x)
   std::vector<float> y_;
-  std::vector<int> index_;    // into the constructor's keypoints
+  std::vector<int> index_;  // into the constructor's keypoints
 };
 
 }  // namespace salsa::stereo

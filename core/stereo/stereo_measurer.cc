@@ -42,8 +42,8 @@ bool AtImageBorder(const FeatureKeypoints& f, int margin_px) {
 void CheckDescriptors(const std::vector<cv::KeyPoint>& keypoints, const cv::Mat& descriptors) {
   (void)keypoints;
   (void)descriptors;
-  assert(keypoints.empty() || (descriptors.type() == CV_32F &&
-                               descriptors.rows == static_cast<int>(keypoints.size())));
+  assert(keypoints.empty() ||
+         (descriptors.type() == CV_32F && descriptors.rows == static_cast<int>(keypoints.size())));
 }
 
 }  // namespace
@@ -84,10 +84,10 @@ StereoResult StereoMeasurer::Measure(const std::vector<FeatureKeypoints>& featur
     if (m.num_matches < options_.min_stereo_matches) {
       m.status = StereoStatus::kTooFewMatches;
       if (options_.diagnose_negative_disparity) {
-        m.num_negative_disparity_matches = static_cast<int>(
-            MatchAlongRows(feature.keypoints, feature.descriptors, right, options_, negative,
-                           nullptr)
-                .size());
+        m.num_negative_disparity_matches =
+            static_cast<int>(MatchAlongRows(feature.keypoints, feature.descriptors, right, options_,
+                                            negative, nullptr)
+                                 .size());
         if (m.num_negative_disparity_matches >= options_.min_stereo_matches)
           m.status = StereoStatus::kBehindCamera;
       }

@@ -9,9 +9,9 @@ namespace salsa::stereo {
 // How the covariance of a feature's median point is modelled (see
 // measurement_covariance.h).
 enum class PointCovarianceModel {
-  kSinglePoint,       // that of one triangulated point (errors shared by the keypoints)
-  kMedianOfMatches,   // σ_d² × π / (2 n): the median of n independent disparities of
-                      // points at one depth (u and v keep single-point noise)
+  kSinglePoint,      // that of one triangulated point (errors shared by the keypoints)
+  kMedianOfMatches,  // σ_d² × π / (2 n): the median of n independent disparities of
+                     // points at one depth (u and v keep single-point noise)
 };
 
 // Where a feature's median is taken (see StereoMeasurer::Measure). For points at
@@ -21,8 +21,8 @@ enum class PointCovarianceModel {
 // one point has: in the seeded test, mean 2-D NEES ≈ 31 against ≈ 1 for
 // kPixelDisparity. Hence kPixelDisparity is the default.
 enum class MedianSpace {
-  kCameraPoint,       // component-wise median of the triangulated (X, Y, Z) points
-  kPixelDisparity,    // median u, median v, median d, then one triangulation
+  kCameraPoint,     // component-wise median of the triangulated (X, Y, Z) points
+  kPixelDisparity,  // median u, median v, median d, then one triangulation
 };
 
 // Which image point stands for the feature (see StereoMeasurer::Measure). The
@@ -41,8 +41,8 @@ enum class MedianSpace {
 // centroid removes that as well, for flat objects (region_point.h), hence the
 // default kRegionPlaneCentroid (what each choice gave: docs/TUNING.md).
 enum class FeaturePoint {
-  kMatchedKeypoints,     // median (u, v) of the stereo-matched keypoints (see MedianSpace)
-  kRegionCentroid,       // pixel centroid (u, v) of the region's mask, median disparity of the matches
+  kMatchedKeypoints,  // median (u, v) of the stereo-matched keypoints (see MedianSpace)
+  kRegionCentroid,    // pixel centroid (u, v) of the region's mask, median disparity of the matches
   kRegionRayCentroid,    // the region's mean viewing direction, median disparity of the matches
   kRegionPlaneCentroid,  // area centroid of the region on the matches' disparity plane; the ray
                          // centroid when no plane fits (fewer than plane_min_matches inliers)
@@ -50,18 +50,22 @@ enum class FeaturePoint {
 
 struct StereoOptions {
   // --- matching ---
-  double max_row_diff_px = 1.5;      // |v_left - v_right| of a candidate, pixels
-  double min_disparity_px = 1.0;     // smallest disparity u_left - u_right (> 0), pixels
-  double max_disparity_px = 200.0;   // d_max, pixels
-  double ratio_test = 0.8;           // best / second-best descriptor L2 distance below this
+  double max_row_diff_px = 1.5;         // |v_left - v_right| of a candidate, pixels
+  double min_disparity_px = 1.0;        // smallest disparity u_left - u_right (> 0), pixels
+  double max_disparity_px = 200.0;      // d_max, pixels
+  double ratio_test = 0.8;              // best / second-best descriptor L2 distance below this
   bool accept_single_candidate = true;  // a lone candidate in the window needs no ratio test
-  double max_descriptor_distance = 300.0;  // L2 bound on any match (OpenCV SIFT rows have norm ≈ 512)
-  bool unique_right_matches = true;  // a right keypoint serves one left keypoint per feature (closest)
-  int min_stereo_matches = 3;        // matches a feature needs to be measured
-  bool diagnose_negative_disparity = true;  // a failing feature that matches at d <= 0 is kBehindCamera
+  double max_descriptor_distance =
+      300.0;  // L2 bound on any match (OpenCV SIFT rows have norm ≈ 512)
+  bool unique_right_matches =
+      true;                    // a right keypoint serves one left keypoint per feature (closest)
+  int min_stereo_matches = 3;  // matches a feature needs to be measured
+  bool diagnose_negative_disparity =
+      true;  // a failing feature that matches at d <= 0 is kBehindCamera
   MedianSpace median_space = MedianSpace::kPixelDisparity;  // how the feature's point is formed
-  FeaturePoint feature_point = FeaturePoint::kRegionPlaneCentroid;  // the image point of a feature (with a region)
-  int plane_min_matches = 8;         // kRegionPlaneCentroid: inlier matches a disparity plane needs, >= 3
+  FeaturePoint feature_point =
+      FeaturePoint::kRegionPlaneCentroid;  // the image point of a feature (with a region)
+  int plane_min_matches = 8;  // kRegionPlaneCentroid: inlier matches a disparity plane needs, >= 3
   // A feature whose region comes within this many pixels of the image border is
   // rejected (kAtImageBorder): the object is probably cut off, so its region's
   // centroid (and the matched keypoints) are not its centre; a region near the
@@ -70,12 +74,12 @@ struct StereoOptions {
   int border_margin_px = 20;
 
   // --- accepted ranges (robot frame, x-y plane) ---
-  double min_range_m = 0.2;          // closer than this: kTooClose, metres
-  double max_range_m = 10.0;         // farther than this: kTooFar, metres
+  double min_range_m = 0.2;   // closer than this: kTooClose, metres
+  double max_range_m = 10.0;  // farther than this: kTooFar, metres
 
   // --- uncertainty ---
-  double disparity_sigma_px = 0.5;   // σ_d, standard deviation of a disparity, pixels
-  double pixel_sigma_px = 0.5;       // standard deviation of u and of v, pixels
+  double disparity_sigma_px = 0.5;  // σ_d, standard deviation of a disparity, pixels
+  double pixel_sigma_px = 0.5;      // standard deviation of u and of v, pixels
   // Standard deviation of u and of v of a region centroid (kRegion*Centroid),
   // pixels, in place of pixel_sigma_px. The detector's region boundary moves from
   // view to view; on the three-room loop the centroid's bearing scatters by about
@@ -87,10 +91,10 @@ struct StereoOptions {
   // of the object, shows as a disagreement). 0: off.
   double centroid_offset_weight = 1.0;
   PointCovarianceModel covariance_model = PointCovarianceModel::kSinglePoint;
-  double spread_weight = 0.0;        // adds this × (π / 2n) × the matches' robust spread (0: off)
-  double covariance_scale = 1.0;     // multiplies the (range, bearing) covariance, unitless
-  double range_sigma_floor_m = 0.01;         // lower bound on σ_range, metres
-  double bearing_sigma_floor_rad = 0.002;    // lower bound on σ_bearing, radians (≈ 0.11°)
+  double spread_weight = 0.0;     // adds this × (π / 2n) × the matches' robust spread (0: off)
+  double covariance_scale = 1.0;  // multiplies the (range, bearing) covariance, unitless
+  double range_sigma_floor_m = 0.01;       // lower bound on σ_range, metres
+  double bearing_sigma_floor_rad = 0.002;  // lower bound on σ_bearing, radians (≈ 0.11°)
 
   // nullopt when valid, otherwise a message naming the first broken field.
   std::optional<std::string> Validate() const;

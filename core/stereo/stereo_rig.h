@@ -20,9 +20,9 @@ Eigen::Isometry3d ForwardLookingCamera(const Eigen::Vector3d& t_robot_camera_m);
 // Robot frame: x forward, y left, z up. Camera frame: OpenCV (x right, y down,
 // z forward).
 struct StereoRig {
-  double fx = 500.0;      // focal length along u, pixels
-  double fy = 500.0;      // focal length along v, pixels
-  double cx = 320.0;      // principal point, pixels
+  double fx = 500.0;  // focal length along u, pixels
+  double fy = 500.0;  // focal length along v, pixels
+  double cx = 320.0;  // principal point, pixels
   double cy = 240.0;
   double baseline_m = 0.12;
   // The left camera in the robot frame; by default at the robot origin, looking forward.

@@ -19,11 +19,14 @@ Ticks TicksOver(double lo, double hi, int length_px) {
   return NiceTicks(lo, hi, std::max(2, length_px / kPxPerTick));
 }
 
-int Round(double v) { return static_cast<int>(std::lround(v)); }
+int Round(double v) {
+  return static_cast<int>(std::lround(v));
+}
 
 void BlendPixel(cv::Mat& img, int r, int c) {
   cv::Vec3b& px = img.at<cv::Vec3b>(r, c);
-  for (int k = 0; k < 3; ++k) px[k] = cv::saturate_cast<uchar>(kGridAlpha * kGridInk[k] + (1 - kGridAlpha) * px[k]);
+  for (int k = 0; k < 3; ++k)
+    px[k] = cv::saturate_cast<uchar>(kGridAlpha * kGridInk[k] + (1 - kGridAlpha) * px[k]);
 }
 
 cv::Size TextSize(const std::string& text, double scale) {
@@ -51,8 +54,12 @@ cv::Point2d MapFrame::ToPixel(const Eigen::Vector2d& p) const {
   return {rect.x + (p.x() - min_x_m) * px_per_m - 0.5, rect.y + (max_y_m - p.y()) * px_per_m - 0.5};
 }
 
-Ticks XTicks(const MapFrame& f) { return TicksOver(f.min_x_m, f.MaxXM(), f.rect.width); }
-Ticks YTicks(const MapFrame& f) { return TicksOver(f.MinYM(), f.max_y_m, f.rect.height); }
+Ticks XTicks(const MapFrame& f) {
+  return TicksOver(f.min_x_m, f.MaxXM(), f.rect.width);
+}
+Ticks YTicks(const MapFrame& f) {
+  return TicksOver(f.MinYM(), f.max_y_m, f.rect.height);
+}
 
 void DrawAxisGridLines(cv::Mat& img, const MapFrame& f) {
   const cv::Rect r = f.rect & cv::Rect(0, 0, img.cols, img.rows);
@@ -95,11 +102,13 @@ void DrawMapAxes(cv::Mat& img, const MapFrame& f) {
   }
   const std::string x_title = "x (m)";
   const cv::Size xs = TextSize(x_title, 0.5);
-  PutText(img, x_title, {f.rect.x + f.rect.width / 2 - xs.width / 2, label_bottom + 8 + xs.height}, 0.5);
+  PutText(img, x_title, {f.rect.x + f.rect.width / 2 - xs.width / 2, label_bottom + 8 + xs.height},
+          0.5);
   const std::string y_title = "y (m)";
   const cv::Size ys = TextSize(y_title, 0.5);
-  PutVerticalText(img, y_title, {std::max(0, label_left - ys.height - 14), f.rect.y + f.rect.height / 2 - ys.width / 2},
-                  0.5);
+  PutVerticalText(
+      img, y_title,
+      {std::max(0, label_left - ys.height - 14), f.rect.y + f.rect.height / 2 - ys.width / 2}, 0.5);
 }
 
 cv::Rect OriginMarkerBounds(const MapFrame& f) {
@@ -119,7 +128,8 @@ bool DrawOriginMarker(cv::Mat& img, const MapFrame& f) {
     cv::line(img, Fixed(c - v), Fixed(c + v), colour, thickness, cv::LINE_AA, kShift);
   }
   cv::circle(img, Fixed(c), 5 << kShift, kOrigin, 1, cv::LINE_AA, kShift);
-  PutHaloText(img, "0,0", {Round(c.x) + kOriginArmPx - 2, Round(c.y) - kOriginArmPx - 2}, kTickScale);
+  PutHaloText(img, "0,0", {Round(c.x) + kOriginArmPx - 2, Round(c.y) - kOriginArmPx - 2},
+              kTickScale);
   return true;
 }
 

@@ -16,9 +16,9 @@ using Swatch = LegendEntry::Swatch;
 constexpr int kTitlePx = 36;
 constexpr int kLegendPx = 28;
 constexpr int kLeftPx = 72, kRightPx = 24;
-constexpr int kHeadingPx = 24;     // plot name above each plot
-constexpr int kTickLabelPx = 24;   // x tick labels below each plot
-constexpr int kXLabelPx = 30;      // "distance travelled (m)" at the bottom
+constexpr int kHeadingPx = 24;    // plot name above each plot
+constexpr int kTickLabelPx = 24;  // x tick labels below each plot
+constexpr int kXLabelPx = 30;     // "distance travelled (m)" at the bottom
 
 const cv::Scalar kSigmaEdge{140, 140, 240};
 
@@ -57,7 +57,8 @@ struct Plot {
   }
 };
 
-std::vector<cv::Point2d> Series(const Plot& p, const std::vector<double>& d, const std::vector<double>& v) {
+std::vector<cv::Point2d> Series(const Plot& p, const std::vector<double>& d,
+                                const std::vector<double>& v) {
   std::vector<cv::Point2d> pts;
   if (v.empty()) return pts;
   for (size_t i = 0; i < d.size(); ++i) {
@@ -69,15 +70,16 @@ std::vector<cv::Point2d> Series(const Plot& p, const std::vector<double>& d, con
 }
 
 // The band between lower(σ) and σ for each run of finite samples.
-void DrawBand(cv::Mat& img, const Plot& p, const std::vector<double>& d, const std::vector<double>& sigma,
-              bool symmetric) {
+void DrawBand(cv::Mat& img, const Plot& p, const std::vector<double>& d,
+              const std::vector<double>& sigma, bool symmetric) {
   std::vector<cv::Point2d> upper, lower;
   auto flush = [&] {
     if (upper.size() >= 2) {
       std::vector<cv::Point> poly;
       for (const auto& q : upper) poly.push_back(figure::Fixed(q));
       for (auto it = lower.rbegin(); it != lower.rend(); ++it) poly.push_back(figure::Fixed(*it));
-      cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, figure::kSigmaBand, cv::LINE_AA, figure::kShift);
+      cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, figure::kSigmaBand, cv::LINE_AA,
+                   figure::kShift);
       figure::DrawPolyline(img, upper, kSigmaEdge, 1, true);
       if (symmetric) figure::DrawPolyline(img, lower, kSigmaEdge, 1, true);
     }
@@ -132,9 +134,9 @@ bool AnyNegative(const std::vector<double>& a, const std::vector<double>& b) {
   return std::any_of(a.begin(), a.end(), neg) || std::any_of(b.begin(), b.end(), neg);
 }
 
-void DrawPlot(cv::Mat& img, const Plot& p, const std::vector<double>& d, const std::vector<double>& slam,
-              const std::vector<double>& dr, const std::vector<double>& sigma, bool symmetric,
-              const std::string& name) {
+void DrawPlot(cv::Mat& img, const Plot& p, const std::vector<double>& d,
+              const std::vector<double>& slam, const std::vector<double>& dr,
+              const std::vector<double>& sigma, bool symmetric, const std::string& name) {
   DrawBand(img, p, d, sigma, symmetric);
   DrawAxes(img, p);
   if (p.y.lo < 0.0 && p.y.hi > 0.0) {
@@ -181,15 +183,15 @@ cv::Mat DrawErrorFigure(const ErrorFigureInput& in) {
   };
   const Axis x = MakeAxis(xr, false, 0.0);
   const Plot pos{L.position_plot, x,
-                 MakeAxis(y_range(in.slam_position_error_m, in.dr_position_error_m, in.sigma2_position_m,
-                                  position_signed),
+                 MakeAxis(y_range(in.slam_position_error_m, in.dr_position_error_m,
+                                  in.sigma2_position_m, position_signed),
                           true, 0.05)};
   const Plot head{L.heading_plot, x,
-                  MakeAxis(y_range(in.slam_heading_error_deg, in.dr_heading_error_deg, in.sigma2_heading_deg,
-                                   heading_signed),
+                  MakeAxis(y_range(in.slam_heading_error_deg, in.dr_heading_error_deg,
+                                   in.sigma2_heading_deg, heading_signed),
                            true, 0.05)};
-  DrawPlot(img, pos, d, in.slam_position_error_m, in.dr_position_error_m, in.sigma2_position_m, position_signed,
-           "position error (m)");
+  DrawPlot(img, pos, d, in.slam_position_error_m, in.dr_position_error_m, in.sigma2_position_m,
+           position_signed, "position error (m)");
   DrawPlot(img, head, d, in.slam_heading_error_deg, in.dr_heading_error_deg, in.sigma2_heading_deg,
            heading_signed, "heading error (deg)");
 

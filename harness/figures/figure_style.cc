@@ -9,7 +9,9 @@
 namespace salsa::harness::figure {
 namespace {
 
-bool Finite(const cv::Point2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+bool Finite(const cv::Point2d& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y);
+}
 
 void Segment(cv::Mat& img, const cv::Point2d& a, const cv::Point2d& b, const cv::Scalar& colour,
              int thickness) {
@@ -21,7 +23,9 @@ void Segment(cv::Mat& img, const cv::Point2d& a, const cv::Point2d& b, const cv:
 cv::Point Fixed(const cv::Point2d& p) {
   // Clamped far outside any image so a wild value cannot overflow an int.
   constexpr double kScale = 1 << kShift, kLimit = 1 << 28;
-  const auto fix = [&](double v) { return static_cast<int>(std::lround(std::clamp(v * kScale, -kLimit, kLimit))); };
+  const auto fix = [&](double v) {
+    return static_cast<int>(std::lround(std::clamp(v * kScale, -kLimit, kLimit)));
+  };
   return {fix(p.x), fix(p.y)};
 }
 
@@ -56,8 +60,8 @@ void DrawPolyline(cv::Mat& img, const std::vector<cv::Point2d>& points, const cv
     }
   }
   if (points.size() == 1 && Finite(points[0])) {
-    cv::circle(img, Fixed(points[0]), (thickness + 1) << (kShift - 1), colour, cv::FILLED, cv::LINE_AA,
-               kShift);
+    cv::circle(img, Fixed(points[0]), (thickness + 1) << (kShift - 1), colour, cv::FILLED,
+               cv::LINE_AA, kShift);
   }
 }
 
@@ -81,7 +85,8 @@ TickRange WholeTicks(double lo, double hi) {
   r.lo = std::floor(lo / step + 1e-9) * step;
   r.hi = std::ceil(hi / step - 1e-9) * step;
   r.ticks.step = step;
-  for (long k = std::lround(r.lo / step); k <= std::lround(r.hi / step); ++k) r.ticks.values.push_back(k * step);
+  for (long k = std::lround(r.lo / step); k <= std::lround(r.hi / step); ++k)
+    r.ticks.values.push_back(k * step);
   return r;
 }
 
@@ -108,7 +113,9 @@ constexpr int kLegendPadPx = 8;
 constexpr int kSwatchHalfPx = 12;
 }  // namespace
 
-int LegendHeight(int entries) { return entries * kLegendRowPx + 2 * kLegendPadPx; }
+int LegendHeight(int entries) {
+  return entries * kLegendRowPx + 2 * kLegendPadPx;
+}
 
 namespace {
 
@@ -148,7 +155,8 @@ int LegendHeight(const std::vector<LegendEntry>& entries) {
 int LegendWidth(const std::vector<LegendEntry>& entries) {
   int w = 0;
   for (const auto& e : entries)
-    for (const auto& line : Lines(e.label)) w = std::max(w, TextOffset(e) + TextWidth(line, kLegendScale));
+    for (const auto& line : Lines(e.label))
+      w = std::max(w, TextOffset(e) + TextWidth(line, kLegendScale));
   return w + kLegendPadPx;
 }
 
@@ -156,33 +164,54 @@ void DrawSwatch(cv::Mat& img, cv::Point c, const LegendEntry& e) {
   using S = LegendEntry::Swatch;
   const cv::Point2d l(c.x - kSwatchHalfPx, c.y), r(c.x + kSwatchHalfPx, c.y);
   switch (e.swatch) {
-    case S::kLine: DrawPolyline(img, {l, r}, e.colour, 2, false); break;
-    case S::kThickLine: DrawPolyline(img, {l, r}, e.colour, 3, false); break;
-    case S::kDashedLine: DrawPolyline(img, {l, r}, e.colour, 2, true); break;
+    case S::kLine:
+      DrawPolyline(img, {l, r}, e.colour, 2, false);
+      break;
+    case S::kThickLine:
+      DrawPolyline(img, {l, r}, e.colour, 3, false);
+      break;
+    case S::kDashedLine:
+      DrawPolyline(img, {l, r}, e.colour, 2, true);
+      break;
     case S::kDot:
       cv::ellipse(img, c, {kSwatchHalfPx - 2, 6}, 0, 0, 360, e.colour, 1, cv::LINE_AA);
       cv::circle(img, c, 3, e.colour, cv::FILLED, cv::LINE_AA);
       break;
     case S::kBand:
-      cv::rectangle(img, {c.x - kSwatchHalfPx, c.y - 6}, {c.x + kSwatchHalfPx, c.y + 6}, e.colour, cv::FILLED);
+      cv::rectangle(img, {c.x - kSwatchHalfPx, c.y - 6}, {c.x + kSwatchHalfPx, c.y + 6}, e.colour,
+                    cv::FILLED);
       break;
-    case S::kSquare: cv::rectangle(img, {c.x - 4, c.y - 4}, {c.x + 4, c.y + 4}, e.colour, 1, cv::LINE_AA); break;
-    case S::kStar: cv::drawMarker(img, c, e.colour, cv::MARKER_STAR, 14, 2, cv::LINE_AA); break;
-    case S::kCircle: cv::circle(img, c, 6, e.colour, 2, cv::LINE_AA); break;
+    case S::kSquare:
+      cv::rectangle(img, {c.x - 4, c.y - 4}, {c.x + 4, c.y + 4}, e.colour, 1, cv::LINE_AA);
+      break;
+    case S::kStar:
+      cv::drawMarker(img, c, e.colour, cv::MARKER_STAR, 14, 2, cv::LINE_AA);
+      break;
+    case S::kCircle:
+      cv::circle(img, c, 6, e.colour, 2, cv::LINE_AA);
+      break;
     case S::kPatch:
-      cv::rectangle(img, {c.x - kSwatchHalfPx, c.y - 6}, {c.x + kSwatchHalfPx, c.y + 6}, e.colour, cv::FILLED);
-      cv::rectangle(img, {c.x - kSwatchHalfPx, c.y - 6}, {c.x + kSwatchHalfPx, c.y + 6}, {150, 150, 150}, 1);
+      cv::rectangle(img, {c.x - kSwatchHalfPx, c.y - 6}, {c.x + kSwatchHalfPx, c.y + 6}, e.colour,
+                    cv::FILLED);
+      cv::rectangle(img, {c.x - kSwatchHalfPx, c.y - 6}, {c.x + kSwatchHalfPx, c.y + 6},
+                    {150, 150, 150}, 1);
       break;
-    case S::kNone: break;
-    case S::kPoint: cv::circle(img, c, 2, e.colour, cv::FILLED, cv::LINE_AA); break;
+    case S::kNone:
+      break;
+    case S::kPoint:
+      cv::circle(img, c, 2, e.colour, cv::FILLED, cv::LINE_AA);
+      break;
     case S::kText:
-      cv::putText(img, e.sample, {c.x - kSwatchHalfPx, c.y + 5}, kFont, kLegendScale, kWhite, 3, cv::LINE_AA);
-      cv::putText(img, e.sample, {c.x - kSwatchHalfPx, c.y + 5}, kFont, kLegendScale, e.colour, 1, cv::LINE_AA);
+      cv::putText(img, e.sample, {c.x - kSwatchHalfPx, c.y + 5}, kFont, kLegendScale, kWhite, 3,
+                  cv::LINE_AA);
+      cv::putText(img, e.sample, {c.x - kSwatchHalfPx, c.y + 5}, kFont, kLegendScale, e.colour, 1,
+                  cv::LINE_AA);
       break;
   }
 }
 
-void DrawLegend(cv::Mat& img, cv::Point origin, int width, const std::vector<LegendEntry>& entries) {
+void DrawLegend(cv::Mat& img, cv::Point origin, int width,
+                const std::vector<LegendEntry>& entries) {
   if (entries.empty()) return;
   const cv::Rect box(origin.x, origin.y, width, LegendHeight(entries));
   cv::rectangle(img, box, kWhite, cv::FILLED);

@@ -15,18 +15,18 @@ namespace salsa::harness::figure {
 inline const cv::Scalar kWhite{255, 255, 255};
 inline const cv::Scalar kBlack{0, 0, 0};
 inline const cv::Scalar kText{30, 30, 30};
-inline const cv::Scalar kGridLine{205, 205, 205};  // plot grid, visible over the 2σ band too
-inline const cv::Scalar kTruth{0, 160, 0};              // truth path (green)
-inline const cv::Scalar kEstimate{0, 0, 220};           // SLAM estimate (red)
-inline const cv::Scalar kSmoothed{200, 0, 200};         // smoothed path (magenta)
-inline const cv::Scalar kDeadReckoning{80, 80, 80};     // odometry only (dark grey, dashed)
-inline const cv::Scalar kTruthWall{230, 120, 20};       // truth walls (blue, blended)
-inline const cv::Scalar kLandmark{150, 110, 0};         // landmark dots and 2σ ellipses (teal)
-inline const cv::Scalar kTruthObject{0, 100, 0};        // true object squares (dark green)
-inline const cv::Scalar kLoopClosure{0, 140, 255};      // loop-closure stars (orange)
-inline const cv::Scalar kSigmaBand{215, 215, 255};      // 2σ band fill (light red)
-inline const cv::Scalar kMatchLine{0, 255, 0};          // keypoint match lines (bright green)
-inline const cv::Scalar kKeypoint{0, 220, 255};         // keypoint circles (yellow)
+inline const cv::Scalar kGridLine{205, 205, 205};    // plot grid, visible over the 2σ band too
+inline const cv::Scalar kTruth{0, 160, 0};           // truth path (green)
+inline const cv::Scalar kEstimate{0, 0, 220};        // SLAM estimate (red)
+inline const cv::Scalar kSmoothed{200, 0, 200};      // smoothed path (magenta)
+inline const cv::Scalar kDeadReckoning{80, 80, 80};  // odometry only (dark grey, dashed)
+inline const cv::Scalar kTruthWall{230, 120, 20};    // truth walls (blue, blended)
+inline const cv::Scalar kLandmark{150, 110, 0};      // landmark dots and 2σ ellipses (teal)
+inline const cv::Scalar kTruthObject{0, 100, 0};     // true object squares (dark green)
+inline const cv::Scalar kLoopClosure{0, 140, 255};   // loop-closure stars (orange)
+inline const cv::Scalar kSigmaBand{215, 215, 255};   // 2σ band fill (light red)
+inline const cv::Scalar kMatchLine{0, 255, 0};       // keypoint match lines (bright green)
+inline const cv::Scalar kKeypoint{0, 220, 255};      // keypoint circles (yellow)
 
 inline constexpr int kFont = 0;  // cv::FONT_HERSHEY_SIMPLEX
 inline constexpr int kDashOnPx = 8;
@@ -67,7 +67,20 @@ std::string FormatTick(double value, double step);
 // kPoint: a small filled dot (one point of a point cloud).
 // kText: the swatch is `sample` drawn in `colour` with a white halo (e.g. "L7").
 struct LegendEntry {
-  enum class Swatch { kLine, kDashedLine, kThickLine, kDot, kBand, kSquare, kStar, kCircle, kPatch, kNone, kText, kPoint };
+  enum class Swatch {
+    kLine,
+    kDashedLine,
+    kThickLine,
+    kDot,
+    kBand,
+    kSquare,
+    kStar,
+    kCircle,
+    kPatch,
+    kNone,
+    kText,
+    kPoint
+  };
   LegendEntry() = default;
   LegendEntry(Swatch swatch_, cv::Scalar colour_, std::string label_, std::string sample_ = {})
       : swatch(swatch_), colour(colour_), label(std::move(label_)), sample(std::move(sample_)) {}
@@ -90,7 +103,8 @@ void DrawLegend(cv::Mat& img, cv::Point origin, int width, const std::vector<Leg
 void DrawSwatch(cv::Mat& img, cv::Point centre, const LegendEntry& entry);
 
 // Text in kText with the given scale; `origin` is the baseline's left end.
-void PutText(cv::Mat& img, const std::string& text, cv::Point origin, double scale, int thickness = 1);
+void PutText(cv::Mat& img, const std::string& text, cv::Point origin, double scale,
+             int thickness = 1);
 // The same with a white halo, legible over walls and lines.
 void PutHaloText(cv::Mat& img, const std::string& text, cv::Point origin, double scale);
 

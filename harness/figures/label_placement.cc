@@ -8,7 +8,8 @@ namespace salsa::harness::figure {
 namespace {
 
 // Directions (dx, dy) in image axes, the order they are tried in.
-constexpr int kDirections[8][2] = {{1, 1}, {1, 0}, {1, -1}, {0, -1}, {-1, -1}, {-1, 0}, {-1, 1}, {0, 1}};
+constexpr int kDirections[8][2] = {{1, 1},   {1, 0},  {1, -1}, {0, -1},
+                                   {-1, -1}, {-1, 0}, {-1, 1}, {0, 1}};
 
 // The label's box in direction (dx, dy) at `gap` pixels from the anchor.
 cv::Rect BoxAt(const cv::Point2d& a, const cv::Size& s, int dx, int dy, int gap) {
@@ -25,7 +26,8 @@ long Overlap(const cv::Rect& box, const std::vector<cv::Rect>& used) {
 
 }  // namespace
 
-std::vector<PlacedLabel> PlaceLabels(const std::vector<LabelRequest>& requests, const cv::Rect& bounds,
+std::vector<PlacedLabel> PlaceLabels(const std::vector<LabelRequest>& requests,
+                                     const cv::Rect& bounds,
                                      const std::vector<cv::Rect>& reserved) {
   std::vector<cv::Rect> used = reserved;
   std::vector<PlacedLabel> out;
@@ -33,11 +35,12 @@ std::vector<PlacedLabel> PlaceLabels(const std::vector<LabelRequest>& requests, 
   for (const auto& q : requests) {
     PlacedLabel best;
     long best_cost = std::numeric_limits<long>::max();
-    const bool finite = std::isfinite(q.anchor.x) && std::isfinite(q.anchor.y) && std::abs(q.anchor.x) < 1e7 &&
-                        std::abs(q.anchor.y) < 1e7;
+    const bool finite = std::isfinite(q.anchor.x) && std::isfinite(q.anchor.y) &&
+                        std::abs(q.anchor.x) < 1e7 && std::abs(q.anchor.y) < 1e7;
     for (int ring = 0; finite && ring < kLabelRings && best_cost > 0; ++ring) {
       for (const auto& d : kDirections) {
-        const cv::Rect box = BoxAt(q.anchor, q.size, d[0], d[1], kLabelGapPx + ring * kLabelRingStepPx);
+        const cv::Rect box =
+            BoxAt(q.anchor, q.size, d[0], d[1], kLabelGapPx + ring * kLabelRingStepPx);
         // Outside the bounds costs more than any overlap, so it is the last resort.
         const long outside = box.area() - (box & bounds).area();
         const long cost = Overlap(box, used) + outside * 1000L;

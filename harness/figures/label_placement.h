@@ -18,8 +18,8 @@ struct LabelRequest {
 };
 
 struct PlacedLabel {
-  cv::Rect box;         // where the label goes
-  bool moved = false;   // placed beyond the nearest ring: draw a leader line to the anchor
+  cv::Rect box;        // where the label goes
+  bool moved = false;  // placed beyond the nearest ring: draw a leader line to the anchor
 };
 
 // Offsets are tried in kLabelRings rings, kLabelGapPx + ring · kLabelRingStepPx
@@ -27,7 +27,8 @@ struct PlacedLabel {
 inline constexpr int kLabelRings = 5;
 inline constexpr int kLabelGapPx = 6;
 inline constexpr int kLabelRingStepPx = 14;
-std::vector<PlacedLabel> PlaceLabels(const std::vector<LabelRequest>& requests, const cv::Rect& bounds,
+std::vector<PlacedLabel> PlaceLabels(const std::vector<LabelRequest>& requests,
+                                     const cv::Rect& bounds,
                                      const std::vector<cv::Rect>& reserved = {});
 
 // The point of `box` nearest `anchor` (for the leader line).

@@ -18,10 +18,10 @@ using figure::LegendEntry;
 using Swatch = LegendEntry::Swatch;
 
 constexpr int kTitlePx = 36;
-constexpr int kTopPadPx = 8;           // between the title strip and the map
+constexpr int kTopPadPx = 8;  // between the title strip and the map
 constexpr int kPanelPadPx = 10;
-constexpr double kLabelScale = 0.45;   // landmark labels
-constexpr int kScaleBarBlockPx = 50;   // scale bar and its label, below the legend
+constexpr double kLabelScale = 0.45;      // landmark labels
+constexpr int kScaleBarBlockPx = 50;      // scale bar and its label, below the legend
 constexpr double kTruthWallAlpha = 0.55;  // weight of kTruthWall over the built grid
 constexpr int kTruthOccupiedBelow = 128;  // truth cells darker than this are walls
 
@@ -50,29 +50,43 @@ std::vector<LegendEntry> LegendFor(const MapFigureInput& in) {
     e.push_back({Swatch::kPatch, {205, 205, 205}, "unknown cell (never seen)"});
   }
   if (!in.truth_grid.empty()) {
-    const cv::Scalar over_white = figure::kTruthWall * kTruthWallAlpha + figure::kWhite * (1 - kTruthWallAlpha);
-    e.push_back({Swatch::kPatch, over_white,
-                 in.built_grid.empty() ? "true walls (simulator)"
-                                       : "true walls (simulator); dark cells\nbeside one: a wall built off its place"});
+    const cv::Scalar over_white =
+        figure::kTruthWall * kTruthWallAlpha + figure::kWhite * (1 - kTruthWallAlpha);
+    e.push_back(
+        {Swatch::kPatch, over_white,
+         in.built_grid.empty()
+             ? "true walls (simulator)"
+             : "true walls (simulator); dark cells\nbeside one: a wall built off its place"});
     if (!in.built_grid.empty())
-      e.push_back({Swatch::kPatch, figure::kTruthWall * kTruthWallAlpha, "true wall the robot built in place"});
+      e.push_back({Swatch::kPatch, figure::kTruthWall * kTruthWallAlpha,
+                   "true wall the robot built in place"});
   }
-  if (!in.truth_path.empty()) e.push_back({Swatch::kThickLine, figure::kTruth, "true path (simulator)"});
-  if (!in.estimated_path.empty()) e.push_back({Swatch::kLine, figure::kEstimate, "SLAM estimate (online)"});
-  if (!in.smoothed_path.empty()) e.push_back({Swatch::kLine, figure::kSmoothed, "smoothed estimate (RTS)"});
+  if (!in.truth_path.empty())
+    e.push_back({Swatch::kThickLine, figure::kTruth, "true path (simulator)"});
+  if (!in.estimated_path.empty())
+    e.push_back({Swatch::kLine, figure::kEstimate, "SLAM estimate (online)"});
+  if (!in.smoothed_path.empty())
+    e.push_back({Swatch::kLine, figure::kSmoothed, "smoothed estimate (RTS)"});
   if (!in.dead_reckoning_path.empty())
     e.push_back({Swatch::kDashedLine, figure::kDeadReckoning, "dead reckoning (odometry only)"});
-  if (!in.landmarks.empty()) e.push_back({Swatch::kDot, figure::kLandmark, "landmark estimate, 2-sigma ellipse"});
-  const auto any = [&](auto pred) { return std::any_of(in.landmarks.begin(), in.landmarks.end(), pred); };
+  if (!in.landmarks.empty())
+    e.push_back({Swatch::kDot, figure::kLandmark, "landmark estimate, 2-sigma ellipse"});
+  const auto any = [&](auto pred) {
+    return std::any_of(in.landmarks.begin(), in.landmarks.end(), pred);
+  };
   if (any([](const MapLandmark& l) { return l.truth_position_m.has_value(); }))
     e.push_back({Swatch::kLine, figure::kLandmark, "thin line: landmark to its true object"});
-  if (!in.truth_objects.empty() || any([](const MapLandmark& l) { return l.truth_position_m.has_value(); }))
+  if (!in.truth_objects.empty() ||
+      any([](const MapLandmark& l) { return l.truth_position_m.has_value(); }))
     e.push_back({Swatch::kSquare, figure::kTruthObject, "true object position (simulator)"});
   if (any([](const MapLandmark& l) { return !l.label.empty(); }))
-    e.push_back({Swatch::kText, figure::kText, "landmark 7, detected on the\ntrue object named chart", "L7 chart"});
+    e.push_back({Swatch::kText, figure::kText,
+                 "landmark 7, detected on the\ntrue object named chart", "L7 chart"});
   if (any([](const MapLandmark& l) { return l.label.empty(); }))
-    e.push_back({Swatch::kText, figure::kText, "landmark 7, detected on no true\nobject: a false landmark", "L7"});
-  if (!in.loop_closures.empty()) e.push_back({Swatch::kStar, figure::kLoopClosure, "loop closure (true robot position)"});
+    e.push_back({Swatch::kText, figure::kText,
+                 "landmark 7, detected on no true\nobject: a false landmark", "L7"});
+  if (!in.loop_closures.empty())
+    e.push_back({Swatch::kStar, figure::kLoopClosure, "loop closure (true robot position)"});
   if (!in.truth_path.empty() || !in.estimated_path.empty() || !in.dead_reckoning_path.empty())
     e.push_back({Swatch::kCircle, figure::kBlack, "start, tick: heading"});
   e.push_back({Swatch::kText, figure::kText, "world origin; axes: x, y in metres", "0,0"});
@@ -80,15 +94,19 @@ std::vector<LegendEntry> LegendFor(const MapFigureInput& in) {
 }
 
 int PanelWidth(const MapFigureInput& in, double px_per_m) {
-  return std::max(figure::LegendWidth(LegendFor(in)), static_cast<int>(std::ceil(px_per_m)) + 20) + 2 * kPanelPadPx;
+  return std::max(figure::LegendWidth(LegendFor(in)), static_cast<int>(std::ceil(px_per_m)) + 20) +
+         2 * kPanelPadPx;
 }
 
-figure::MapFrame FrameOf(const MapFigureLayout& L) { return {L.map_rect, L.min_x_m, L.max_y_m, L.px_per_m}; }
+figure::MapFrame FrameOf(const MapFigureLayout& L) {
+  return {L.map_rect, L.min_x_m, L.max_y_m, L.px_per_m};
+}
 
 // Paints the cells of `grid` over the map's pixels by nearest cell: `paint`
 // gets the map pixel and the cell value.
 template <typename Paint>
-void ForEachCell(const MapFigureLayout& L, const cv::Mat& grid, double cell, double ox, double oy, Paint paint) {
+void ForEachCell(const MapFigureLayout& L, const cv::Mat& grid, double cell, double ox, double oy,
+                 Paint paint) {
   if (grid.empty() || !(cell > 0.0)) return;
   assert(grid.type() == CV_8UC1);
   std::vector<int> col_of(L.map_rect.width);
@@ -108,14 +126,17 @@ void ForEachCell(const MapFigureLayout& L, const cv::Mat& grid, double cell, dou
   }
 }
 
-std::vector<cv::Point2d> ToPixels(const MapFigureLayout& L, const std::vector<geometry::Pose2>& path) {
+std::vector<cv::Point2d> ToPixels(const MapFigureLayout& L,
+                                  const std::vector<geometry::Pose2>& path) {
   std::vector<cv::Point2d> px;
   px.reserve(path.size());
   for (const auto& p : path) px.push_back(L.ToPixel(p.translation()));
   return px;
 }
 
-bool Finite(const cv::Point2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+bool Finite(const cv::Point2d& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y);
+}
 
 // The 2σ ellipse: semi-axes of 2 standard deviations along the principal
 // axes, 2·sqrt(λ_i) for the eigenvalues λ_i of the covariance. (In 2-D this
@@ -148,7 +169,8 @@ void DrawStart(cv::Mat& img, const MapFigureLayout& L, const MapFigureInput& in)
   const geometry::Pose2& s = path->front();
   const cv::Point2d c = L.ToPixel(s.translation());
   if (!Finite(c) || !std::isfinite(s.theta_rad)) return;
-  cv::circle(img, figure::Fixed(c), 7 << figure::kShift, figure::kBlack, 2, cv::LINE_AA, figure::kShift);
+  cv::circle(img, figure::Fixed(c), 7 << figure::kShift, figure::kBlack, 2, cv::LINE_AA,
+             figure::kShift);
   const cv::Point2d tip = c + cv::Point2d(std::cos(s.theta_rad), -std::sin(s.theta_rad)) * 16.0;
   figure::DrawPolyline(img, {c, tip}, figure::kBlack, 2, false);
 }
@@ -159,17 +181,20 @@ void DrawScaleBar(cv::Mat& img, cv::Point left, double px_per_m) {
   figure::PutText(img, "1 m", {left.x, left.y - 10}, 0.5);
 }
 
-std::string LabelOf(const MapLandmark& l) { return l.label.empty() ? "L" + std::to_string(l.id) : l.label; }
+std::string LabelOf(const MapLandmark& l) {
+  return l.label.empty() ? "L" + std::to_string(l.id) : l.label;
+}
 
 // The rectangle of a mark centred on `c`, `half` pixels each side.
 cv::Rect MarkRect(const cv::Point2d& c, int half) {
-  return {static_cast<int>(std::lround(c.x)) - half, static_cast<int>(std::lround(c.y)) - half, 2 * half + 1,
-          2 * half + 1};
+  return {static_cast<int>(std::lround(c.x)) - half, static_cast<int>(std::lround(c.y)) - half,
+          2 * half + 1, 2 * half + 1};
 }
 
 }  // namespace
 
-std::vector<figure::PlacedLabel> PlaceLandmarkLabels(const MapFigureInput& in, const MapFigureLayout& L) {
+std::vector<figure::PlacedLabel> PlaceLandmarkLabels(const MapFigureInput& in,
+                                                     const MapFigureLayout& L) {
   std::vector<figure::LabelRequest> requests;
   std::vector<cv::Rect> reserved;
   for (const auto& l : in.landmarks) {
@@ -207,14 +232,17 @@ void DrawLandmarkLabels(cv::Mat& img, const MapFigureLayout& L, const MapFigureI
 
 }  // namespace
 
-cv::Point2d MapFigureLayout::ToPixel(const Eigen::Vector2d& p) const { return FrameOf(*this).ToPixel(p); }
+cv::Point2d MapFigureLayout::ToPixel(const Eigen::Vector2d& p) const {
+  return FrameOf(*this).ToPixel(p);
+}
 
 MapFigureLayout LayoutMapFigure(const MapFigureInput& in) {
   assert(in.px_per_m >= 1);
   Extent e;
   e.AddGrid(in.built_grid, in.cell_m, in.origin_x_m, in.origin_y_m);
   e.AddGrid(in.truth_grid, in.truth_cell_m, in.truth_origin_x_m, in.truth_origin_y_m);
-  for (const auto* path : {&in.truth_path, &in.estimated_path, &in.dead_reckoning_path, &in.smoothed_path})
+  for (const auto* path :
+       {&in.truth_path, &in.estimated_path, &in.dead_reckoning_path, &in.smoothed_path})
     for (const auto& p : *path) e.Add(p.x_m, p.y_m);
   for (const auto& l : in.landmarks) {
     e.Add(l.position_m);
@@ -253,7 +281,8 @@ cv::Mat DrawMapFigure(const MapFigureInput& in) {
                 if (v >= kTruthOccupiedBelow) return;
                 cv::Vec3b& px = map.at<cv::Vec3b>(i, j);
                 for (int k = 0; k < 3; ++k)
-                  px[k] = cv::saturate_cast<uchar>(kTruthWallAlpha * wall[k] + (1 - kTruthWallAlpha) * px[k]);
+                  px[k] = cv::saturate_cast<uchar>(kTruthWallAlpha * wall[k] +
+                                                   (1 - kTruthWallAlpha) * px[k]);
               });
   figure::DrawAxisGridLines(img, FrameOf(L));
   cv::rectangle(img, L.map_rect, {170, 170, 170}, 1);
@@ -277,12 +306,13 @@ cv::Mat DrawMapFigure(const MapFigureInput& in) {
       const cv::Point2d t = L.ToPixel(*l.truth_position_m);
       figure::DrawPolyline(img, {c, t}, figure::kLandmark, 1, false);
       if (Finite(t))
-        cv::rectangle(img, figure::Fixed(t - cv::Point2d(5, 5)), figure::Fixed(t + cv::Point2d(5, 5)),
-                      figure::kTruthObject, 1, cv::LINE_AA, figure::kShift);
+        cv::rectangle(img, figure::Fixed(t - cv::Point2d(5, 5)),
+                      figure::Fixed(t + cv::Point2d(5, 5)), figure::kTruthObject, 1, cv::LINE_AA,
+                      figure::kShift);
     }
     DrawCovarianceEllipse(img, L, l.position_m, l.covariance);
-    cv::circle(img, figure::Fixed(c), 4 << figure::kShift, figure::kLandmark, cv::FILLED, cv::LINE_AA,
-               figure::kShift);
+    cv::circle(img, figure::Fixed(c), 4 << figure::kShift, figure::kLandmark, cv::FILLED,
+               cv::LINE_AA, figure::kShift);
   }
   for (const auto& p : in.loop_closures) {
     const cv::Point2d c = L.ToPixel(p);
@@ -295,25 +325,29 @@ cv::Mat DrawMapFigure(const MapFigureInput& in) {
   DrawLandmarkLabels(img, L, in);
   // The axis margins (left of and below the map) cleared of what spilled over, then the axes.
   const int map_bottom = L.map_rect.y + L.map_rect.height;
-  cv::rectangle(img, {0, L.map_rect.y, L.map_rect.x, img.rows - L.map_rect.y}, figure::kWhite, cv::FILLED);
-  cv::rectangle(img, {0, map_bottom, L.map_rect.x + L.map_rect.width, img.rows - map_bottom}, figure::kWhite,
+  cv::rectangle(img, {0, L.map_rect.y, L.map_rect.x, img.rows - L.map_rect.y}, figure::kWhite,
                 cv::FILLED);
+  cv::rectangle(img, {0, map_bottom, L.map_rect.x + L.map_rect.width, img.rows - map_bottom},
+                figure::kWhite, cv::FILLED);
   figure::DrawMapAxes(img, FrameOf(L));
 
   // Title strip, legend panel and scale bar (drawn last: never covered).
   cv::rectangle(img, {0, 0, img.cols, kTitlePx + kTopPadPx}, figure::kWhite, cv::FILLED);
   double scale = 0.6;
   int baseline = 0;
-  while (scale > 0.3 && cv::getTextSize(in.title, figure::kFont, scale, 1, &baseline).width > img.cols - 16)
+  while (scale > 0.3 &&
+         cv::getTextSize(in.title, figure::kFont, scale, 1, &baseline).width > img.cols - 16)
     scale -= 0.05;
   figure::PutText(img, in.title, {8, 24}, scale);
   const int panel_x = L.map_rect.x + L.map_rect.width + 1;
-  cv::rectangle(img, {panel_x, L.map_rect.y, img.cols - panel_x, img.rows - L.map_rect.y}, figure::kWhite, cv::FILLED);
+  cv::rectangle(img, {panel_x, L.map_rect.y, img.cols - panel_x, img.rows - L.map_rect.y},
+                figure::kWhite, cv::FILLED);
   const std::vector<LegendEntry> legend = LegendFor(in);
   const cv::Point legend_at(panel_x + kPanelPadPx - 1, L.map_rect.y);
   figure::DrawLegend(img, legend_at, img.cols - legend_at.x - kPanelPadPx, legend);
-  DrawScaleBar(img, {legend_at.x + 10, L.map_rect.y + figure::LegendHeight(legend) + kScaleBarBlockPx - 12},
-               L.px_per_m);
+  DrawScaleBar(
+      img, {legend_at.x + 10, L.map_rect.y + figure::LegendHeight(legend) + kScaleBarBlockPx - 12},
+      L.px_per_m);
   return img;
 }
 

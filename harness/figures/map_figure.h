@@ -19,9 +19,9 @@ namespace salsa::harness {
 
 struct MapLandmark {
   int id = -1;
-  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();          // world frame
-  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();          // of position_m, m^2
-  std::optional<Eigen::Vector2d> truth_position_m;               // the object it stands for
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  // world frame
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();  // of position_m, m^2
+  std::optional<Eigen::Vector2d> truth_position_m;       // the object it stands for
   // Drawn beside it: "L<id> <name>" names the true object it stands for; empty:
   // "L<id>", a landmark that stands for no true object (a false landmark).
   std::string label;
@@ -65,8 +65,8 @@ inline constexpr double kMapMarginM = 0.5;
 inline constexpr int kMaxMapSidePx = 4000;
 struct MapFigureLayout {
   cv::Size image_size;
-  cv::Rect map_rect;            // the map's pixels in the image
-  double px_per_m = 0.0;        // the scale used
+  cv::Rect map_rect;      // the map's pixels in the image
+  double px_per_m = 0.0;  // the scale used
   double min_x_m = 0.0, max_x_m = 0.0, min_y_m = 0.0, max_y_m = 0.0;  // world extent shown
 
   // Image pixel coordinates (x right, y down; pixel centres at integers) of a
@@ -79,7 +79,8 @@ MapFigureLayout LayoutMapFigure(const MapFigureInput& input);
 // (figure::PlaceLabels) inside the map, clear of the labels before it, of every
 // landmark dot and true-object square and of the origin marker; `moved` ones
 // get a thin leader line to their landmark.
-std::vector<figure::PlacedLabel> PlaceLandmarkLabels(const MapFigureInput& input, const MapFigureLayout& layout);
+std::vector<figure::PlacedLabel> PlaceLandmarkLabels(const MapFigureInput& input,
+                                                     const MapFigureLayout& layout);
 
 // The figure, CV_8UC3 BGR, of LayoutMapFigure(input).image_size. Draws only
 // what the input holds (an all-empty input gives a blank map with title strip,

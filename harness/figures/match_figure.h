@@ -18,7 +18,8 @@ namespace salsa::harness {
 // no second and the match is kept). Then each row of b keeps at most one
 // match: the a row nearest to it (ties: the lowest i). Returns (i, j) pairs
 // in ascending i; empty when a or b is empty.
-std::vector<std::pair<int, int>> MatchDescriptors(const cv::Mat& a, const cv::Mat& b, double ratio = 0.8);
+std::vector<std::pair<int, int>> MatchDescriptors(const cv::Mat& a, const cv::Mat& b,
+                                                  double ratio = 0.8);
 
 // The figure, CV_8UC3 BGR: first image at the left, second to its right (top
 // aligned, grey or BGRA converted to BGR), a caption strip at the bottom.

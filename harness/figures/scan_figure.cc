@@ -25,7 +25,9 @@ std::vector<LegendEntry> Legend() {
           {Swatch::kNone, figure::kBlack, "axes: world x, y in metres"}};
 }
 
-bool Finite(const cv::Point2d& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) < 1e6 && std::abs(p.y) < 1e6; }
+bool Finite(const cv::Point2d& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) < 1e6 && std::abs(p.y) < 1e6;
+}
 
 }  // namespace
 
@@ -68,17 +70,20 @@ cv::Mat DrawScanFigure(const ScanFigureInput& in) {
   cv::rectangle(img, f.rect, {170, 170, 170}, 1);
   const auto dot = [&](const Eigen::Vector2d& p, const cv::Scalar& colour) {
     const cv::Point2d c = f.ToPixel(p);
-    if (Finite(c)) cv::circle(img, figure::Fixed(c), 1 << figure::kShift, colour, cv::FILLED, cv::LINE_AA, figure::kShift);
+    if (Finite(c))
+      cv::circle(img, figure::Fixed(c), 1 << figure::kShift, colour, cv::FILLED, cv::LINE_AA,
+                 figure::kShift);
   };
   for (const auto& p : in.exact_returns_m) dot(p, kScanExact);
   for (const auto& p : in.noisy_returns_m) dot(p, kScanNoisy);
   const cv::Point2d c = f.ToPixel(in.robot.translation());
   if (Finite(c) && std::isfinite(in.robot.theta_rad)) {
     const double r_px = std::max(6.0, 0.2 * f.px_per_m);
-    cv::circle(img, figure::Fixed(c), static_cast<int>(std::lround(r_px)) << figure::kShift, kScanRobot, 2, cv::LINE_AA,
-               figure::kShift);
-    const Eigen::Vector2d tip = in.robot.translation() + 0.4 * Eigen::Vector2d(std::cos(in.robot.theta_rad),
-                                                                               std::sin(in.robot.theta_rad));
+    cv::circle(img, figure::Fixed(c), static_cast<int>(std::lround(r_px)) << figure::kShift,
+               kScanRobot, 2, cv::LINE_AA, figure::kShift);
+    const Eigen::Vector2d tip =
+        in.robot.translation() +
+        0.4 * Eigen::Vector2d(std::cos(in.robot.theta_rad), std::sin(in.robot.theta_rad));
     figure::DrawPolyline(img, {c, f.ToPixel(tip)}, kScanRobot, 2, false);
   }
   figure::DrawOriginMarker(img, f);
@@ -86,7 +91,9 @@ cv::Mat DrawScanFigure(const ScanFigureInput& in) {
 
   double scale = 0.6;
   int baseline = 0;
-  while (scale > 0.3 && cv::getTextSize(in.title, figure::kFont, scale, 1, &baseline).width > img.cols - 16) scale -= 0.05;
+  while (scale > 0.3 &&
+         cv::getTextSize(in.title, figure::kFont, scale, 1, &baseline).width > img.cols - 16)
+    scale -= 0.05;
   figure::PutText(img, in.title, {8, 24}, scale);
   const int panel_x = f.rect.x + f.rect.width + kPanelPadPx;
   figure::DrawLegend(img, {panel_x, f.rect.y}, img.cols - panel_x - kPanelPadPx, Legend());

@@ -14,9 +14,9 @@
 
 namespace salsa::harness {
 
-inline const cv::Scalar kScanNoisy{0, 0, 255};    // noisy returns (red)
-inline const cv::Scalar kScanExact{0, 160, 0};    // exact returns (green)
-inline const cv::Scalar kScanRobot{255, 80, 0};   // the robot (blue)
+inline const cv::Scalar kScanNoisy{0, 0, 255};   // noisy returns (red)
+inline const cv::Scalar kScanExact{0, 160, 0};   // exact returns (green)
+inline const cv::Scalar kScanRobot{255, 80, 0};  // the robot (blue)
 
 struct ScanFigureInput {
   // CV_8U in the map_server convention (occupied 0, free 254), grid layout:
@@ -25,9 +25,9 @@ struct ScanFigureInput {
   cv::Mat grid;
   double cell_m = 0.1;
   double origin_x_m = 0.0, origin_y_m = 0.0;
-  geometry::Pose2 robot;                             // world frame
-  std::vector<Eigen::Vector2d> noisy_returns_m;      // world (x, y) of each noisy return
-  std::vector<Eigen::Vector2d> exact_returns_m;      // world (x, y) of each exact return
+  geometry::Pose2 robot;                         // world frame
+  std::vector<Eigen::Vector2d> noisy_returns_m;  // world (x, y) of each noisy return
+  std::vector<Eigen::Vector2d> exact_returns_m;  // world (x, y) of each exact return
   std::string title;
   double px_per_m = 40.0;  // > 0
 };

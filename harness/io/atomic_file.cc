@@ -62,7 +62,8 @@ void WriteImageAtomically(const fs::path& path, const cv::Mat& image,
     throw std::runtime_error("cannot write " + path.string() + ": " + e.err);
   }
   if (!ok) throw std::runtime_error("cannot write " + path.string() + ": image encoding failed");
-  WriteFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  WriteFileAtomically(path,
+                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace salsa::harness

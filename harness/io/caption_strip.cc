@@ -24,12 +24,15 @@ int CaptionTextWidth(const std::string& text, double scale) {
   return cv::getTextSize(text, kFont, scale, 1, &baseline).width;
 }
 
-void PutCaptionText(cv::Mat& img, const std::string& text, cv::Point origin, double scale, const cv::Scalar& colour) {
+void PutCaptionText(cv::Mat& img, const std::string& text, cv::Point origin, double scale,
+                    const cv::Scalar& colour) {
   cv::putText(img, text, origin, kFont, scale, cv::Scalar::all(255), 3, cv::LINE_AA);
   cv::putText(img, text, origin, kFont, scale, colour, 1, cv::LINE_AA);
 }
 
-int CaptionStripHeight(int lines) { return kTitleRowPx + kLineRowPx * lines + 6; }
+int CaptionStripHeight(int lines) {
+  return kTitleRowPx + kLineRowPx * lines + 6;
+}
 
 int CaptionStripWidth(const std::string& title, const std::vector<std::string>& lines) {
   int w = CaptionTextWidth(title, kTitleScale);

@@ -48,7 +48,8 @@ std::string WithUnit(const std::string& caption, const std::string& unit) {
 
 cv::Vec3b ScaleColour(const ColourScale& s, double value) {
   const int level = static_cast<int>(std::lround(Unit(s, value) * 255.0));
-  if (s.colormap < 0) return {static_cast<uchar>(level), static_cast<uchar>(level), static_cast<uchar>(level)};
+  if (s.colormap < 0)
+    return {static_cast<uchar>(level), static_cast<uchar>(level), static_cast<uchar>(level)};
   cv::Mat grey(1, 1, CV_8U, cv::Scalar(level)), colour;
   cv::applyColorMap(grey, colour, s.colormap);
   return colour.at<cv::Vec3b>(0, 0);
@@ -69,7 +70,9 @@ cv::Mat HorizontalColourBar(const ColourScale& s, int width, const std::string& 
   for (int x = x0; x <= x1; ++x) {
     const double v = s.lo + (s.hi - s.lo) * (x - x0) / std::max(1, x1 - x0);
     cv::line(img, {x, y0}, {x, y0 + kBarThickPx - 1}, cv::Scalar(ScaleColour(s, v)), 1);
-    if (s.hue_band) cv::line(img, {x, y0 + kBarThickPx}, {x, y0 + kBarThickPx + kHueBandPx - 1}, cv::Scalar(HueColour(v)), 1);
+    if (s.hue_band)
+      cv::line(img, {x, y0 + kBarThickPx}, {x, y0 + kBarThickPx + kHueBandPx - 1},
+               cv::Scalar(HueColour(v)), 1);
   }
   const int bar_bottom = y0 + kBarThickPx + (s.hue_band ? kHueBandPx : 0);
   cv::rectangle(img, {x0 - 1, y0 - 1}, {x1 + 1, bar_bottom}, cv::Scalar(120, 120, 120), 1);
@@ -84,13 +87,15 @@ cv::Mat HorizontalColourBar(const ColourScale& s, int width, const std::string& 
   return img;
 }
 
-cv::Mat VerticalColourBar(const ColourScale& s, int height, const std::vector<std::string>& caption) {
+cv::Mat VerticalColourBar(const ColourScale& s, int height,
+                          const std::vector<std::string>& caption) {
   const int caption_h = 18 * static_cast<int>(caption.size()) + 6;
   height = std::max(height, caption_h + 80);
   cv::Mat img(height, kVerticalBarPanelPx, CV_8UC3, cv::Scalar::all(255));
   for (size_t i = 0; i < caption.size(); ++i)
     PutCaptionText(img, caption[i], {kPadPx, 16 + 18 * static_cast<int>(i)}, kLabelScale);
-  const int x0 = kPadPx + 2, x1 = x0 + kBarThickPx + 4, y_top = caption_h + 8, y_bottom = height - 12;
+  const int x0 = kPadPx + 2, x1 = x0 + kBarThickPx + 4, y_top = caption_h + 8,
+            y_bottom = height - 12;
   for (int y = y_top; y <= y_bottom; ++y) {
     const double v = s.hi - (s.hi - s.lo) * (y - y_top) / std::max(1, y_bottom - y_top);
     cv::line(img, {x0, y}, {x1, y}, cv::Scalar(ScaleColour(s, v)), 1);
@@ -99,7 +104,8 @@ cv::Mat VerticalColourBar(const ColourScale& s, int height, const std::vector<st
   for (double t : TicksOf(s)) {
     const int y = y_bottom - static_cast<int>(std::lround(Unit(s, t) * (y_bottom - y_top)));
     cv::line(img, {x1 + 1, y}, {x1 + 5, y}, kCaptionInk, 1);
-    PutCaptionText(img, ScaleTickLabel(s, t) + (s.unit.empty() ? "" : " " + s.unit), {x1 + 8, y + 5}, kLabelScale);
+    PutCaptionText(img, ScaleTickLabel(s, t) + (s.unit.empty() ? "" : " " + s.unit),
+                   {x1 + 8, y + 5}, kLabelScale);
   }
   return img;
 }

@@ -16,7 +16,7 @@ struct ColourScale {
   std::string unit;           // appended to the caption, e.g. "m", "deg"; may be empty
   int colormap = -1;          // cv::COLORMAP_* applied to (v - lo) / (hi - lo) · 255; -1: grey
   std::vector<double> ticks;  // the values labelled; empty: lo, the middle and hi
-  bool hue_band = false;      // a band of the hues themselves (value = hue in degrees) under the bar
+  bool hue_band = false;  // a band of the hues themselves (value = hue in degrees) under the bar
 };
 
 // The BGR colour of `value` on the scale (clamped to [lo, hi]).
@@ -36,6 +36,7 @@ cv::Mat HorizontalColourBar(const ColourScale& scale, int width, const std::stri
 // A white panel `height` tall: the caption lines at the top, then the bar from hi
 // (top) to lo (bottom) with tick labels right of it. kVerticalBarPanelPx wide.
 inline constexpr int kVerticalBarPanelPx = 120;
-cv::Mat VerticalColourBar(const ColourScale& scale, int height, const std::vector<std::string>& caption);
+cv::Mat VerticalColourBar(const ColourScale& scale, int height,
+                          const std::vector<std::string>& caption);
 
 }  // namespace salsa::harness

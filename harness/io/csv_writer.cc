@@ -5,7 +5,9 @@
 namespace salsa::harness {
 namespace {
 
-std::string N(double v) { return FormatNumberExact(v); }
+std::string N(double v) {
+  return FormatNumberExact(v);
+}
 
 }  // namespace
 
@@ -36,8 +38,8 @@ std::string FormatObservationsCsv(const std::vector<ObservationRow>& rows) {
     out += N(r.t_s) + "," + std::to_string(r.frame) + "," + N(r.range_m) + "," + N(r.bearing_rad) +
            "," + N(r.var_range_m2) + "," + N(r.cov_range_bearing) + "," + N(r.var_bearing_rad2) +
            "," + std::to_string(r.landmark_id) + "," + CsvField(r.truth_object) + "," +
-           CsvField(r.decision) + "," + N(r.mahalanobis_sq) + "," + std::to_string(r.descriptor_matches) +
-           "\n";
+           CsvField(r.decision) + "," + N(r.mahalanobis_sq) + "," +
+           std::to_string(r.descriptor_matches) + "\n";
   }
   return out;
 }

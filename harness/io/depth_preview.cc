@@ -19,7 +19,9 @@ ColourScale DepthScale() {
   return s;
 }
 
-bool HasDepth(float d) { return std::isfinite(d) && d > 0.0f; }
+bool HasDepth(float d) {
+  return std::isfinite(d) && d > 0.0f;
+}
 
 }  // namespace
 
@@ -38,7 +40,9 @@ cv::Mat DrawDepthPreview(const cv::Mat& depth_m) {
     uchar* v = valid.ptr<uchar>(r);
     for (int c = 0; c < depth_m.cols; ++c) {
       v[c] = HasDepth(in[c]) ? 255 : 0;
-      l[c] = v[c] ? static_cast<uchar>(std::lround(std::clamp(in[c] / kDepthPreviewMaxM, 0.0, 1.0) * 255.0)) : 0;
+      l[c] = v[c] ? static_cast<uchar>(
+                        std::lround(std::clamp(in[c] / kDepthPreviewMaxM, 0.0, 1.0) * 255.0))
+                  : 0;
     }
   }
   cv::Mat coloured = cv::Mat::zeros(depth_m.size(), CV_8UC3);
@@ -49,7 +53,8 @@ cv::Mat DrawDepthPreview(const cv::Mat& depth_m) {
   }
   const int height = std::max(depth_m.rows, kMinDepthPreviewHeightPx);
   constexpr int kNoDepthRowPx = 30;
-  const cv::Mat bar = VerticalColourBar(scale, height - kNoDepthRowPx, {"depth (m)", "TURBO, 0-10 m", "> 10 m: as 10 m"});
+  const cv::Mat bar = VerticalColourBar(scale, height - kNoDepthRowPx,
+                                        {"depth (m)", "TURBO, 0-10 m", "> 10 m: as 10 m"});
   cv::Mat out(height, depth_m.cols + bar.cols, CV_8UC3, cv::Scalar::all(255));
   if (!depth_m.empty()) coloured.copyTo(out(cv::Rect(0, 0, depth_m.cols, depth_m.rows)));
   bar.copyTo(out(cv::Rect(depth_m.cols, 0, bar.cols, bar.rows)));

@@ -26,7 +26,6 @@ using saliency::DetectionResult;
 
 const cv::Scalar kGreen(60, 220, 60), kYellow(0, 220, 255), kCyan(255, 220, 0);
 
-
 // A [0, 1] CV_32F map as grey 0–255.
 cv::Mat Grey(const cv::Mat& map01) {
   cv::Mat out;
@@ -105,11 +104,16 @@ std::string FeaturesJson(const cv::Mat& bgr, const DetectionResult& r) {
                  {"num_candidates", r.num_candidates},
                  {"num_selected", r.num_selected}};
   const auto& t = r.timings;
-  j["timings_ms"] = {{"sift", t.sift_ms},           {"clusters", t.clusters_ms},
-                     {"contours", t.contours_ms},   {"components", t.components_ms},
-                     {"hsv", t.hsv_ms},             {"uniformity", t.uniformity_ms},
-                     {"entropy", t.entropy_ms},     {"saliency", t.saliency_ms},
-                     {"selection", t.selection_ms}, {"total", t.total_ms}};
+  j["timings_ms"] = {{"sift", t.sift_ms},
+                     {"clusters", t.clusters_ms},
+                     {"contours", t.contours_ms},
+                     {"components", t.components_ms},
+                     {"hsv", t.hsv_ms},
+                     {"uniformity", t.uniformity_ms},
+                     {"entropy", t.entropy_ms},
+                     {"saliency", t.saliency_ms},
+                     {"selection", t.selection_ms},
+                     {"total", t.total_ms}};
   j["features"] = nlohmann::json::array();
   for (const auto& f : r.features) {
     nlohmann::json contour = nlohmann::json::array();
@@ -142,7 +146,8 @@ cv::Mat AsBgr(const cv::Mat& image) {
   } else if (image.type() == CV_8UC4) {
     cv::cvtColor(image, out, cv::COLOR_BGRA2BGR);
   } else {
-    throw std::invalid_argument("WriteDetectOutputs: the image must be CV_8UC1, CV_8UC3 or CV_8UC4");
+    throw std::invalid_argument(
+        "WriteDetectOutputs: the image must be CV_8UC1, CV_8UC3 or CV_8UC4");
   }
   return out;
 }
@@ -150,31 +155,31 @@ cv::Mat AsBgr(const cv::Mat& image) {
 }  // namespace
 
 const std::vector<std::string>& DetectOutputNames() {
-  static const std::vector<std::string> names = {
-      "fig02_candidates.png",
-      "fig03_hsv_h.png",
-      "fig03_hsv_s.png",
-      "fig03_hsv_v.png",
-      "fig05_uniformity_feature_hue.png",
-      "fig06a_uniformity_feature_sat.png",
-      "fig06b_uniformity_feature_val.png",
-      "fig08_uniformity_background_hue.png",
-      "fig09a_uniformity_background_sat.png",
-      "fig09b_uniformity_background_val.png",
-      "fig10_uniformity_combined.png",
-      "fig12_entropy_h.png",
-      "fig12_entropy_s.png",
-      "fig12_entropy_v.png",
-      "fig13_entropy_combined.png",
-      "fig14_saliency.png",
-      "fig15_selected.png",
-      "fig16_panel.png",
-      "features.json"};
+  static const std::vector<std::string> names = {"fig02_candidates.png",
+                                                 "fig03_hsv_h.png",
+                                                 "fig03_hsv_s.png",
+                                                 "fig03_hsv_v.png",
+                                                 "fig05_uniformity_feature_hue.png",
+                                                 "fig06a_uniformity_feature_sat.png",
+                                                 "fig06b_uniformity_feature_val.png",
+                                                 "fig08_uniformity_background_hue.png",
+                                                 "fig09a_uniformity_background_sat.png",
+                                                 "fig09b_uniformity_background_val.png",
+                                                 "fig10_uniformity_combined.png",
+                                                 "fig12_entropy_h.png",
+                                                 "fig12_entropy_s.png",
+                                                 "fig12_entropy_v.png",
+                                                 "fig13_entropy_combined.png",
+                                                 "fig14_saliency.png",
+                                                 "fig15_selected.png",
+                                                 "fig16_panel.png",
+                                                 "features.json"};
   return names;
 }
 
-void WriteDetectOutputs(const cv::Mat& image, const DetectionResult& result, const DetectionDebug& debug,
-                        const saliency::DetectorOptions& options, const fs::path& out_dir,
+void WriteDetectOutputs(const cv::Mat& image, const DetectionResult& result,
+                        const DetectionDebug& debug, const saliency::DetectorOptions& options,
+                        const fs::path& out_dir,
                         const std::function<void(const fs::path&)>& before_each) {
   if (debug.saliency.empty() || debug.candidates.feature_mask.empty()) {
     throw std::invalid_argument(
@@ -188,14 +193,16 @@ void WriteDetectOutputs(const cv::Mat& image, const DetectionResult& result, con
   fs::create_directories(out_dir, ec);
   if (ec || !fs::is_directory(out_dir)) {
     throw EnvironmentError(out_dir.string() + ": cannot create the output folder (" +
-                           (ec ? ec.message() : std::string("a file of that name is in the way")) + ")");
+                           (ec ? ec.message() : std::string("a file of that name is in the way")) +
+                           ")");
   }
   // Each picture is drawn only when its turn comes (before_each may stop the command).
   const auto write = [&](const std::string& name, const std::function<cv::Mat()>& draw) {
     if (before_each) before_each(out_dir / name);
     WriteImageAtomically(out_dir / name, draw());
   };
-  const auto stage = [&](const std::string& name, const cv::Mat& picture, const StageCaption& caption) {
+  const auto stage = [&](const std::string& name, const cv::Mat& picture,
+                         const StageCaption& caption) {
     write(name, [&] { return StageFigure(picture, caption); });
   };
   write("fig02_candidates.png", [&] { return CandidatesPanel(bgr, debug.candidates); });
@@ -203,13 +210,20 @@ void WriteDetectOutputs(const cv::Mat& image, const DetectionResult& result, con
   stage("fig03_hsv_h.png", HueImage(debug), HsvCaption(0, o));
   stage("fig03_hsv_s.png", debug.sat, HsvCaption(1, o));
   stage("fig03_hsv_v.png", debug.val, HsvCaption(2, o));
-  stage("fig05_uniformity_feature_hue.png", Grey(debug.uniformity_feature[0]), UniformityCaption(true, 0, o));
-  stage("fig06a_uniformity_feature_sat.png", Grey(debug.uniformity_feature[1]), UniformityCaption(true, 1, o));
-  stage("fig06b_uniformity_feature_val.png", Grey(debug.uniformity_feature[2]), UniformityCaption(true, 2, o));
-  stage("fig08_uniformity_background_hue.png", Grey(debug.uniformity_background[0]), UniformityCaption(false, 0, o));
-  stage("fig09a_uniformity_background_sat.png", Grey(debug.uniformity_background[1]), UniformityCaption(false, 1, o));
-  stage("fig09b_uniformity_background_val.png", Grey(debug.uniformity_background[2]), UniformityCaption(false, 2, o));
-  stage("fig10_uniformity_combined.png", Grey(debug.uniformity_combined), CombinedUniformityCaption());
+  stage("fig05_uniformity_feature_hue.png", Grey(debug.uniformity_feature[0]),
+        UniformityCaption(true, 0, o));
+  stage("fig06a_uniformity_feature_sat.png", Grey(debug.uniformity_feature[1]),
+        UniformityCaption(true, 1, o));
+  stage("fig06b_uniformity_feature_val.png", Grey(debug.uniformity_feature[2]),
+        UniformityCaption(true, 2, o));
+  stage("fig08_uniformity_background_hue.png", Grey(debug.uniformity_background[0]),
+        UniformityCaption(false, 0, o));
+  stage("fig09a_uniformity_background_sat.png", Grey(debug.uniformity_background[1]),
+        UniformityCaption(false, 1, o));
+  stage("fig09b_uniformity_background_val.png", Grey(debug.uniformity_background[2]),
+        UniformityCaption(false, 2, o));
+  stage("fig10_uniformity_combined.png", Grey(debug.uniformity_combined),
+        CombinedUniformityCaption());
   for (int ch = 0; ch < 3; ++ch) {
     stage(std::string("fig12_entropy_") + "hsv"[ch] + ".png", Grey(debug.entropy[ch]),
           EntropyCaption(ch, o, bgr.cols));
@@ -218,7 +232,8 @@ void WriteDetectOutputs(const cv::Mat& image, const DetectionResult& result, con
   stage("fig14_saliency.png", Grey(debug.saliency), SaliencyCaption());
   write("fig15_selected.png", [&] { return DrawSelectionFigure(result, debug.saliency, options); });
   write("fig16_panel.png", [&] {
-    cv::Mat camera = bgr.clone(), sal = Bgr(Grey(debug.saliency)), found = FeaturesImage(bgr, result);
+    cv::Mat camera = bgr.clone(), sal = Bgr(Grey(debug.saliency)),
+            found = FeaturesImage(bgr, result);
     Label(camera, "camera");
     Label(sal, "saliency");
     Label(found, "detected: " + std::to_string(result.num_selected));

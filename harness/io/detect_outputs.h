@@ -49,7 +49,8 @@ namespace salsa::harness {
 // image's size, EnvironmentError (harness/errors.h) naming the folder or file
 // when creating or writing it fails.
 void WriteDetectOutputs(const cv::Mat& bgr, const saliency::DetectionResult& result,
-                        const saliency::DetectionDebug& debug, const saliency::DetectorOptions& options,
+                        const saliency::DetectionDebug& debug,
+                        const saliency::DetectorOptions& options,
                         const std::filesystem::path& out_dir,
                         const std::function<void(const std::filesystem::path&)>& before_each = {});
 

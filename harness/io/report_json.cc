@@ -21,13 +21,17 @@ ordered_json Number(double v, int digits) {
 }  // namespace
 
 std::vector<std::pair<std::string, double>> TimingScalars(const ReportTiming& t) {
-  return {{"wall_s", t.wall_s}, {"simulated_s", t.simulated_s}, {"real_time_factor", t.real_time_factor}};
+  return {{"wall_s", t.wall_s},
+          {"simulated_s", t.simulated_s},
+          {"real_time_factor", t.real_time_factor}};
 }
 
 ordered_json ReportToJson(const Report& report, const ReportJsonOptions& o) {
   assert(o.significant_digits >= 1 && o.significant_digits <= 17);
   const int d = o.significant_digits;
-  const auto keep = [&](const std::string& metric) { return o.include_timing || !metric.starts_with("timing."); };
+  const auto keep = [&](const std::string& metric) {
+    return o.include_timing || !metric.starts_with("timing.");
+  };
 
   ordered_json j;
   j["scenario"] = report.scenario;

@@ -29,7 +29,7 @@ struct ReportTiming {
   double simulated_s = 0.0;                // simulated time covered
   double real_time_factor = 0.0;           // simulated_s / wall_s
   std::map<std::string, double> stage_ms;  // per stage: render, detect, stereo, ekf, grid
-  int threads = 0;                         // the pipeline's threads (run --threads); 0: not recorded
+  int threads = 0;  // the pipeline's threads (run --threads); 0: not recorded
 };
 
 // The scalars of `timing` by key, in report.json's order: wall_s, simulated_s,

@@ -9,7 +9,8 @@ namespace salsa::harness {
 
 std::string FormatRosPgm(const cv::Mat& image) {
   assert(image.type() == CV_8UC1);
-  std::string out = "P5\n" + std::to_string(image.cols) + " " + std::to_string(image.rows) + "\n255\n";
+  std::string out =
+      "P5\n" + std::to_string(image.cols) + " " + std::to_string(image.rows) + "\n255\n";
   out.reserve(out.size() + image.total());
   for (int r = image.rows - 1; r >= 0; --r) {
     const uchar* row = image.ptr<uchar>(r);
@@ -20,7 +21,7 @@ std::string FormatRosPgm(const cv::Mat& image) {
 
 std::string FormatRosMapYaml(const std::string& image_file, const RosMapGeometry& g) {
   assert(g.resolution_m > 0.0);
-  return "image: " + image_file + "\n" +                       //
+  return "image: " + image_file + "\n" +                         //
          "resolution: " + FormatNumber(g.resolution_m) + "\n" +  //
          "origin: [" + FormatNumber(g.origin_x_m) + ", " + FormatNumber(g.origin_y_m) + ", 0.0]\n" +
          "negate: 0\n"

@@ -35,8 +35,8 @@ std::string CandidateLabel(const saliency::ScoredCandidate& c) {
   return buf;
 }
 
-std::vector<cv::Rect> PlaceCandidateLabels(const std::vector<cv::Rect>& boxes, const std::vector<cv::Size>& sizes,
-                                           cv::Size image) {
+std::vector<cv::Rect> PlaceCandidateLabels(const std::vector<cv::Rect>& boxes,
+                                           const std::vector<cv::Size>& sizes, cv::Size image) {
   const cv::Rect bounds(0, 0, image.width, image.height);
   std::vector<cv::Rect> used;
   for (size_t i = 0; i < boxes.size() && i < sizes.size(); ++i) {
@@ -61,16 +61,21 @@ std::vector<cv::Rect> PlaceCandidateLabels(const std::vector<cv::Rect>& boxes, c
   return used;
 }
 
-StageCaption SelectionCaption(const saliency::DetectionResult& r, const saliency::DetectorOptions& o) {
+StageCaption SelectionCaption(const saliency::DetectionResult& r,
+                              const saliency::DetectorOptions& o) {
   StageCaption c;
   c.title = "Fig. 15  candidates kept by saliency contrast (Sec. 4.2), over the saliency map";
   char ring[160], kept[200], counts[120];
-  std::snprintf(ring, sizeof ring, "label s_in/s_out r=ratio: mean saliency inside the candidate / in the %d px ring around it",
-                o.ring_px);
+  std::snprintf(
+      ring, sizeof ring,
+      "label s_in/s_out r=ratio: mean saliency inside the candidate / in the %d px ring around it",
+      o.ring_px);
   std::snprintf(kept, sizeof kept,
-                "green outline: kept, s_in >= %.2f x s_out (min_contrast_ratio) and s_in >= %.2f (min_saliency)",
+                "green outline: kept, s_in >= %.2f x s_out (min_contrast_ratio) and s_in >= %.2f "
+                "(min_saliency)",
                 o.min_contrast_ratio, o.min_saliency);
-  std::snprintf(counts, sizeof counts, "red outline: dropped.  %d candidates, %d kept", r.num_candidates, r.num_selected);
+  std::snprintf(counts, sizeof counts, "red outline: dropped.  %d candidates, %d kept",
+                r.num_candidates, r.num_selected);
   c.lines = {ring, kept, counts};
   c.scale.ticks = {0.0, 0.25, 0.5, 0.75, 1.0};
   c.scale_caption = "saliency (the grey background)";
@@ -87,10 +92,12 @@ cv::Mat DrawSelectionFigure(const saliency::DetectionResult& r, const cv::Mat& s
   std::vector<std::string> labels;
   std::vector<int> text_heights;
   for (const auto& c : r.candidates) {
-    Outline(img, saliency::FullImageMask(c.mask, c.bbox, saliency.size()), c.selected ? kKept : kDropped);
+    Outline(img, saliency::FullImageMask(c.mask, c.bbox, saliency.size()),
+            c.selected ? kKept : kDropped);
     labels.push_back(CandidateLabel(c));
     int baseline = 0;
-    const cv::Size s = cv::getTextSize(labels.back(), cv::FONT_HERSHEY_SIMPLEX, kLabelScale, 1, &baseline);
+    const cv::Size s =
+        cv::getTextSize(labels.back(), cv::FONT_HERSHEY_SIMPLEX, kLabelScale, 1, &baseline);
     boxes.push_back(c.bbox);
     sizes.push_back({s.width + 2, s.height + baseline + 2});
     text_heights.push_back(s.height);

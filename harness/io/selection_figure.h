@@ -21,11 +21,12 @@ std::string CandidateLabel(const saliency::ScoredCandidate& candidate);
 // left, else above at the right, inside at the top, just below; the first that
 // stays inside `image` and overlaps no label placed before it (else the one
 // overlapping least). `sizes` are the labels' boxes.
-std::vector<cv::Rect> PlaceCandidateLabels(const std::vector<cv::Rect>& boxes, const std::vector<cv::Size>& sizes,
-                                           cv::Size image);
+std::vector<cv::Rect> PlaceCandidateLabels(const std::vector<cv::Rect>& boxes,
+                                           const std::vector<cv::Size>& sizes, cv::Size image);
 
 // The caption of fig15 with the options' thresholds and the counts.
-StageCaption SelectionCaption(const saliency::DetectionResult& result, const saliency::DetectorOptions& options);
+StageCaption SelectionCaption(const saliency::DetectionResult& result,
+                              const saliency::DetectorOptions& options);
 
 // The figure: StageFigure of the annotated saliency map (CV_32F [0, 1]).
 cv::Mat DrawSelectionFigure(const saliency::DetectionResult& result, const cv::Mat& saliency,

@@ -25,10 +25,12 @@ ColourScale Unit01() {
 
 StageCaption HsvCaption(int ch, const saliency::DetectorOptions& o) {
   StageCaption c;
-  c.title = std::string("Fig. 3  ") + kChannelName[ch] + " " + kChannelLetter[ch] + " of the image (HSV)";
+  c.title =
+      std::string("Fig. 3  ") + kChannelName[ch] + " " + kChannelLetter[ch] + " of the image (HSV)";
   if (ch == 0) {
     c.lines = {"grey level = hue angle, 0-360 deg (the band under the bar: the hue itself)",
-               Format("black also where S < %.0f: hue undefined (min_saturation_for_hue)", o.min_saturation_for_hue)};
+               Format("black also where S < %.0f: hue undefined (min_saturation_for_hue)",
+                      o.min_saturation_for_hue)};
     c.scale.lo = 0.0, c.scale.hi = 360.0, c.scale.unit = "deg";
     c.scale.ticks = {0.0, 60.0, 120.0, 180.0, 240.0, 300.0, 360.0};
     c.scale.hue_band = true;
@@ -50,11 +52,13 @@ StageCaption UniformityCaption(bool feature, int ch, const saliency::DetectorOpt
             (feature ? "feature" : "background") + " candidates, " + kChannelName[ch] + " (Eq. " +
             (feature ? "1" : "2") + ")";
   const double sigma = ch == 0 ? o.sigma_hue_deg : ch == 1 ? o.sigma_sat : o.sigma_val;
-  c.lines = {std::string("how common the pixel's ") + kChannelName[ch] + " is among the " +
-                 (feature ? "feature-candidate pixels" : "background pixels (outside every candidate)"),
-             Format(ch == 0 ? "histogram smoothed by sigma %.0f deg, divided by its maximum; hue undefined: 0"
-                            : "histogram smoothed by sigma %.0f, divided by its maximum",
-                    sigma)};
+  c.lines = {
+      std::string("how common the pixel's ") + kChannelName[ch] + " is among the " +
+          (feature ? "feature-candidate pixels" : "background pixels (outside every candidate)"),
+      Format(ch == 0
+                 ? "histogram smoothed by sigma %.0f deg, divided by its maximum; hue undefined: 0"
+                 : "histogram smoothed by sigma %.0f, divided by its maximum",
+             sigma)};
   c.scale = Unit01();
   c.scale_caption = "uniformity";
   return c;
@@ -73,10 +77,12 @@ StageCaption CombinedUniformityCaption() {
 StageCaption EntropyCaption(int ch, const saliency::DetectorOptions& o, int image_width) {
   StageCaption c;
   c.title = std::string("Fig. 12  entropy of the ") + kChannelName[ch] + " channel (Eq. 4)";
-  c.lines = {Format("%.0f levels; each equal-level region of >= %.0f px gets E_i from its neighbours' distances",
-                    o.entropy_levels, o.min_region_px),
-             Format("(sigma_e = %.1f px); divided by its maximum: bright = many varied regions nearby",
-                    o.sigma_entropy_frac * image_width)};
+  c.lines = {
+      Format("%.0f levels; each equal-level region of >= %.0f px gets E_i from its neighbours' "
+             "distances",
+             o.entropy_levels, o.min_region_px),
+      Format("(sigma_e = %.1f px); divided by its maximum: bright = many varied regions nearby",
+             o.sigma_entropy_frac * image_width)};
   c.scale = Unit01();
   c.scale_caption = "entropy";
   return c;

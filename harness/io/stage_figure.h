@@ -12,7 +12,7 @@
 namespace salsa::harness {
 
 struct StageCaption {
-  std::string title;               // e.g. "Fig. 5  uniformity of the feature candidates, hue (Eq. 1)"
+  std::string title;  // e.g. "Fig. 5  uniformity of the feature candidates, hue (Eq. 1)"
   std::vector<std::string> lines;  // what a value means, the options it used
   ColourScale scale;               // the picture's values
   std::string scale_caption;       // the bar's caption, e.g. "uniformity"

@@ -9,7 +9,9 @@
 namespace salsa::harness {
 namespace {
 
-std::string Num(double v) { return FormatNumber(v, 4); }
+std::string Num(double v) {
+  return FormatNumber(v, 4);
+}
 
 Failure MakeFailure(const std::string& metric, double value, double bound, bool is_max) {
   Failure f{.metric = metric, .value = value, .bound = bound, .is_max = is_max, .message = {}};

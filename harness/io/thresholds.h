@@ -24,11 +24,11 @@ struct Threshold {
 // One missed bound.
 struct Failure {
   std::string metric;
-  double value = 0.0;  // NaN when the metric was undefined for the run
-  double bound = 0.0;  // the bound it missed
-  bool is_max = true;  // bound was a max (value too high) or a min (too low)
-  std::string message; // "ate_rmse_m 0.1234 > 0.1"; "detection_recall 0.5 < 0.8";
-                       // "landmark_rmse_m nan (undefined), must be <= 0.1"
+  double value = 0.0;   // NaN when the metric was undefined for the run
+  double bound = 0.0;   // the bound it missed
+  bool is_max = true;   // bound was a max (value too high) or a min (too low)
+  std::string message;  // "ate_rmse_m 0.1234 > 0.1"; "detection_recall 0.5 < 0.8";
+                        // "landmark_rmse_m nan (undefined), must be <= 0.1"
 };
 
 // The failures, in threshold order; empty when every bound holds. A NaN value

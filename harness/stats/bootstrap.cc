@@ -59,7 +59,8 @@ double MedianInPlace(std::vector<double>& v) {
 Interval PercentileInterval(std::vector<double>& replicates, double confidence) {
   std::sort(replicates.begin(), replicates.end());
   const double alpha = 1.0 - confidence;
-  return {QuantileOfSorted(replicates, alpha / 2.0), QuantileOfSorted(replicates, 1.0 - alpha / 2.0)};
+  return {QuantileOfSorted(replicates, alpha / 2.0),
+          QuantileOfSorted(replicates, 1.0 - alpha / 2.0)};
 }
 
 }  // namespace
@@ -76,7 +77,8 @@ BootstrapIndices::BootstrapIndices(std::size_t n, int resamples, std::uint64_t s
 MeanMedianCi BootstrapMeanMedianCi(const std::vector<double>& values, const BootstrapIndices& draws,
                                    double confidence) {
   RequireConfidence(confidence, "BootstrapMeanMedianCi");
-  if (draws.n() != values.size()) throw std::invalid_argument("BootstrapMeanMedianCi: draws are for another n");
+  if (draws.n() != values.size())
+    throw std::invalid_argument("BootstrapMeanMedianCi: draws are for another n");
   if (values.empty()) return {};
   const std::size_t n = values.size();
   std::vector<double> resample(n), means, medians;
@@ -96,12 +98,13 @@ MeanMedianCi BootstrapMeanMedianCi(const std::vector<double>& values, const Boot
   return {PercentileInterval(means, confidence), PercentileInterval(medians, confidence)};
 }
 
-MeanMedianCi BootstrapMeanMedianCi(const std::vector<double>& values, double confidence, int resamples,
-                                   std::uint64_t seed) {
+MeanMedianCi BootstrapMeanMedianCi(const std::vector<double>& values, double confidence,
+                                   int resamples, std::uint64_t seed) {
   RequireConfidence(confidence, "BootstrapMeanMedianCi");
   if (resamples < 1) throw std::invalid_argument("BootstrapMeanMedianCi: resamples must be >= 1");
   if (values.empty()) return {};
-  return BootstrapMeanMedianCi(values, BootstrapIndices(values.size(), resamples, seed), confidence);
+  return BootstrapMeanMedianCi(values, BootstrapIndices(values.size(), resamples, seed),
+                               confidence);
 }
 
 }  // namespace salsa::harness::stats

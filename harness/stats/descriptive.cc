@@ -41,7 +41,9 @@ double Mean(const std::vector<double>& values) {
   return mean;
 }
 
-double Median(std::vector<double> values) { return Quantile(std::move(values), 0.5); }
+double Median(std::vector<double> values) {
+  return Quantile(std::move(values), 0.5);
+}
 
 Summary Summarise(std::vector<double> values) {
   Summary s;

@@ -9,8 +9,8 @@ namespace {
 // A feature object on the wall frame `f` at u along it, its centre `d` into
 // the room at height z, facing the room (x along the wall, y up), textured
 // with tex_<name>.
-Object WallFeature(Placer& p, const char* kind, int room, const WallFrame& f, double u, double d, double z,
-                   const Box& bounds) {
+Object WallFeature(Placer& p, const char* kind, int room, const WallFrame& f, double u, double d,
+                   double z, const Box& bounds) {
   Object o;
   o.name = "feature_" + p.Name(kind);
   o.kind = kind;
@@ -91,15 +91,18 @@ bool Books(Placer& p, int room) {
     t.kind = "book_table";
     t.room = room;
     t.facing = f.n;
-    t.geoms.push_back(BoxGeom(f.Region(u - tw / 2, u + tw / 2, 0.0, td, top - 0.04, top), "mat_wood"));
+    t.geoms.push_back(
+        BoxGeom(f.Region(u - tw / 2, u + tw / 2, 0.0, td, top - 0.04, top), "mat_wood"));
     if (top > 0.8) {  // a low cabinet-style shelf: solid sides and back
-      t.geoms.push_back(BoxGeom(f.Region(u - tw / 2, u + tw / 2, 0.0, td - 0.02, 0.0, top - 0.04), "mat_wood_dark"));
+      t.geoms.push_back(BoxGeom(f.Region(u - tw / 2, u + tw / 2, 0.0, td - 0.02, 0.0, top - 0.04),
+                                "mat_wood_dark"));
     } else {
       for (double su : {-1.0, 1.0})
         for (double sd : {0.05, td - 0.05})
-          t.geoms.push_back(BoxGeom(f.Region(u + su * (tw / 2 - 0.05) - 0.025, u + su * (tw / 2 - 0.05) + 0.025,
-                                             sd - 0.025, sd + 0.025, 0.0, top - 0.04),
-                                    "mat_wood_dark"));
+          t.geoms.push_back(
+              BoxGeom(f.Region(u + su * (tw / 2 - 0.05) - 0.025, u + su * (tw / 2 - 0.05) + 0.025,
+                               sd - 0.025, sd + 0.025, 0.0, top - 0.04),
+                      "mat_wood_dark"));
     }
     // The row of books: spines at d = td - 0.08, standing on the top.
     const int n = rng.Int(10, 14);
@@ -130,12 +133,22 @@ bool Books(Placer& p, int room) {
     for (int i = 0; i < n; ++i) {
       const auto col = RandomHsv(rng, 0, 360, 0.3, 0.9, 0.15, 0.9);
       const double yc = y + thick[i] / 2, zc = height[i] / 2 - hmax / 2;
-      b.geoms.push_back({"box", {-depth[i] / 2, yc, zc}, {depth[i] / 2, thick[i] / 2, height[i] / 2}, "mat_book",
+      b.geoms.push_back({"box",
+                         {-depth[i] / 2, yc, zc},
+                         {depth[i] / 2, thick[i] / 2, height[i] / 2},
+                         "mat_book",
                          Rgb(col[0], col[1], col[2])});
       const std::string ink = rng.Chance(0.5) ? Rgb(0.95, 0.85, 0.45) : Rgb(0.1, 0.1, 0.1);
-      b.geoms.push_back({"box", {0.0008, yc, zc + height[i] * 0.3}, {0.0015, thick[i] * 0.4, 0.012}, "mat_book", ink});
-      b.geoms.push_back({"box", {0.0008, yc, zc - height[i] * 0.08}, {0.0015, thick[i] * 0.33, height[i] * 0.18},
-                         "mat_book", ink});
+      b.geoms.push_back({"box",
+                         {0.0008, yc, zc + height[i] * 0.3},
+                         {0.0015, thick[i] * 0.4, 0.012},
+                         "mat_book",
+                         ink});
+      b.geoms.push_back({"box",
+                         {0.0008, yc, zc - height[i] * 0.08},
+                         {0.0015, thick[i] * 0.33, height[i] * 0.18},
+                         "mat_book",
+                         ink});
       y += thick[i] + 0.002;
     }
     b.bounds = f.Region(u - row / 2, u + row / 2, spine_d - 0.22, spine_d + 0.002, top, top + hmax);

@@ -16,7 +16,8 @@ namespace {
 std::array<double, 3> KelvinRgb(double k) {
   const double t = k / 100.0;
   double r = t <= 66 ? 255 : 329.698727446 * std::pow(t - 60, -0.1332047592);
-  double g = t <= 66 ? 99.4708025861 * std::log(t) - 161.1195681661 : 288.1221695283 * std::pow(t - 60, -0.0755148492);
+  double g = t <= 66 ? 99.4708025861 * std::log(t) - 161.1195681661
+                     : 288.1221695283 * std::pow(t - 60, -0.0755148492);
   double b = t >= 66 ? 255 : (t <= 19 ? 0 : 138.5177312231 * std::log(t - 10) - 305.0447927307);
   auto c = [](double v) { return std::clamp(v, 0.0, 255.0) / 255.0; };
   const double m = std::max({c(r), c(g), c(b)});
@@ -40,7 +41,9 @@ void Materials(Rng& rng, Apartment* a) {
     const auto f = RandomHsv(rng, 0, 60, 0.1, 0.4, 0.35, 0.7);
     m.push_back(Material::Colour("mat_floor", f[0], f[1], f[2]));
   }
-  auto plain = [&](const char* name, double r, double g, double b) { m.push_back(Material::Colour(name, r, g, b)); };
+  auto plain = [&](const char* name, double r, double g, double b) {
+    m.push_back(Material::Colour(name, r, g, b));
+  };
   const auto wood = RandomHsv(rng, 20, 38, 0.4, 0.65, 0.35, 0.75);
   m.push_back(Material::Colour("mat_wood", wood[0], wood[1], wood[2]));
   plain("mat_wood_dark", wood[0] * 0.6, wood[1] * 0.6, wood[2] * 0.6);
@@ -91,8 +94,10 @@ std::vector<Box> DoorKeepOuts(const Layout& l) {
   std::vector<Box> out;
   for (const Door& d : l.doors) {
     const double a0 = d.centre - d.width / 2 - 0.3, a1 = d.centre + d.width / 2 + 0.3;
-    if (d.vertical) out.push_back(Box{{d.line - 1.0, a0, 0}, {d.line + 1.0, a1, kWallHeightM}});
-    else out.push_back(Box{{a0, d.line - 1.0, 0}, {a1, d.line + 1.0, kWallHeightM}});
+    if (d.vertical)
+      out.push_back(Box{{d.line - 1.0, a0, 0}, {d.line + 1.0, a1, kWallHeightM}});
+    else
+      out.push_back(Box{{a0, d.line - 1.0, 0}, {a1, d.line + 1.0, kWallHeightM}});
   }
   return out;
 }
@@ -100,7 +105,8 @@ std::vector<Box> DoorKeepOuts(const Layout& l) {
 bool Furnish(Rng& rng, Apartment* a, std::string* why) {
   const GenerateOptions& o = a->options;
   const int k = static_cast<int>(a->layout.rooms.size());
-  // Roles: the kitchen holds the fridge, the study the books (the living room when there are two rooms).
+  // Roles: the kitchen holds the fridge, the study the books (the living room when there are two
+  // rooms).
   std::vector<std::string> roles = {"living", "kitchen", "study", "bedroom", "office", "hall"};
   std::vector<int> order(k);
   for (int i = 0; i < k; ++i) order[i] = i;
@@ -115,12 +121,14 @@ bool Furnish(Rng& rng, Apartment* a, std::string* why) {
 
   // Images: photographs for photo_share of the posters, drawn images for the rest.
   std::vector<int> real, drawn;
-  for (int i = 0; i < static_cast<int>(ImagePool().size()); ++i) (ImagePool()[i].Real() ? real : drawn).push_back(i);
+  for (int i = 0; i < static_cast<int>(ImagePool().size()); ++i)
+    (ImagePool()[i].Real() ? real : drawn).push_back(i);
   const int n_posters = rng.Int(o.posters_min, o.posters_max);
   const int n_photo = static_cast<int>(std::lround(n_posters * o.photo_share));
   std::vector<int> images = Draw(rng, real, n_photo);
   for (int i : Draw(rng, drawn, n_posters - n_photo)) images.push_back(i);
-  for (int i = static_cast<int>(images.size()); i > 1; --i) std::swap(images[i - 1], images[rng.Int(0, i - 1)]);
+  for (int i = static_cast<int>(images.size()); i > 1; --i)
+    std::swap(images[i - 1], images[rng.Int(0, i - 1)]);
 
   // Feature furniture first (it needs the most room), then posters, then clutter.
   if (!Fridge(p, kitchen, Draw(rng, o.photo_share > 0 ? real : drawn, 2))) {
@@ -132,7 +140,9 @@ bool Furnish(Rng& rng, Apartment* a, std::string* why) {
     return false;
   }
   const double d = o.clutter_density;
-  auto some = [&](double base) { return static_cast<int>(std::lround(base * d * rng.Uniform(0.6, 1.4))); };
+  auto some = [&](double base) {
+    return static_cast<int>(std::lround(base * d * rng.Uniform(0.6, 1.4)));
+  };
   // Big clutter before the posters so walls fill realistically.
   for (int i = 0, n = some(1.0); i < n; ++i) Sofa(p, living);
   for (int i = 0, n = some(1.0); i < n; ++i) Tv(p, living);
@@ -158,7 +168,8 @@ bool Furnish(Rng& rng, Apartment* a, std::string* why) {
     static const double aspects[] = {0.67, 0.75, 1.0, 1.33, 1.5};
     // Recipe designs keep their own aspect; other images are cropped to a drawn one.
     const PoolImage& pi = ImagePool()[image];
-    const double aspect = pi.kind == "recipe" ? recipe::DesignAspect(pi.id.substr(7)) : aspects[rng.Int(0, 4)];
+    const double aspect =
+        pi.kind == "recipe" ? recipe::DesignAspect(pi.id.substr(7)) : aspects[rng.Int(0, 4)];
     double h = w / aspect;
     const double hc = std::clamp(h, 0.25, 1.3);
     if (pi.kind != "recipe" && w / hc >= 0.6 && w / hc <= 1.6) h = hc;
@@ -179,7 +190,8 @@ bool Furnish(Rng& rng, Apartment* a, std::string* why) {
     }
   }
   if (placed < o.posters_min) {
-    *why = "placed " + std::to_string(placed) + " posters, fewer than posters_min = " + std::to_string(o.posters_min);
+    *why = "placed " + std::to_string(placed) +
+           " posters, fewer than posters_min = " + std::to_string(o.posters_min);
     return false;
   }
 

@@ -17,9 +17,9 @@
 namespace salsa::sim::apartment {
 namespace {
 
-constexpr int kMinWellSeen = 5;      // feature objects seen in at least kWellSeenFrames frames
+constexpr int kMinWellSeen = 5;  // feature objects seen in at least kWellSeenFrames frames
 constexpr int kWellSeenFrames = 10;
-constexpr int kMinSeenFrames = 3;    // a feature seen less than this is removed
+constexpr int kMinSeenFrames = 3;  // a feature seen less than this is removed
 
 // One draw; nullopt (and *why) when it fails a check.
 std::optional<Apartment> Draw(const GenerateOptions& o, std::uint64_t sub_seed, std::string* why) {
@@ -27,8 +27,10 @@ std::optional<Apartment> Draw(const GenerateOptions& o, std::uint64_t sub_seed, 
   Apartment a;
   a.options = o;
   a.sub_seed = sub_seed;
-  const double W = o.width_m > 0 ? o.width_m : std::round(rng.Uniform(o.size_min_m, o.size_max_m) * 20) / 20;
-  const double H = o.height_m > 0 ? o.height_m : std::round(rng.Uniform(o.size_min_m, o.size_max_m) * 20) / 20;
+  const double W =
+      o.width_m > 0 ? o.width_m : std::round(rng.Uniform(o.size_min_m, o.size_max_m) * 20) / 20;
+  const double H =
+      o.height_m > 0 ? o.height_m : std::round(rng.Uniform(o.size_min_m, o.size_max_m) * 20) / 20;
   Rng layout_rng = rng.Fork("layout");
   auto layout = DrawLayout(layout_rng, W, H, o.rooms, o.door_min_m, o.door_max_m);
   if (!layout) {
@@ -44,7 +46,8 @@ std::optional<Apartment> Draw(const GenerateOptions& o, std::uint64_t sub_seed, 
   // Face the start heading again at the end, so the first features are seen once more.
   const ClearanceMap m(a);
   for (double nudge : {0.3, 0.15}) {
-    const double nx = a.start.x_m + nudge * std::cos(a.start.theta_rad), ny = a.start.y_m + nudge * std::sin(a.start.theta_rad);
+    const double nx = a.start.x_m + nudge * std::cos(a.start.theta_rad),
+                 ny = a.start.y_m + nudge * std::sin(a.start.theta_rad);
     if (m.SegmentClear(a.start.x_m, a.start.y_m, nx, ny, kLineClearanceM)) {
       a.path.push_back({nx, ny});
       break;
@@ -56,7 +59,8 @@ std::optional<Apartment> Draw(const GenerateOptions& o, std::uint64_t sub_seed, 
     if (!a.objects[i].feature || a.visibility[i].frames >= kMinSeenFrames) continue;
     const std::string tex = a.objects[i].texture;
     std::erase_if(a.textures, [&](const Texture& t) { return t.name == tex && !tex.empty(); });
-    std::erase_if(a.materials, [&](const Material& mat) { return mat.name == "mat_" + a.objects[i].name; });
+    std::erase_if(a.materials,
+                  [&](const Material& mat) { return mat.name == "mat_" + a.objects[i].name; });
     a.objects.erase(a.objects.begin() + static_cast<long>(i));
     a.visibility.erase(a.visibility.begin() + static_cast<long>(i));
   }
@@ -76,7 +80,8 @@ std::optional<Apartment> Draw(const GenerateOptions& o, std::uint64_t sub_seed, 
   if (o.aliasing) {
     int shared = 0;
     for (const Object& x : a.objects) {
-      for (const Object& y : a.objects) shared += &x != &y && x.kind == "poster" && y.kind == "poster" && x.image == y.image;
+      for (const Object& y : a.objects)
+        shared += &x != &y && x.kind == "poster" && y.kind == "poster" && x.image == y.image;
     }
     if (shared == 0) {
       *why = "an aliased poster is not visible from the path";
@@ -94,7 +99,8 @@ void AddMagnets(const Object& fridge, const std::filesystem::path& root, cv::Mat
     const cv::Mat3b photo = LoadPoolImage(ImagePool()[image], root, s);
     const int x = 24 + 70 * (k % 2), y = 300 + 60 * k;
     if (x + s.width + 4 > img->cols || y + s.height + 4 > img->rows) break;
-    cv::rectangle(*img, cv::Rect(x - 3, y - 3, s.width + 6, s.height + 6), cv::Scalar(250, 250, 250), cv::FILLED);
+    cv::rectangle(*img, cv::Rect(x - 3, y - 3, s.width + 6, s.height + 6),
+                  cv::Scalar(250, 250, 250), cv::FILLED);
     photo.copyTo((*img)(cv::Rect(x, y, s.width, s.height)));
     ++k;
   }
@@ -116,7 +122,8 @@ void RenderTextures(Apartment* a) {
     } else if (s.rfind("procedural/tiles_", 0) == 0) {
       t.image = DrawTiles(std::stoi(s.substr(17)), t.size);
     } else {
-      const auto it = std::find_if(ImagePool().begin(), ImagePool().end(), [&](const PoolImage& p) { return p.id == s; });
+      const auto it = std::find_if(ImagePool().begin(), ImagePool().end(),
+                                   [&](const PoolImage& p) { return p.id == s; });
       t.image = LoadPoolImage(*it, root, t.size);
     }
   }
@@ -151,10 +158,11 @@ Apartment Generate(const GenerateOptions& options) {
   for (const auto& [why, n] : count) ranked.push_back({-n, why});
   std::sort(ranked.begin(), ranked.end());
   std::string reasons;
-  for (const auto& [n, why] : ranked) reasons += (reasons.empty() ? "" : "; ") + std::to_string(-n) + "x " + why;
-  throw InputError("no valid apartment for seed " + std::to_string(options.seed) + " in max_attempts = " +
-                   std::to_string(options.max_attempts) + " draws (" + reasons +
-                   "); relax the options or raise max_attempts");
+  for (const auto& [n, why] : ranked)
+    reasons += (reasons.empty() ? "" : "; ") + std::to_string(-n) + "x " + why;
+  throw InputError("no valid apartment for seed " + std::to_string(options.seed) +
+                   " in max_attempts = " + std::to_string(options.max_attempts) + " draws (" +
+                   reasons + "); relax the options or raise max_attempts");
 }
 
 }  // namespace salsa::sim::apartment

@@ -23,39 +23,61 @@ PoolImage Mate(const std::string& file, const char* kind, const char* tags, cons
                const char* holder) {
   const std::string stem = file.substr(file.rfind('/') + 1, file.rfind('.') - file.rfind('/') - 1);
   const std::string dir = file.substr(0, file.find('/'));
-  return {std::string(kMate) + "/" + dir + "/" + stem, kind, tags, kMate, "backgrounds/mate/" + file, licence, holder};
+  return {std::string(kMate) + "/" + dir + "/" + stem,
+          kind,
+          tags,
+          kMate,
+          "backgrounds/mate/" + file,
+          licence,
+          holder};
 }
 
-PoolImage Plasma(const std::string& name, const std::string& file, const char* kind, const char* tags) {
-  return {std::string(kPlasma) + "/" + name, kind, tags, kPlasma, "wallpapers/" + name + "/contents/" + file,
-          "GPL-2+", "2014 KDE Visual Design Group"};
+PoolImage Plasma(const std::string& name, const std::string& file, const char* kind,
+                 const char* tags) {
+  return {std::string(kPlasma) + "/" + name,
+          kind,
+          tags,
+          kPlasma,
+          "wallpapers/" + name + "/contents/" + file,
+          "GPL-2+",
+          "2014 KDE Visual Design Group"};
 }
 
 std::vector<PoolImage> Build() {
   const char* gpl = "GPL-2+";
   std::vector<PoolImage> p = {
-      Mate("abstract/Arc-Colors-Transparent-Wallpaper.png", "artwork", "low_texture", gpl, "no copyright line; distributed under the package's licence"),
+      Mate("abstract/Arc-Colors-Transparent-Wallpaper.png", "artwork", "low_texture", gpl,
+           "no copyright line; distributed under the package's licence"),
       Mate("abstract/Elephants.jpg", "artwork", "busy", gpl, "2020 Wyng Stancikaite"),
-      Mate("abstract/Flow.png", "artwork", "low_texture", gpl, "2008 Daniel Galleguillos, Hylke Bons"),
+      Mate("abstract/Flow.png", "artwork", "low_texture", gpl,
+           "2008 Daniel Galleguillos, Hylke Bons"),
       Mate("abstract/Gulp.png", "artwork", "", gpl, "2008 Daniel Galleguillos, Hylke Bons"),
       Mate("abstract/Silk.png", "artwork", "low_texture", gpl, "2008 Patryk Zawadzki"),
       Mate("abstract/Spring.png", "artwork", "low_texture", gpl, "2008 Patryk Zawadzki"),
       Mate("abstract/Waves.png", "artwork", "low_texture", gpl, "2008 Patryk Zawadzki"),
-      Mate("desktop/Float-into-MATE.png", "artwork", "", gpl, "2013 Francois Vogelweith, 2014 Joseph Krieger"),
+      Mate("desktop/Float-into-MATE.png", "artwork", "", gpl,
+           "2013 Francois Vogelweith, 2014 Joseph Krieger"),
       Mate("desktop/GreenTraditional.jpg", "artwork", "repetitive", gpl, "2012 l0r4n0n"),
       Mate("desktop/MATE-Stripes-Dark.png", "artwork", "dark repetitive", gpl, "2014 Adam Erdman"),
       Mate("desktop/MATE-Stripes-Light.png", "artwork", "repetitive", gpl, "2014 Adam Erdman"),
       Mate("desktop/Stripes.png", "artwork", "repetitive", gpl, "2010 Jakub Steiner"),
-      Mate("desktop/Ubuntu-Mate-Cold-no-logo.png", "artwork", "low_texture", "CC-BY-SA-4.0", "2014 Goce Mitevski"),
-      Mate("desktop/Ubuntu-Mate-Dark-no-logo.png", "artwork", "dark low_texture", "CC-BY-SA-4.0", "2014 Goce Mitevski"),
-      Mate("desktop/Ubuntu-Mate-Radioactive-no-logo.png", "artwork", "low_texture", "CC-BY-SA-4.0", "2014 Goce Mitevski"),
-      Mate("desktop/Ubuntu-Mate-Warm-no-logo.png", "artwork", "low_texture", "CC-BY-SA-4.0", "2014 Goce Mitevski"),
+      Mate("desktop/Ubuntu-Mate-Cold-no-logo.png", "artwork", "low_texture", "CC-BY-SA-4.0",
+           "2014 Goce Mitevski"),
+      Mate("desktop/Ubuntu-Mate-Dark-no-logo.png", "artwork", "dark low_texture", "CC-BY-SA-4.0",
+           "2014 Goce Mitevski"),
+      Mate("desktop/Ubuntu-Mate-Radioactive-no-logo.png", "artwork", "low_texture", "CC-BY-SA-4.0",
+           "2014 Goce Mitevski"),
+      Mate("desktop/Ubuntu-Mate-Warm-no-logo.png", "artwork", "low_texture", "CC-BY-SA-4.0",
+           "2014 Goce Mitevski"),
       Mate("nature/Aqua.jpg", "photograph", "", gpl, "2008 Charles Barbin"),
-      Mate("nature/Blinds.jpg", "photograph", "repetitive", gpl, "2008 Lennart Poettering, Andrea Cimitan"),
-      Mate("nature/Dune.jpg", "photograph", "low_texture", gpl, "2007 Marco Cogoni, 2008 Hylke Bons"),
+      Mate("nature/Blinds.jpg", "photograph", "repetitive", gpl,
+           "2008 Lennart Poettering, Andrea Cimitan"),
+      Mate("nature/Dune.jpg", "photograph", "low_texture", gpl,
+           "2007 Marco Cogoni, 2008 Hylke Bons"),
       Mate("nature/FreshFlower.jpg", "photograph", "", gpl, "2005 Jens Ansorg"),
       Mate("nature/Garden.jpg", "photograph", "busy", gpl, "2008 Charles Barbin"),
-      Mate("nature/GreenMeadow.jpg", "photograph", "", gpl, "2005 Timothy Schellhase, 2008 Lapo Calamandrei"),
+      Mate("nature/GreenMeadow.jpg", "photograph", "", gpl,
+           "2005 Timothy Schellhase, 2008 Lapo Calamandrei"),
       Mate("nature/LadyBird.jpg", "photograph", "", gpl, "2008 Charles Barbin"),
       Mate("nature/RainDrops.jpg", "photograph", "busy", gpl, "2008 blackcombwhistler07"),
       Mate("nature/Storm.jpg", "photograph", "dark", gpl, "2008 Sergey Nazarov"),
@@ -81,12 +103,14 @@ std::vector<PoolImage> Build() {
       Plasma("Shell", "images/720x1440.jpg", "artwork", ""),
   };
   for (const std::string& name : recipe::PosterNames()) {
-    p.push_back({"recipe/" + name, "recipe", "", "", "", "project", "salsa (assets/recipe/textures.cc)"});
+    p.push_back(
+        {"recipe/" + name, "recipe", "", "", "", "project", "salsa (assets/recipe/textures.cc)"});
   }
   for (const std::string& family : ProceduralFamilies()) {
     for (int v = 0; v < 3; ++v) {
-      p.push_back({"procedural/" + family + "_" + std::to_string(v), "procedural", ProceduralTags(family), "", "",
-                   "project", "salsa (sim/apartment/procedural_images.cc)"});
+      p.push_back({"procedural/" + family + "_" + std::to_string(v), "procedural",
+                   ProceduralTags(family), "", "", "project",
+                   "salsa (sim/apartment/procedural_images.cc)"});
     }
   }
   return p;
@@ -105,7 +129,8 @@ std::vector<Tap> AreaTaps(int src, int dst) {
     const double a = i * scale, b = (i + 1) * scale;
     Tap& t = taps[i];
     t.first = static_cast<int>(a);
-    for (int k = t.first; k < src && k < b; ++k) t.w.push_back((std::min(b, k + 1.0) - std::max(a, static_cast<double>(k))) / scale);
+    for (int k = t.first; k < src && k < b; ++k)
+      t.w.push_back((std::min(b, k + 1.0) - std::max(a, static_cast<double>(k))) / scale);
   }
   return taps;
 }
@@ -119,7 +144,8 @@ cv::Mat3b AreaResize(const cv::Mat3b& src, cv::Size size) {
     for (int x = 0; x < size.width; ++x)
       for (int c = 0; c < 3; ++c) {
         double v = 0;
-        for (std::size_t k = 0; k < tx[x].w.size(); ++k) v += tx[x].w[k] * src(y, tx[x].first + static_cast<int>(k))[c];
+        for (std::size_t k = 0; k < tx[x].w.size(); ++k)
+          v += tx[x].w[k] * src(y, tx[x].first + static_cast<int>(k))[c];
         rows[(static_cast<std::size_t>(y) * size.width + x) * 3 + c] = v;
       }
   cv::Mat3b out(size);
@@ -157,9 +183,11 @@ std::vector<uchar> PngWithoutIccp(const std::filesystem::path& file) {
   std::vector<uchar> out(b.begin(), b.begin() + 8);
   std::size_t at = 8;
   while (at + 12 <= b.size()) {
-    const std::size_t len = (std::size_t{b[at]} << 24) | (std::size_t{b[at + 1]} << 16) | (std::size_t{b[at + 2]} << 8) | b[at + 3];
+    const std::size_t len = (std::size_t{b[at]} << 24) | (std::size_t{b[at + 1]} << 16) |
+                            (std::size_t{b[at + 2]} << 8) | b[at + 3];
     if (at + 12 + len > b.size()) return b;  // not a PNG we understand: leave it to the decoder
-    if (std::memcmp(&b[at + 4], "iCCP", 4) != 0) out.insert(out.end(), b.begin() + at, b.begin() + at + 12 + len);
+    if (std::memcmp(&b[at + 4], "iCCP", 4) != 0)
+      out.insert(out.end(), b.begin() + at, b.begin() + at + 12 + len);
     at += 12 + len;
   }
   return out;
@@ -172,7 +200,9 @@ const std::vector<PoolImage>& ImagePool() {
   return pool;
 }
 
-std::vector<std::string> ImagePackages() { return {kMate, kPlasma}; }
+std::vector<std::string> ImagePackages() {
+  return {kMate, kPlasma};
+}
 
 void CheckImagePackages(const std::filesystem::path& image_root) {
   for (const PoolImage& p : ImagePool()) {
@@ -180,13 +210,15 @@ void CheckImagePackages(const std::filesystem::path& image_root) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(image_root / p.file, ec)) {
       throw EnvironmentError("the image package '" + p.package + "' is not installed (" +
-                             (image_root / p.file).string() + " is missing); install it with: apt-get install " +
-                             p.package + " (scripts/install_deps.sh installs it)");
+                             (image_root / p.file).string() +
+                             " is missing); install it with: apt-get install " + p.package +
+                             " (scripts/install_deps.sh installs it)");
     }
   }
 }
 
-cv::Mat3b LoadPoolImage(const PoolImage& image, const std::filesystem::path& image_root, cv::Size size) {
+cv::Mat3b LoadPoolImage(const PoolImage& image, const std::filesystem::path& image_root,
+                        cv::Size size) {
   if (image.kind == "recipe") return recipe::Texture(image.id.substr(7), size);
   if (image.kind == "procedural") {
     const std::string rest = image.id.substr(11);
@@ -200,9 +232,11 @@ cv::Mat3b LoadPoolImage(const PoolImage& image, const std::filesystem::path& ima
   cv::Mat3b img;
   if (jpeg) {
     img = cv::imread(file.string(), cv::IMREAD_REDUCED_COLOR_4);
-    if (!img.empty() && std::min(img.cols, img.rows) < std::min(size.width, size.height)) img.release();
+    if (!img.empty() && std::min(img.cols, img.rows) < std::min(size.width, size.height))
+      img.release();
     if (img.empty()) img = cv::imread(file.string(), cv::IMREAD_REDUCED_COLOR_2);
-    if (!img.empty() && std::min(img.cols, img.rows) < std::min(size.width, size.height)) img.release();
+    if (!img.empty() && std::min(img.cols, img.rows) < std::min(size.width, size.height))
+      img.release();
   }
   if (img.empty() && file.extension() == ".png") img = cv::imdecode(PngWithoutIccp(file), flag);
   if (img.empty()) img = cv::imread(file.string(), flag);

@@ -13,13 +13,14 @@
 namespace salsa::sim::apartment {
 
 struct PoolImage {
-  std::string id;        // "recipe/travel", "procedural/stripes_fine_1", "mate-backgrounds/nature/Storm"
-  std::string kind;      // "recipe", "procedural", "photograph" or "artwork"
-  std::string tags;      // what makes it hard: "dark", "low_texture", "repetitive", "busy" (space separated)
-  std::string package;   // the Debian package ("" for recipe and procedural images)
-  std::string file;      // the source file, relative to the image root ("" when drawn in code)
-  std::string licence;   // "GPL-2+", "CC-BY-SA-4.0", "project" (drawn by salsa's own code)
-  std::string copyright; // the holder, as the package's copyright file says
+  std::string id;  // "recipe/travel", "procedural/stripes_fine_1", "mate-backgrounds/nature/Storm"
+  std::string kind;  // "recipe", "procedural", "photograph" or "artwork"
+  std::string
+      tags;  // what makes it hard: "dark", "low_texture", "repetitive", "busy" (space separated)
+  std::string package;    // the Debian package ("" for recipe and procedural images)
+  std::string file;       // the source file, relative to the image root ("" when drawn in code)
+  std::string licence;    // "GPL-2+", "CC-BY-SA-4.0", "project" (drawn by salsa's own code)
+  std::string copyright;  // the holder, as the package's copyright file says
   bool Real() const { return !package.empty(); }
 };
 
@@ -37,6 +38,7 @@ void CheckImagePackages(const std::filesystem::path& image_root);
 // resized by area resampling in plain double arithmetic (the same pixels on every
 // machine); drawn images are drawn at that size. Throws
 // EnvironmentError when a real file cannot be read.
-cv::Mat3b LoadPoolImage(const PoolImage& image, const std::filesystem::path& image_root, cv::Size size);
+cv::Mat3b LoadPoolImage(const PoolImage& image, const std::filesystem::path& image_root,
+                        cv::Size size);
 
 }  // namespace salsa::sim::apartment

@@ -11,7 +11,9 @@ constexpr double kEps = 1e-6;
 constexpr double kMinRoomSideM = 2.6;
 constexpr double kJunctionMarginM = 0.4;  // doorway edge to the end of the shared wall
 
-double Snap(double v) { return std::round(v * 20.0) / 20.0; }  // 5 cm grid
+double Snap(double v) {
+  return std::round(v * 20.0) / 20.0;
+}  // 5 cm grid
 
 struct Shared {
   int a, b;
@@ -25,10 +27,12 @@ int Find(std::vector<int>& parent, int i) {
 }
 
 // Solid intervals of [lo, hi] once the doorways on this wall line are cut out.
-std::vector<std::pair<double, double>> CutDoors(double lo, double hi, const std::vector<const Door*>& doors,
+std::vector<std::pair<double, double>> CutDoors(double lo, double hi,
+                                                const std::vector<const Door*>& doors,
                                                 double margin) {
   std::vector<std::pair<double, double>> gaps;
-  for (const Door* d : doors) gaps.push_back({d->centre - d->width / 2 - margin, d->centre + d->width / 2 + margin});
+  for (const Door* d : doors)
+    gaps.push_back({d->centre - d->width / 2 - margin, d->centre + d->width / 2 + margin});
   std::sort(gaps.begin(), gaps.end());
   std::vector<std::pair<double, double>> out;
   double at = lo;
@@ -41,10 +45,12 @@ std::vector<std::pair<double, double>> CutDoors(double lo, double hi, const std:
 }
 
 // The doors on a room's side (line coordinate `line`, running along x when !vertical).
-std::vector<const Door*> DoorsOn(const Layout& l, bool vertical, double line, double lo, double hi) {
+std::vector<const Door*> DoorsOn(const Layout& l, bool vertical, double line, double lo,
+                                 double hi) {
   std::vector<const Door*> out;
   for (const Door& d : l.doors) {
-    if (d.vertical == vertical && std::abs(d.line - line) < kEps && d.centre > lo && d.centre < hi) out.push_back(&d);
+    if (d.vertical == vertical && std::abs(d.line - line) < kEps && d.centre > lo && d.centre < hi)
+      out.push_back(&d);
   }
   return out;
 }
@@ -87,23 +93,30 @@ void AddWalls(Layout* l) {
         a0 = s.sign > 0 ? s.line : s.line - kInnerLeafM;
         a1 = s.sign > 0 ? s.line + kInnerLeafM : s.line;
       }
-      const auto doors = s.outer ? std::vector<const Door*>{} : DoorsOn(*l, s.vertical, s.line, lo, hi);
+      const auto doors =
+          s.outer ? std::vector<const Door*>{} : DoorsOn(*l, s.vertical, s.line, lo, hi);
       int k = 0;
       auto push = [&](double u0, double u1, double z0, double z1, const std::string& what) {
         Box b;
-        if (s.vertical) b = Box{{a0, u0, z0}, {a1, u1, z1}};
-        else b = Box{{u0, a0, z0}, {u1, a1, z1}};
+        if (s.vertical)
+          b = Box{{a0, u0, z0}, {a1, u1, z1}};
+        else
+          b = Box{{u0, a0, z0}, {u1, a1, z1}};
         l->walls.push_back({base + s.name + what + std::to_string(k++), b, r});
       };
-      for (const auto& [u0, u1] : CutDoors(lo, hi, doors, 0.0)) push(u0, u1, 0.0, kWallHeightM, "_");
-      for (const Door* d : doors) push(d->centre - d->width / 2, d->centre + d->width / 2, kDoorHeightM, kWallHeightM, "_lintel_");
+      for (const auto& [u0, u1] : CutDoors(lo, hi, doors, 0.0))
+        push(u0, u1, 0.0, kWallHeightM, "_");
+      for (const Door* d : doors)
+        push(d->centre - d->width / 2, d->centre + d->width / 2, kDoorHeightM, kWallHeightM,
+             "_lintel_");
     }
   }
 }
 
 }  // namespace
 
-std::optional<Layout> DrawLayout(Rng& rng, double W, double H, int rooms, double door_min_m, double door_max_m) {
+std::optional<Layout> DrawLayout(Rng& rng, double W, double H, int rooms, double door_min_m,
+                                 double door_max_m) {
   std::vector<Rect> cells = {{0, 0, W, H}};
   while (static_cast<int>(cells.size()) < rooms) {
     std::vector<int> order(cells.size());
@@ -114,13 +127,16 @@ std::optional<Layout> DrawLayout(Rng& rng, double W, double H, int rooms, double
     bool split = false;
     for (int i : order) {
       const Rect c = cells[i];
-      const bool along_x = std::abs(c.Width() - c.Height()) < 1.0 ? rng.Chance(0.5) : c.Width() > c.Height();
+      const bool along_x =
+          std::abs(c.Width() - c.Height()) < 1.0 ? rng.Chance(0.5) : c.Width() > c.Height();
       const double len = along_x ? c.Width() : c.Height();
       const double t = Snap(len * rng.Uniform(0.38, 0.62));
       if (t < kMinRoomSideM || len - t < kMinRoomSideM) continue;
       Rect a = c, b = c;
-      if (along_x) a.x1 = b.x0 = c.x0 + t;
-      else a.y1 = b.y0 = c.y0 + t;
+      if (along_x)
+        a.x1 = b.x0 = c.x0 + t;
+      else
+        a.y1 = b.y0 = c.y0 + t;
       cells[i] = a;
       cells.push_back(b);
       split = true;
@@ -152,9 +168,12 @@ std::optional<Layout> DrawLayout(Rng& rng, double W, double H, int rooms, double
         const double pl = vertical ? p.x1 : p.y1, ql = vertical ? q.x0 : q.y0;
         const double pl2 = vertical ? p.x0 : p.y0, ql2 = vertical ? q.x1 : q.y1;
         double line;
-        if (std::abs(pl - ql) < kEps) line = pl;
-        else if (std::abs(pl2 - ql2) < kEps) line = pl2;
-        else continue;
+        if (std::abs(pl - ql) < kEps)
+          line = pl;
+        else if (std::abs(pl2 - ql2) < kEps)
+          line = pl2;
+        else
+          continue;
         const double lo = vertical ? std::max(p.y0, q.y0) : std::max(p.x0, q.x0);
         const double hi = vertical ? std::min(p.y1, q.y1) : std::min(p.x1, q.x1);
         if (hi - lo >= door_min_m + 2 * kJunctionMarginM) {
@@ -166,7 +185,8 @@ std::optional<Layout> DrawLayout(Rng& rng, double W, double H, int rooms, double
   }
   // A random spanning tree of the shared walls, plus one more edge for a cycle
   // (three rooms or more), plus each remaining edge with probability 1/4.
-  for (std::size_t i = shared.size(); i > 1; --i) std::swap(shared[i - 1], shared[rng.Int(0, static_cast<int>(i) - 1)]);
+  for (std::size_t i = shared.size(); i > 1; --i)
+    std::swap(shared[i - 1], shared[rng.Int(0, static_cast<int>(i) - 1)]);
   std::vector<int> parent(rooms);
   std::iota(parent.begin(), parent.end(), 0);
   std::vector<Shared> chosen, spare;
@@ -190,7 +210,8 @@ std::optional<Layout> DrawLayout(Rng& rng, double W, double H, int rooms, double
   for (const Shared& s : chosen) {
     const double room_for = s.hi - s.lo - 2 * kJunctionMarginM;
     const double w = Snap(rng.Uniform(door_min_m, std::min(door_max_m, room_for)));
-    const double c = Snap(rng.Uniform(s.lo + kJunctionMarginM + w / 2, s.hi - kJunctionMarginM - w / 2));
+    const double c =
+        Snap(rng.Uniform(s.lo + kJunctionMarginM + w / 2, s.hi - kJunctionMarginM - w / 2));
     l.doors.push_back({s.a, s.b, s.vertical, s.line, c, w});
   }
   AddWalls(&l);
@@ -220,7 +241,8 @@ std::vector<WallSpan> WallSpans(const Layout& l) {
                         {Side::kEast, true, c.x1, in.x1}};
     for (const S& s : sides) {
       const double lo = s.vertical ? in.y0 : in.x0, hi = s.vertical ? in.y1 : in.x1;
-      for (const auto& [u0, u1] : CutDoors(lo, hi, DoorsOn(l, s.vertical, s.line, lo - 1, hi + 1), 0.12)) {
+      for (const auto& [u0, u1] :
+           CutDoors(lo, hi, DoorsOn(l, s.vertical, s.line, lo - 1, hi + 1), 0.12)) {
         out.push_back({r, s.side, s.face, u0, u1});
       }
     }

@@ -13,8 +13,8 @@ namespace salsa::sim::apartment {
 
 inline constexpr double kWallHeightM = 2.5;
 inline constexpr double kDoorHeightM = 2.1;
-inline constexpr double kInnerLeafM = 0.05;   // each room's own leaf of an inner wall (0.1 m in all)
-inline constexpr double kOuterWallM = 0.1;    // outer walls lie outside [0, W] x [0, H]
+inline constexpr double kInnerLeafM = 0.05;  // each room's own leaf of an inner wall (0.1 m in all)
+inline constexpr double kOuterWallM = 0.1;   // outer walls lie outside [0, W] x [0, H]
 
 struct Rect {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
@@ -64,8 +64,8 @@ struct Layout {
 
 // Draws a layout; nullopt when this draw cannot hold the rooms or a cycle (the
 // caller redraws with another sub-seed).
-std::optional<Layout> DrawLayout(Rng& rng, double width_m, double height_m, int rooms, double door_min_m,
-                                 double door_max_m);
+std::optional<Layout> DrawLayout(Rng& rng, double width_m, double height_m, int rooms,
+                                 double door_min_m, double door_max_m);
 
 // Room index containing (x, y) in its interior, or -1.
 int RoomAt(const Layout& layout, double x, double y);
@@ -74,7 +74,7 @@ int RoomAt(const Layout& layout, double x, double y);
 struct WallSpan {
   int room = 0;
   Side side = Side::kSouth;
-  double line = 0;     // the face coordinate (x for west/east, y for south/north)
+  double line = 0;  // the face coordinate (x for west/east, y for south/north)
   double lo = 0, hi = 0;
 };
 std::vector<WallSpan> WallSpans(const Layout& layout);

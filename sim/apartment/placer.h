@@ -26,24 +26,38 @@ struct WallFrame {
   std::array<double, 2> n{0, 0};  // into the room
   WallFrame(const WallSpan& s) : side(s.side), face(s.line) {
     switch (side) {
-      case Side::kSouth: n = {0, 1}; break;
-      case Side::kNorth: n = {0, -1}; break;
-      case Side::kWest: n = {1, 0}; break;
-      case Side::kEast: n = {-1, 0}; break;
+      case Side::kSouth:
+        n = {0, 1};
+        break;
+      case Side::kNorth:
+        n = {0, -1};
+        break;
+      case Side::kWest:
+        n = {1, 0};
+        break;
+      case Side::kEast:
+        n = {-1, 0};
+        break;
     }
   }
   bool AlongX() const { return side == Side::kSouth || side == Side::kNorth; }
   std::array<double, 2> At(double u, double d) const {
-    return AlongX() ? std::array<double, 2>{u, face + n[1] * d} : std::array<double, 2>{face + n[0] * d, u};
+    return AlongX() ? std::array<double, 2>{u, face + n[1] * d}
+                    : std::array<double, 2>{face + n[0] * d, u};
   }
   Box Region(double u0, double u1, double d0, double d1, double z0, double z1) const {
     const auto a = At(u0, d0), b = At(u1, d1);
-    return Box{{std::min(a[0], b[0]), std::min(a[1], b[1]), z0}, {std::max(a[0], b[0]), std::max(a[1], b[1]), z1}};
+    return Box{{std::min(a[0], b[0]), std::min(a[1], b[1]), z0},
+               {std::max(a[0], b[0]), std::max(a[1], b[1]), z1}};
   }
 };
 
 inline Geom BoxGeom(const Box& b, const std::string& material, const std::string& rgba = "") {
-  return {"box", {b.Centre(0), b.Centre(1), b.Centre(2)}, {b.Half(0), b.Half(1), b.Half(2)}, material, rgba};
+  return {"box",
+          {b.Centre(0), b.Centre(1), b.Centre(2)},
+          {b.Half(0), b.Half(1), b.Half(2)},
+          material,
+          rgba};
 }
 
 inline Box BoundsOf(const std::vector<Geom>& geoms) {
@@ -68,7 +82,8 @@ std::array<double, 3> HsvToRgb(double h, double s, double v);
 // A colour drawn uniformly in HSV ranges. The draws are sequenced: value, then
 // saturation, then hue (three draws as arguments of one call would be
 // evaluated in an order the compiler chooses).
-inline std::array<double, 3> RandomHsv(Rng& rng, double h0, double h1, double s0, double s1, double v0, double v1) {
+inline std::array<double, 3> RandomHsv(Rng& rng, double h0, double h1, double s0, double s1,
+                                       double v0, double v1) {
   const double v = rng.Uniform(v0, v1);
   const double s = rng.Uniform(s0, s1);
   const double h = rng.Uniform(h0, h1);
@@ -76,14 +91,21 @@ inline std::array<double, 3> RandomHsv(Rng& rng, double h0, double h1, double s0
 }
 
 inline std::array<double, 3> HsvToRgb(double h, double s, double v) {
-  const double c = v * s, hp = std::fmod(h, 360.0) / 60.0, x = c * (1 - std::abs(std::fmod(hp, 2.0) - 1));
+  const double c = v * s, hp = std::fmod(h, 360.0) / 60.0,
+               x = c * (1 - std::abs(std::fmod(hp, 2.0) - 1));
   double r = 0, g = 0, b = 0;
-  if (hp < 1) r = c, g = x;
-  else if (hp < 2) r = x, g = c;
-  else if (hp < 3) g = c, b = x;
-  else if (hp < 4) g = x, b = c;
-  else if (hp < 5) r = x, b = c;
-  else r = c, b = x;
+  if (hp < 1)
+    r = c, g = x;
+  else if (hp < 2)
+    r = x, g = c;
+  else if (hp < 3)
+    g = c, b = x;
+  else if (hp < 4)
+    g = x, b = c;
+  else if (hp < 5)
+    r = x, b = c;
+  else
+    r = c, b = x;
   const double m = v - c;
   return {r + m, g + m, b + m};
 }
@@ -91,7 +113,8 @@ inline std::array<double, 3> HsvToRgb(double h, double s, double v) {
 // Tanner Helland's fit of a black body's colour, normalised to its brightest channel.
 class Placer {
  public:
-  Placer(Rng& rng, Apartment* a) : rng_(rng), a_(*a), spans_(WallSpans(a->layout)), blocked_(DoorKeepOuts(a->layout)) {}
+  Placer(Rng& rng, Apartment* a)
+      : rng_(rng), a_(*a), spans_(WallSpans(a->layout)), blocked_(DoorKeepOuts(a->layout)) {}
 
   bool Free(const Box& b) const {
     for (const Box& k : blocked_) {
@@ -101,7 +124,8 @@ class Placer {
       if (b.Overlaps(o.bounds, kGap)) return false;
     }
     const Rect& in = RoomInterior(b);
-    return b.lo[0] >= in.x0 - 1e-9 && b.hi[0] <= in.x1 + 1e-9 && b.lo[1] >= in.y0 - 1e-9 && b.hi[1] <= in.y1 + 1e-9;
+    return b.lo[0] >= in.x0 - 1e-9 && b.hi[0] <= in.x1 + 1e-9 && b.lo[1] >= in.y0 - 1e-9 &&
+           b.hi[1] <= in.y1 + 1e-9;
   }
 
   const Rect& RoomInterior(const Box& b) const {
@@ -126,7 +150,8 @@ class Placer {
     *span = spans[rng_.Int(0, static_cast<int>(spans.size()) - 1)];
     const double lo = (*span)->lo + width / 2 + 0.01, hi = (*span)->hi - width / 2 - 0.01;
     if (rng_.Chance(p_corner)) {
-      *u = rng_.Chance(0.5) ? lo + rng_.Uniform(0.0, std::min(0.3, hi - lo)) : hi - rng_.Uniform(0.0, std::min(0.3, hi - lo));
+      *u = rng_.Chance(0.5) ? lo + rng_.Uniform(0.0, std::min(0.3, hi - lo))
+                            : hi - rng_.Uniform(0.0, std::min(0.3, hi - lo));
     } else {
       *u = rng_.Uniform(lo, hi);
     }
@@ -144,10 +169,11 @@ class Placer {
   Rng& rng() { return rng_; }
   Apartment& apt() { return a_; }
 
-  // A wall-mounted box object of plain geoms (sofa, cabinet, ...). `build` fills geoms in wall-frame boxes.
+  // A wall-mounted box object of plain geoms (sofa, cabinet, ...). `build` fills geoms in
+  // wall-frame boxes.
   template <typename Build>
-  bool PlaceOnWall(int room, const std::string& kind, double width, double depth, double height, Build build,
-                   double p_corner = 0.3) {
+  bool PlaceOnWall(int room, const std::string& kind, double width, double depth, double height,
+                   Build build, double p_corner = 0.3) {
     for (int tries = 0; tries < 25; ++tries) {
       const WallSpan* span = nullptr;
       double u = 0;
@@ -169,7 +195,8 @@ class Placer {
 
   // A free-standing object with footprint w x d (world x, y) somewhere in the room.
   template <typename Build>
-  bool PlaceInRoom(int room, const std::string& kind, double w, double d, double height, Build build) {
+  bool PlaceInRoom(int room, const std::string& kind, double w, double d, double height,
+                   Build build) {
     const Rect& in = a_.layout.rooms[room].interior;
     for (int tries = 0; tries < 25; ++tries) {
       const bool turn = rng_.Chance(0.5);

@@ -15,18 +15,23 @@ struct P {
   double x, y;
 };
 
-double Dist(P a, P b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double Dist(P a, P b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
 // 8-connected A* on the clearance map; cells with clearance below kPlanClearanceM
 // are blocked, and low clearance costs extra so the path keeps to the middle.
 std::vector<P> AStar(const ClearanceMap& m, P from, P to) {
   const int w = m.width(), h = m.height();
   auto cell = [&](P p) {
-    return std::pair<int, int>{static_cast<int>((p.x - m.ox()) / m.cell()), static_cast<int>((p.y - m.oy()) / m.cell())};
+    return std::pair<int, int>{static_cast<int>((p.x - m.ox()) / m.cell()),
+                               static_cast<int>((p.y - m.oy()) / m.cell())};
   };
   const auto [sx, sy] = cell(from);
   const auto [gx, gy] = cell(to);
-  auto ok = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && m.AtCell(x, y) >= kPlanClearanceM; };
+  auto ok = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < w && y < h && m.AtCell(x, y) >= kPlanClearanceM;
+  };
   if (!ok(sx, sy) || !ok(gx, gy)) return {};
   const std::size_t n = static_cast<std::size_t>(w) * h;
   std::vector<double> g(n, std::numeric_limits<double>::infinity());
@@ -101,7 +106,8 @@ P RoomCentre(const ClearanceMap& m, const Rect& r) {
 }
 
 // A free point of the room far from `avoid` (for lengthening the loop).
-std::optional<P> FarPoint(const ClearanceMap& m, const Rect& r, const std::vector<P>& avoid, Rng& rng) {
+std::optional<P> FarPoint(const ClearanceMap& m, const Rect& r, const std::vector<P>& avoid,
+                          Rng& rng) {
   std::optional<P> best;
   double bs = -1;
   for (int k = 0; k < 60; ++k) {
@@ -156,8 +162,10 @@ const Door* DoorBetween(const Layout& l, int a, int b) {
 std::pair<P, P> Through(const Layout& l, const Door& d, int from, double depth) {
   const Rect& rf = l.rooms[from].cell;
   double s;  // +1 when `from` lies on the low side of the line
-  if (d.vertical) s = rf.CentreX() < d.line ? 1 : -1;
-  else s = rf.CentreY() < d.line ? 1 : -1;
+  if (d.vertical)
+    s = rf.CentreX() < d.line ? 1 : -1;
+  else
+    s = rf.CentreY() < d.line ? 1 : -1;
   if (d.vertical) return {{d.line - s * depth, d.centre}, {d.line + s * depth, d.centre}};
   return {{d.centre, d.line - s * depth}, {d.centre, d.line + s * depth}};
 }
@@ -189,7 +197,8 @@ ClearanceMap::ClearanceMap(const Apartment& a) {
     if (wb.box.lo[2] < 1.5) mark(wb.box);
   }
   for (const Object& o : a.objects) {
-    if (o.bounds.lo[2] < 1.2 && o.bounds.hi[2] > 0.02) mark(o.bounds);  // anything the robot's body could touch
+    if (o.bounds.lo[2] < 1.2 && o.bounds.hi[2] > 0.02)
+      mark(o.bounds);  // anything the robot's body could touch
   }
   cv::Mat1f d;
   cv::distanceTransform(free, d, cv::DIST_L2, cv::DIST_MASK_PRECISE);
@@ -197,17 +206,20 @@ ClearanceMap::ClearanceMap(const Apartment& a) {
   for (int y = 0; y < h_; ++y)
     for (int x = 0; x < w_; ++x) {
       // Distance from this cell's centre to the nearest occupied cell's edge.
-      dist_[static_cast<std::size_t>(y) * w_ + x] = free(y, x) ? std::max(0.0f, (d(y, x) - 0.5f) * static_cast<float>(cell_)) : 0.0f;
+      dist_[static_cast<std::size_t>(y) * w_ + x] =
+          free(y, x) ? std::max(0.0f, (d(y, x) - 0.5f) * static_cast<float>(cell_)) : 0.0f;
     }
 }
 
 double ClearanceMap::At(double x, double y) const {
-  const int ix = static_cast<int>(std::floor((x - ox_) / cell_)), iy = static_cast<int>(std::floor((y - oy_) / cell_));
+  const int ix = static_cast<int>(std::floor((x - ox_) / cell_)),
+            iy = static_cast<int>(std::floor((y - oy_) / cell_));
   if (ix < 0 || iy < 0 || ix >= w_ || iy >= h_) return 0.0;
   return AtCell(ix, iy);
 }
 
-bool ClearanceMap::SegmentClear(double x0, double y0, double x1, double y1, double clearance) const {
+bool ClearanceMap::SegmentClear(double x0, double y0, double x1, double y1,
+                                double clearance) const {
   const double len = std::hypot(x1 - x0, y1 - y0);
   const int n = std::max(1, static_cast<int>(std::ceil(len / (cell_ * 0.5))));
   for (int i = 0; i <= n; ++i) {

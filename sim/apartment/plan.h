@@ -12,9 +12,9 @@
 
 namespace salsa::sim::apartment {
 
-inline constexpr double kRobotRadiusM = 0.2;   // the scenario default robot.radius_m
-inline constexpr double kPlanClearanceM = 0.4; // A* keeps this far from anything
-inline constexpr double kLineClearanceM = 0.32; // a reduced segment keeps this far
+inline constexpr double kRobotRadiusM = 0.2;     // the scenario default robot.radius_m
+inline constexpr double kPlanClearanceM = 0.4;   // A* keeps this far from anything
+inline constexpr double kLineClearanceM = 0.32;  // a reduced segment keeps this far
 
 // Fills a->cycle, tour, start (heading 0: the caller turns it), path and
 // path_length_m. False (and *why) when no path can be planned or its length is

@@ -26,8 +26,9 @@ int Noise(int x, int y, int cell, std::uint32_t seed) {
 }
 
 cv::Vec3b Palette(int variant, int k) {
-  static const cv::Vec3b colours[] = {{40, 40, 160},  {30, 120, 200}, {160, 90, 30}, {60, 150, 60},
-                                      {140, 40, 120}, {200, 200, 60}, {20, 20, 20},  {220, 220, 220}};
+  static const cv::Vec3b colours[] = {{40, 40, 160}, {30, 120, 200}, {160, 90, 30},
+                                      {60, 150, 60}, {140, 40, 120}, {200, 200, 60},
+                                      {20, 20, 20},  {220, 220, 220}};
   return colours[(variant * 3 + k) % 8];
 }
 
@@ -54,36 +55,43 @@ cv::Mat3b DrawProcedural(const std::string& family, int variant, cv::Size size) 
   if (family == "stripes_fine") {
     const int period = 4 + 2 * (variant % 3);
     for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) img(y, x) = ((x + (variant % 2 ? y : 0)) / (period / 2)) % 2 ? a : b;
+      for (int x = 0; x < w; ++x)
+        img(y, x) = ((x + (variant % 2 ? y : 0)) / (period / 2)) % 2 ? a : b;
   } else if (family == "checker_fine") {
     const int cell = 5 + 3 * (variant % 3);
     for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) img(y, x) = ((x / cell) + (y / cell)) % 2 ? a : cv::Vec3b(245, 245, 240);
+      for (int x = 0; x < w; ++x)
+        img(y, x) = ((x / cell) + (y / cell)) % 2 ? a : cv::Vec3b(245, 245, 240);
   } else if (family == "dots_grid") {
     img.setTo(cv::Vec3b(240, 238, 230));
     const int pitch = 10 + 4 * (variant % 3);
     for (int y = pitch / 2; y < h; y += pitch)
-      for (int x = pitch / 2; x < w; x += pitch) cv::circle(img, {x, y}, pitch / 3, cv::Scalar(a[0], a[1], a[2]), cv::FILLED);
+      for (int x = pitch / 2; x < w; x += pitch)
+        cv::circle(img, {x, y}, pitch / 3, cv::Scalar(a[0], a[1], a[2]), cv::FILLED);
   } else if (family == "dark_noise") {
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         const int n = Noise(x, y, 24 + 8 * variant, seed) / 10 + Noise(x, y, 6, seed + 1) / 24;
-        img(y, x) = cv::Vec3b(static_cast<uchar>(8 + n), static_cast<uchar>(10 + n), static_cast<uchar>(14 + n));
+        img(y, x) = cv::Vec3b(static_cast<uchar>(8 + n), static_cast<uchar>(10 + n),
+                              static_cast<uchar>(14 + n));
       }
-    cv::putText(img, "NOCTURNE", {w / 8, h / 2}, cv::FONT_HERSHEY_SIMPLEX, w / 400.0, cv::Scalar(45, 45, 55), 2);
+    cv::putText(img, "NOCTURNE", {w / 8, h / 2}, cv::FONT_HERSHEY_SIMPLEX, w / 400.0,
+                cv::Scalar(45, 45, 55), 2);
   } else if (family == "low_gradient") {
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         const int t = (x * 256 / w + y * 256 / h) / 2;
-        for (int c = 0; c < 3; ++c) img(y, x)[c] = static_cast<uchar>((a[c] * (256 - t) + 230 * t) / 256 / 2 + 100);
+        for (int c = 0; c < 3; ++c)
+          img(y, x)[c] = static_cast<uchar>((a[c] * (256 - t) + 230 * t) / 256 / 2 + 100);
       }
-    cv::circle(img, {w * 2 / 3, h / 3}, std::min(w, h) / 5, cv::Scalar(b[0] / 2 + 110, b[1] / 2 + 110, b[2] / 2 + 110),
-               cv::FILLED, cv::LINE_AA);
+    cv::circle(img, {w * 2 / 3, h / 3}, std::min(w, h) / 5,
+               cv::Scalar(b[0] / 2 + 110, b[1] / 2 + 110, b[2] / 2 + 110), cv::FILLED, cv::LINE_AA);
   } else {  // sparse_text: a plain sheet with one line of small print
     img.setTo(cv::Vec3b(225 - 10 * (variant % 3), 228, 232));
-    cv::putText(img, "minimal " + std::to_string(variant + 1), {w / 6, h * 3 / 4}, cv::FONT_HERSHEY_PLAIN,
-                w / 300.0, cv::Scalar(90, 90, 90), 1);
-    cv::rectangle(img, {w / 6, h / 4}, {w / 6 + w / 10, h / 4 + w / 10}, cv::Scalar(b[0], b[1], b[2]), cv::FILLED);
+    cv::putText(img, "minimal " + std::to_string(variant + 1), {w / 6, h * 3 / 4},
+                cv::FONT_HERSHEY_PLAIN, w / 300.0, cv::Scalar(90, 90, 90), 1);
+    cv::rectangle(img, {w / 6, h / 4}, {w / 6 + w / 10, h / 4 + w / 10},
+                  cv::Scalar(b[0], b[1], b[2]), cv::FILLED);
   }
   return img;
 }

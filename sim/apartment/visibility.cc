@@ -9,7 +9,8 @@ namespace {
 // Does the open segment p -> q (excluding its last 2 cm) cross box b?
 bool SegmentHits(const std::array<double, 3>& p, const std::array<double, 3>& q, const Box& b) {
   double t0 = 0.0, t1 = 1.0;
-  const double len = std::sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]));
+  const double len = std::sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) +
+                               (q[2] - p[2]) * (q[2] - p[2]));
   t1 = len > 0.02 ? 1.0 - 0.02 / len : 0.0;
   for (int a = 0; a < 3; ++a) {
     const double d = q[a] - p[a];
@@ -48,12 +49,15 @@ double ViewAngle(const Apartment& a, std::size_t i, const Pose2D& pose) {
 
 double ViewAngleFrom(const Apartment& a, std::size_t i, const Pose2D& pose) {
   const Object& o = a.objects[i];
-  const std::array<double, 3> target{o.pos[0] + 0.03 * o.facing[0], o.pos[1] + 0.03 * o.facing[1], o.pos[2]};
-  const double dx = target[0] - pose.x_m, dy = target[1] - pose.y_m, dz = target[2] - kCameraHeightM;
+  const std::array<double, 3> target{o.pos[0] + 0.03 * o.facing[0], o.pos[1] + 0.03 * o.facing[1],
+                                     o.pos[2]};
+  const double dx = target[0] - pose.x_m, dy = target[1] - pose.y_m,
+               dz = target[2] - kCameraHeightM;
   const double range = std::hypot(dx, dy);
   if (range < 0.4 || range > kMaxViewRangeM) return -1;
   // Seen from the front: the camera within 75 degrees of the face's normal.
-  if ((-dx * o.facing[0] - dy * o.facing[1]) / range < std::cos(75.0 * std::numbers::pi / 180.0)) return -1;
+  if ((-dx * o.facing[0] - dy * o.facing[1]) / range < std::cos(75.0 * std::numbers::pi / 180.0))
+    return -1;
   const double vfov = kCameraFovyDeg * std::numbers::pi / 180.0;
   const double half_h = std::atan(std::tan(vfov / 2) * kCameraAspect);
   const double bearing = Wrap(std::atan2(dy, dx) - pose.theta_rad);
@@ -115,7 +119,8 @@ double BestStartHeading(const Apartment& a) {
   for (int k = 0; k < 72; ++k) {
     const double h = Wrap(k * 5.0 * std::numbers::pi / 180.0);
     int n = 0;
-    for (std::size_t i = 0; i < a.objects.size(); ++i) n += ViewAngle(a, i, {a.start.x_m, a.start.y_m, h}) >= 0;
+    for (std::size_t i = 0; i < a.objects.size(); ++i)
+      n += ViewAngle(a, i, {a.start.x_m, a.start.y_m, h}) >= 0;
     if (n > best_n) best_n = n, best_h = h;
   }
   return best_h;

@@ -35,9 +35,15 @@ void BM_GenerateApartment(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(bytes);
   }
-  state.counters["bytes_per_apartment"] = benchmark::Counter(static_cast<double>(bytes) / state.iterations());
+  state.counters["bytes_per_apartment"] =
+      benchmark::Counter(static_cast<double>(bytes) / state.iterations());
 }
-BENCHMARK(BM_GenerateApartment)->ArgName("encode_png")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(50);
+BENCHMARK(BM_GenerateApartment)
+    ->ArgName("encode_png")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(50);
 
 }  // namespace
 

@@ -9,10 +9,10 @@
 #include <random>
 #include <string>
 
+#include "harness/metrics/metric_names.h"
 #include "harness/sweep_merge.h"
 #include "harness/sweep_plan.h"
 #include "harness/sweep_spec.h"
-#include "harness/metrics/metric_names.h"
 
 namespace fs = std::filesystem;
 using namespace salsa::harness;
@@ -20,7 +20,8 @@ using namespace salsa::harness;
 namespace {
 
 fs::path TempFolder(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("salsa_bench_" + name + "_" + std::to_string(::getpid()));
+  const fs::path p =
+      fs::temp_directory_path() / ("salsa_bench_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
@@ -35,7 +36,8 @@ void BM_PlanTrials(benchmark::State& state) {
   const fs::path dir = TempFolder("plan");
   Write(dir / "a.yaml", "scene: x.xml\n");
   const int n = static_cast<int>(state.range(0));
-  const SweepSpec spec = ParseSweepSpec("scenarios: [a.yaml]\nseeds: 1-" + std::to_string(n) + "\n", dir / "spec.yaml");
+  const SweepSpec spec = ParseSweepSpec("scenarios: [a.yaml]\nseeds: 1-" + std::to_string(n) + "\n",
+                                        dir / "spec.yaml");
   for (auto _ : state) {
     const SweepPlan plan = MakePlan(spec);
     const std::string json = FormatPlanJson(plan);
@@ -51,20 +53,24 @@ std::string FakeReport(std::mt19937_64& rng) {
   std::string metrics;
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (const auto& m : KnownMetricNames()) {
-    metrics += (metrics.empty() ? "" : ",") + std::string("\"") + m + "\":" + std::to_string(u(rng));
+    metrics +=
+        (metrics.empty() ? "" : ",") + std::string("\"") + m + "\":" + std::to_string(u(rng));
   }
-  return "{\"scenario\":\"loop\",\"seed\":1,\"passed\":true,\"failures\":[],\"metrics\":{" + metrics +
-         "},\"timing\":{\"wall_s\":30,\"simulated_s\":99,\"real_time_factor\":3.3,\"stage_ms\":{}}}\n";
+  return "{\"scenario\":\"loop\",\"seed\":1,\"passed\":true,\"failures\":[],\"metrics\":{" +
+         metrics +
+         "},\"timing\":{\"wall_s\":30,\"simulated_s\":99,\"real_time_factor\":3.3,\"stage_ms\":{}}}"
+         "\n";
 }
 
 void BM_MergeReports(benchmark::State& state) {
   const fs::path dir = TempFolder("merge");
   Write(dir / "a.yaml", "scene: x.xml\n");
   const int n = static_cast<int>(state.range(0));
-  const SweepPlan plan =
-      MakePlan(ParseSweepSpec("scenarios: [a.yaml]\nseeds: 1-" + std::to_string(n) + "\n"
-                              "gates: {pass_rate: {min: 0.9}, ate_rmse_m: {median: {max: 0.1}}}\n",
-                              dir / "spec.yaml"));
+  const SweepPlan plan = MakePlan(
+      ParseSweepSpec("scenarios: [a.yaml]\nseeds: 1-" + std::to_string(n) +
+                         "\n"
+                         "gates: {pass_rate: {min: 0.9}, ate_rmse_m: {median: {max: 0.1}}}\n",
+                     dir / "spec.yaml"));
   WritePlan(dir, plan);
   std::mt19937_64 rng(1);
   std::string nees = "t_s,nees_pose\n0,inf\n";

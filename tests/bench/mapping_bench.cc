@@ -53,9 +53,15 @@ void Run(benchmark::State& state, bool once_per_scan, double no_return_fraction)
   state.SetItemsProcessed(state.iterations() * kBeams);
 }
 
-void BM_IntegrateScan_BoxRoom(benchmark::State& s) { Run(s, true, 0.0); }
-void BM_IntegrateScan_BoxRoom_EveryCrossing(benchmark::State& s) { Run(s, false, 0.0); }
-void BM_IntegrateScan_AllNoReturn(benchmark::State& s) { Run(s, true, 1.0); }
+void BM_IntegrateScan_BoxRoom(benchmark::State& s) {
+  Run(s, true, 0.0);
+}
+void BM_IntegrateScan_BoxRoom_EveryCrossing(benchmark::State& s) {
+  Run(s, false, 0.0);
+}
+void BM_IntegrateScan_AllNoReturn(benchmark::State& s) {
+  Run(s, true, 1.0);
+}
 BENCHMARK(BM_IntegrateScan_BoxRoom);
 BENCHMARK(BM_IntegrateScan_BoxRoom_EveryCrossing);
 BENCHMARK(BM_IntegrateScan_AllNoReturn);

@@ -23,11 +23,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/saliency/candidates.h"
+#include "core/saliency/contour_regions.h"
 #include "core/saliency/entropy.h"
 #include "core/saliency/feature_detector.h"
 #include "core/saliency/hsv.h"
 #include "core/saliency/keypoint_clusters.h"
-#include "core/saliency/contour_regions.h"
 #include "core/saliency/saliency_map.h"
 #include "core/saliency/selection.h"
 #include "core/saliency/uniformity.h"
@@ -99,7 +99,8 @@ void BM_KeypointClusters(benchmark::State& state) {
   cv::Mat d;
   MakeSift(o)->detectAndCompute(Grey(), cv::noArray(), k, d);
   for (auto _ : state) {
-    const auto clusters = ClusterKeypoints(k, o.cluster_link_frac * Grey().cols, o.min_cluster_keypoints);
+    const auto clusters =
+        ClusterKeypoints(k, o.cluster_link_frac * Grey().cols, o.min_cluster_keypoints);
     benchmark::DoNotOptimize(ClusterRegionMask(k, clusters, o.hull_margin_px, Grey().size()).data);
   }
 }

@@ -8,7 +8,8 @@
 
 namespace {
 
-const std::filesystem::path kScene = std::filesystem::path(SALSA_SOURCE_DIR) / "scenes/three_rooms/scene.xml";
+const std::filesystem::path kScene =
+    std::filesystem::path(SALSA_SOURCE_DIR) / "scenes/three_rooms/scene.xml";
 
 void BM_RenderStereo(benchmark::State& state) {
   if (!std::filesystem::exists(kScene)) {

@@ -39,7 +39,13 @@ void BM_EkfUpdate(benchmark::State& st) {
   }
   st.SetComplexityN(n);
 }
-BENCHMARK(BM_EkfUpdate)->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Complexity(benchmark::oNSquared);
+BENCHMARK(BM_EkfUpdate)
+    ->Arg(10)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(400)
+    ->Complexity(benchmark::oNSquared);
 
 void BM_EkfPredict(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
@@ -63,7 +69,13 @@ void BM_EkfPredictWithBias(benchmark::State& st) {
   }
   st.SetComplexityN(n);
 }
-BENCHMARK(BM_EkfPredictWithBias)->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Complexity(benchmark::oN);
+BENCHMARK(BM_EkfPredictWithBias)
+    ->Arg(10)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(400)
+    ->Complexity(benchmark::oN);
 
 // One frame through EkfSlam: association (gating every landmark, descriptor matching
 // the gated ones) plus the update, one observation with 12 descriptor rows.
@@ -92,7 +104,13 @@ void BM_SlamUpdateOneObservation(benchmark::State& st) {
   }
   st.SetComplexityN(n);
 }
-BENCHMARK(BM_SlamUpdateOneObservation)->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Complexity(benchmark::oNSquared);
+BENCHMARK(BM_SlamUpdateOneObservation)
+    ->Arg(10)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(400)
+    ->Complexity(benchmark::oNSquared);
 
 EkfSlam MakeSlam(int n, SmootherHistory mode) {
   SlamOptions options;
@@ -123,9 +141,21 @@ void BM_SlamPredict(benchmark::State& st) {
 }
 // Fixed iteration counts: every Predict appends a smoother history node.
 BENCHMARK(BM_SlamPredict<SmootherHistory::kPoseMarginal>)
-    ->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Iterations(20000)->Complexity(benchmark::oN);
+    ->Arg(10)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(400)
+    ->Iterations(20000)
+    ->Complexity(benchmark::oN);
 BENCHMARK(BM_SlamPredict<SmootherHistory::kMapConditioned>)
-    ->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Iterations(2000)->Complexity(benchmark::oN);
+    ->Arg(10)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(400)
+    ->Iterations(2000)
+    ->Complexity(benchmark::oN);
 
 // The first Predict after an update: the map-conditioned history solves with P_mm.
 // Timed: one Update with one known observation plus one Predict.
@@ -146,9 +176,19 @@ void BM_SlamUpdateThenPredict(benchmark::State& st) {
   st.SetComplexityN(n);
 }
 BENCHMARK(BM_SlamUpdateThenPredict<SmootherHistory::kPoseMarginal>)
-    ->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Iterations(500)->Complexity(benchmark::oNSquared);
+    ->Arg(10)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Iterations(500)
+    ->Complexity(benchmark::oNSquared);
 BENCHMARK(BM_SlamUpdateThenPredict<SmootherHistory::kMapConditioned>)
-    ->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Iterations(500)->Complexity(benchmark::oNCubed);
+    ->Arg(10)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Iterations(500)
+    ->Complexity(benchmark::oNCubed);
 
 }  // namespace
 

@@ -38,8 +38,8 @@ Scene MakeScene(const StereoRig& rig, int num_features, int per_feature, int num
     const double Z = 1.5 + 4.5 * rng.Uniform01();
     const Eigen::Vector3d c(Z * (rng.Uniform01() - 0.5), 0.3 * (rng.Uniform01() - 0.5), Z);
     for (int k = 0; k < per_feature; ++k) {
-      const Eigen::Vector3d p = c + Eigen::Vector3d(0.4 * (rng.Uniform01() - 0.5),
-                                                    0.4 * (rng.Uniform01() - 0.5), 0.0);
+      const Eigen::Vector3d p =
+          c + Eigen::Vector3d(0.4 * (rng.Uniform01() - 0.5), 0.4 * (rng.Uniform01() - 0.5), 0.0);
       const Eigen::Vector3d uvd = ProjectToUvd(rig, p);
       const cv::Mat desc = RandomDescriptor(rng);
       fk.keypoints.emplace_back(static_cast<float>(uvd.x()), static_cast<float>(uvd.y()), 4.0f);
@@ -75,7 +75,10 @@ void BM_Measure(benchmark::State& state) {
                                 static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
   RunMeasure(state, StereoMeasurer(rig, StereoOptions{}), scene);
 }
-BENCHMARK(BM_Measure)->Args({10, 30, 1000})->Args({10, 30, 3000})->Args({30, 30, 1000})
+BENCHMARK(BM_Measure)
+    ->Args({10, 30, 1000})
+    ->Args({10, 30, 3000})
+    ->Args({30, 30, 1000})
     ->Unit(benchmark::kMicrosecond);
 
 // The same 10 posters, each with a 160 x 120 px region (a full mask), measured
@@ -95,10 +98,10 @@ void BM_MeasureFeaturePoint(benchmark::State& state) {
   o.feature_point = static_cast<FeaturePoint>(state.range(0));
   o.border_margin_px = -1;
   RunMeasure(state, StereoMeasurer(rig, o), scene);
-  state.SetLabel(o.feature_point == FeaturePoint::kMatchedKeypoints     ? "matched_keypoints"
-                 : o.feature_point == FeaturePoint::kRegionCentroid     ? "region_centroid"
-                 : o.feature_point == FeaturePoint::kRegionRayCentroid  ? "region_ray_centroid"
-                                                                        : "region_plane_centroid");
+  state.SetLabel(o.feature_point == FeaturePoint::kMatchedKeypoints    ? "matched_keypoints"
+                 : o.feature_point == FeaturePoint::kRegionCentroid    ? "region_centroid"
+                 : o.feature_point == FeaturePoint::kRegionRayCentroid ? "region_ray_centroid"
+                                                                       : "region_plane_centroid");
 }
 BENCHMARK(BM_MeasureFeaturePoint)
     ->Arg(static_cast<int>(FeaturePoint::kMatchedKeypoints))
@@ -111,9 +114,10 @@ void BM_ComputeRightFeatures_640x480(benchmark::State& state) {
   salsa::sim::GaussianStream rng(1);
   cv::Mat img(480, 640, CV_8UC1, cv::Scalar(128));
   for (int i = 0; i < 400; ++i) {
-    const cv::Point c(static_cast<int>(640 * rng.Uniform01()), static_cast<int>(480 * rng.Uniform01()));
-    cv::circle(img, c, 3 + static_cast<int>(12 * rng.Uniform01()), cv::Scalar(255 * rng.Uniform01()),
-               cv::FILLED, cv::LINE_AA);
+    const cv::Point c(static_cast<int>(640 * rng.Uniform01()),
+                      static_cast<int>(480 * rng.Uniform01()));
+    cv::circle(img, c, 3 + static_cast<int>(12 * rng.Uniform01()),
+               cv::Scalar(255 * rng.Uniform01()), cv::FILLED, cv::LINE_AA);
   }
   size_t n = 0;
   for (auto _ : state) n = ComputeRightFeatures(img).keypoints.size();

@@ -38,8 +38,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const fs::path trial = h::TrialDir(SweepDir(), t.id);
   fs::create_directories(trial);
   std::ofstream(trial / "trial.json") << R"({"id": "0123456789abcdef", "exit_code": 0})";
-  std::ofstream(trial / "report.json", std::ios::binary).write(reinterpret_cast<const char*>(data),
-                                                               static_cast<std::streamsize>(size));
+  std::ofstream(trial / "report.json", std::ios::binary)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   try {
     (void)h::ReadTrialResults(SweepDir(), plan);
   } catch (const h::InputError&) {

@@ -11,7 +11,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace h = salsa::harness;
   try {
-    (void)h::ParseSweepSpec(std::string(reinterpret_cast<const char*>(data), size), "scenes/sweeps/fuzz_spec.yaml");
+    (void)h::ParseSweepSpec(std::string(reinterpret_cast<const char*>(data), size),
+                            "scenes/sweeps/fuzz_spec.yaml");
   } catch (const h::InputError&) {
   }
   return 0;

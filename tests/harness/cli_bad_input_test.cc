@@ -20,7 +20,8 @@ class CliBadInput : public ::testing::Test {
   }
   // Runs render on a scenario with `yaml`, expects exit 2 with `needle` in a
   // one-line message and no output folder.
-  void ExpectBadInput(const std::string& yaml, const std::string& needle, const std::string& extra = "") {
+  void ExpectBadInput(const std::string& yaml, const std::string& needle,
+                      const std::string& extra = "") {
     dir_.Write("bad.yaml", yaml);
     const auto r = RunSalsa("render bad.yaml --at 1,1,0 --out out " + extra, dir_.path());
     EXPECT_EQ(r.exit_code, 2) << r.out;
@@ -35,8 +36,9 @@ class CliBadInput : public ::testing::Test {
 TEST_F(CliBadInput, GoodScenarioRenders) {
   const auto r = RunSalsa("render ok.yaml --at 1,1,0 --out out", dir_.path());
   EXPECT_EQ(r.exit_code, 0) << r.out;
-  for (const char* f : {"left.png", "right.png", "depth.png", "depth_preview.png", "mask.png", "mask_ids.json", "scan.png",
-                        "truth_grid.pgm", "truth_grid.yaml", "render.json"}) {
+  for (const char* f :
+       {"left.png", "right.png", "depth.png", "depth_preview.png", "mask.png", "mask_ids.json",
+        "scan.png", "truth_grid.pgm", "truth_grid.yaml", "render.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / f)) << f;
   }
 }
@@ -63,9 +65,13 @@ TEST_F(CliBadInput, CopiedScenarioNamesTheAbsoluteScenePathItTried) {
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
 }
 
-TEST_F(CliBadInput, MalformedYaml) { ExpectBadInput("scene: [room.xml\n", "malformed YAML"); }
+TEST_F(CliBadInput, MalformedYaml) {
+  ExpectBadInput("scene: [room.xml\n", "malformed YAML");
+}
 
-TEST_F(CliBadInput, UnknownKey) { ExpectBadInput(std::string(kScenario) + "lazer: {beams: 3}\n", "lazer"); }
+TEST_F(CliBadInput, UnknownKey) {
+  ExpectBadInput(std::string(kScenario) + "lazer: {beams: 3}\n", "lazer");
+}
 
 TEST_F(CliBadInput, WrongType) {
   ExpectBadInput(std::string(kScenario) + "laser: {beams: many}\n", "laser.beams");
@@ -89,7 +95,9 @@ TEST_F(CliBadInput, FieldOfViewOutOfRange) {
 }
 
 TEST_F(CliBadInput, MujocoCompileErrorIsPassedOn) {
-  dir_.Write("room.xml", "<mujoco><worldbody><geom type=\"box\" size=\"1\" bogus=\"2\"/></worldbody></mujoco>\n");
+  dir_.Write(
+      "room.xml",
+      "<mujoco><worldbody><geom type=\"box\" size=\"1\" bogus=\"2\"/></worldbody></mujoco>\n");
   ExpectBadInput(kScenario, "bogus");
 }
 
@@ -104,7 +112,8 @@ robot:
   start: {x_m: 1.0, y_m: 2.0, heading_deg: 0}
 path:
   - [3.0, 2.0]
-)", "path[0]");
+)",
+                 "path[0]");
 }
 
 TEST_F(CliBadInput, BadOverride) {

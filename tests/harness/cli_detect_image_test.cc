@@ -35,7 +35,9 @@ std::string Read(const fs::path& p) {
   return ss.str();
 }
 
-void WriteBytes(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
+void WriteBytes(const fs::path& p, const std::string& bytes) {
+  std::ofstream(p, std::ios::binary) << bytes;
+}
 
 TEST(CliDetectImage, NotAnImage) {
   TempDir dir;
@@ -60,26 +62,32 @@ TEST(CliDetectImage, HeaderClaiming100000SquaredIsRefusedBeforeDecoding) {
   png.replace(16, 4, huge);
   png.replace(20, 4, huge);
   WriteBytes(dir / "huge.png", png);
-  ExpectBadImage(dir, "huge.png", "100000x100000 pixels is over salsa detect's limit of 16777216 pixels");
+  ExpectBadImage(dir, "huge.png",
+                 "100000x100000 pixels is over salsa detect's limit of 16777216 pixels");
 }
 
 TEST(CliDetectImage, RealImagesOverTheLimit) {
   TempDir dir;
-  ASSERT_TRUE(cv::imwrite((dir / "big.png").string(), cv::Mat(10000, 10000, CV_8UC1, cv::Scalar(128))));
+  ASSERT_TRUE(
+      cv::imwrite((dir / "big.png").string(), cv::Mat(10000, 10000, CV_8UC1, cv::Scalar(128))));
   ExpectBadImage(dir, "big.png", "10000x10000 pixels is over");
-  ASSERT_TRUE(cv::imwrite((dir / "big.jpg").string(), cv::Mat(4100, 4100, CV_8UC1, cv::Scalar(128))));
+  ASSERT_TRUE(
+      cv::imwrite((dir / "big.jpg").string(), cv::Mat(4100, 4100, CV_8UC1, cv::Scalar(128))));
   ExpectBadImage(dir, "big.jpg", "4100x4100 pixels is over");
   fs::remove(dir / "big.png");
   fs::remove(dir / "big.jpg");
-  ASSERT_TRUE(cv::imwrite((dir / "big.bmp").string(), cv::Mat(4100, 4100, CV_8UC1, cv::Scalar(128))));
+  ASSERT_TRUE(
+      cv::imwrite((dir / "big.bmp").string(), cv::Mat(4100, 4100, CV_8UC1, cv::Scalar(128))));
   ExpectBadImage(dir, "big.bmp", "4100x4100 pixels is over");
 }
 
 TEST(CliDetectImage, ThinImagesAreRefused) {
   TempDir dir;
-  ASSERT_TRUE(cv::imwrite((dir / "row.png").string(), cv::Mat(1, 300, CV_8UC3, cv::Scalar(10, 200, 30))));
+  ASSERT_TRUE(
+      cv::imwrite((dir / "row.png").string(), cv::Mat(1, 300, CV_8UC3, cv::Scalar(10, 200, 30))));
   ExpectBadImage(dir, "row.png", "300x1 pixels is too small");
-  ASSERT_TRUE(cv::imwrite((dir / "column.png").string(), cv::Mat(300, 1, CV_8UC1, cv::Scalar(100))));
+  ASSERT_TRUE(
+      cv::imwrite((dir / "column.png").string(), cv::Mat(300, 1, CV_8UC1, cv::Scalar(100))));
   ExpectBadImage(dir, "column.png", "1x300 pixels is too small");
 }
 

@@ -15,9 +15,9 @@ TEST(CliUsage, EmptyOutIsAUsageErrorForEveryCommand) {
   TempDir dir;
   testing::WriteQuickBoxRun(dir.path());
   testing::WriteTestImage(dir / "img.png", 64, 64);
-  for (const std::string args :
-       {"run s.yaml", "record s.yaml", "render s.yaml --at 1,1,0", "detect-eval s.yaml", "detect img.png",
-        "generate --seed 1", "sweep s.yaml", "sweep plan s.yaml", "sweep compare a b"}) {
+  for (const std::string args : {"run s.yaml", "record s.yaml", "render s.yaml --at 1,1,0",
+                                 "detect-eval s.yaml", "detect img.png", "generate --seed 1",
+                                 "sweep s.yaml", "sweep plan s.yaml", "sweep compare a b"}) {
     const auto r = RunSalsa(args + " --out ''", dir.path());
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_NE(r.out.find("--out: must not be empty"), std::string::npos) << args << ": " << r.out;

@@ -14,7 +14,8 @@ namespace {
 using testing::RunSalsa;
 using testing::TempDir;
 
-const std::string kScenario = testing::BoxRoomScenario("  - [3.0, 1.0]\n", "camera: {width_px: 160, height_px: 120}\n");
+const std::string kScenario =
+    testing::BoxRoomScenario("  - [3.0, 1.0]\n", "camera: {width_px: 160, height_px: 120}\n");
 
 // Two 60 m walls: a 1 cm grid over them has 36 million cells.
 const char* kHugeScene = R"(<mujoco model="huge">
@@ -48,7 +49,8 @@ class CliHostileInput : public ::testing::Test {
     EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.out;
     EXPECT_NE(r.out.find(needle), std::string::npos) << command << "\n" << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
-    EXPECT_FALSE(std::filesystem::exists(dir_ / "out")) << command << ": output written for bad input";
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "out"))
+        << command << ": output written for bad input";
   }
   TempDir dir_;
 };
@@ -79,18 +81,21 @@ TEST_F(CliHostileInput, ScenesARunCannotScoreAreRefusedNamingWhatIsMissing) {
   std::string outside = testing::BoxRoomScene(true);
   outside.replace(outside.find("pos=\"3.98 1 1.2\""), 16, "pos=\"9.00 1 1.2\"");
   dir_.Write("room.xml", outside);
-  ExpectBadInput("record ok.yaml", "body 'feature_poster' at (9.00, 1.00) lies outside the scene, whose walls span");
+  ExpectBadInput("record ok.yaml",
+                 "body 'feature_poster' at (9.00, 1.00) lies outside the scene, whose walls span");
 }
 
 TEST_F(CliHostileInput, StartAndPathOutsideTheSceneAreRejected) {
   ExpectBadInput("run ok.yaml --set robot.start.x_m=50 --set robot.start.y_m=50",
                  "robot.start (50.000, 50.000) is outside the scene");
   ExpectBadInput("run ok.yaml --set 'path=[[3, 1], [1e300, 1e300]]'", "path[1]");
-  ExpectBadInput("run ok.yaml --set robot.start.x_m=1e300 --set robot.start.y_m=1e300", "is outside the scene");
+  ExpectBadInput("run ok.yaml --set robot.start.x_m=1e300 --set robot.start.y_m=1e300",
+                 "is outside the scene");
 }
 
 TEST_F(CliHostileInput, RenderAtAPoseInAWallOrOutsideTheHouseIsRejected) {
-  ExpectBadInput("render ok.yaml --at 2,2,0", "--at (2.000, 2.000) is inside or within robot.radius_m");
+  ExpectBadInput("render ok.yaml --at 2,2,0",
+                 "--at (2.000, 2.000) is inside or within robot.radius_m");
   ExpectBadInput("render ok.yaml --at 50,50,0", "--at (50.000, 50.000) is outside the scene");
   ExpectBadInput("render ok.yaml --at 1,1,1e308", "heading_deg must be in [-360, 360]");
 }
@@ -102,17 +107,21 @@ TEST_F(CliHostileInput, AGridTooLargeForTheSceneIsRefusedBeforeAllocatingIt) {
 }
 
 TEST_F(CliHostileInput, ADriveTooLongForItsTickRateIsRefusedNotEndless) {
-  ExpectBadInput("run ok.yaml --set drive.speed_mps=0.001 --set drive.tick_hz=10000 --set camera.rate_hz=10 "
-                 "--set laser.rate_hz=10",
-                 "takes more than 3000000 ticks");
+  ExpectBadInput(
+      "run ok.yaml --set drive.speed_mps=0.001 --set drive.tick_hz=10000 --set camera.rate_hz=10 "
+      "--set laser.rate_hz=10",
+      "takes more than 3000000 ticks");
 }
 
 TEST_F(CliHostileInput, VanishingRatesAndHugeNoiseAreRejectedAtLoad) {
-  ExpectBadInput("run ok.yaml --set camera.rate_hz=1e-308", "camera.rate_hz must be in [0.01, 1000]");
+  ExpectBadInput("run ok.yaml --set camera.rate_hz=1e-308",
+                 "camera.rate_hz must be in [0.01, 1000]");
   ExpectBadInput("run ok.yaml --set robot.start.heading_deg=1e308", "robot.start.heading_deg");
   ExpectBadInput("run ok.yaml --set drive.speed_mps=1e-300", "drive.speed_mps");
-  ExpectBadInput("run ok.yaml --set slam.ekf.scale_bias_var_per_m=1e3", "slam: ekf.scale_bias_var_per_m");
-  ExpectBadInput("detect-eval ok.yaml --set detector.ring_px=100000", "ring_px must be in [1, 500]");
+  ExpectBadInput("run ok.yaml --set slam.ekf.scale_bias_var_per_m=1e3",
+                 "slam: ekf.scale_bias_var_per_m");
+  ExpectBadInput("detect-eval ok.yaml --set detector.ring_px=100000",
+                 "ring_px must be in [1, 500]");
 }
 
 TEST_F(CliHostileInput, RepeatedAndComplexKeysAreBadInputNotInternalErrors) {

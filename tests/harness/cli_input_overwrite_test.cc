@@ -39,7 +39,8 @@ TEST(CliInputOverwrite, ScenarioNamedLikeARunOutputInItsOwnFolder) {
   EXPECT_EQ(Read(dir / "map_online.yaml"), scenario);
   EXPECT_FALSE(fs::exists(dir / "report.json"));
   // The same folder by another name.
-  ExpectRefused(RunSalsa("run map_online.yaml --out " + dir.path().string() + "/", dir.path()), "map_online.yaml");
+  ExpectRefused(RunSalsa("run map_online.yaml --out " + dir.path().string() + "/", dir.path()),
+                "map_online.yaml");
   EXPECT_EQ(Read(dir / "map_online.yaml"), scenario);
 }
 
@@ -50,7 +51,8 @@ TEST(CliInputOverwrite, SceneNamedLikeAnOutput) {
   ExpectRefused(RunSalsa("run s.yaml --out .", dir.path()), "junit.xml");
   EXPECT_EQ(Read(dir / "junit.xml"), testing::BoxRoomScene());
   dir.Write("truth_grid.yaml", testing::QuickBoxScenario("junit.xml"));
-  ExpectRefused(RunSalsa("render truth_grid.yaml --at 1,1,0 --out .", dir.path()), "truth_grid.yaml");
+  ExpectRefused(RunSalsa("render truth_grid.yaml --at 1,1,0 --out .", dir.path()),
+                "truth_grid.yaml");
 }
 
 TEST(CliInputOverwrite, DetectImageNamedLikeAFigure) {
@@ -58,7 +60,8 @@ TEST(CliInputOverwrite, DetectImageNamedLikeAFigure) {
   fs::create_directories(dir / "out");
   testing::WriteTestImage(dir / "out/fig14_saliency.png", 320, 240);
   const std::string before = Read(dir / "out/fig14_saliency.png");
-  ExpectRefused(RunSalsa("detect out/fig14_saliency.png --out out", dir.path()), "fig14_saliency.png");
+  ExpectRefused(RunSalsa("detect out/fig14_saliency.png --out out", dir.path()),
+                "fig14_saliency.png");
   EXPECT_EQ(Read(dir / "out/fig14_saliency.png"), before);
   EXPECT_FALSE(fs::exists(dir / "out/features.json"));
 }

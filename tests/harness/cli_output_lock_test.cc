@@ -13,7 +13,8 @@ using testing::RunSalsa;
 using testing::RunShell;
 using testing::TempDir;
 
-const std::string kScenario = testing::BoxRoomScenario("  - [1.5, 1.0]\n", "camera: {width_px: 160, height_px: 120}\n");
+const std::string kScenario =
+    testing::BoxRoomScenario("  - [1.5, 1.0]\n", "camera: {width_px: 160, height_px: 120}\n");
 
 TEST(OutputLock, ASecondCommandIntoAFolderInUseIsRefusedAndTouchesNothing) {
   TempDir dir;
@@ -25,14 +26,18 @@ TEST(OutputLock, ASecondCommandIntoAFolderInUseIsRefusedAndTouchesNothing) {
   // Another holder of the folder's lock (as a running salsa would hold it) for 30 s.
   const std::string lock = (dir / "out/.salsa-lock").string();
   const std::string pid_file = (dir / "holder.pid").string();
-  ASSERT_EQ(RunShell("flock -n '" + lock + "' sh -c 'echo $$ > " + pid_file + "; exec sleep 30' >/dev/null 2>&1 & "
-                     "for i in $(seq 100); do [ -s '" + pid_file + "' ] && exit 0; sleep 0.05; done; exit 1")
+  ASSERT_EQ(RunShell("flock -n '" + lock + "' sh -c 'echo $$ > " + pid_file +
+                     "; exec sleep 30' >/dev/null 2>&1 & "
+                     "for i in $(seq 100); do [ -s '" +
+                     pid_file + "' ] && exit 0; sleep 0.05; done; exit 1")
                 .exit_code,
             0);
-  for (const char* cmd : {"run s.yaml --out out", "render s.yaml --at 1,1,0 --out out", "record s.yaml --out out"}) {
+  for (const char* cmd :
+       {"run s.yaml --out out", "render s.yaml --at 1,1,0 --out out", "record s.yaml --out out"}) {
     const auto r = RunSalsa(cmd, dir.path());
     EXPECT_EQ(r.exit_code, 3) << cmd << "\n" << r.out;
-    EXPECT_NE(r.out.find("another salsa command is writing this folder"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("another salsa command is writing this folder"), std::string::npos)
+        << r.out;
   }
   std::ifstream after_in(dir / "out/render.json");
   const std::string after((std::istreambuf_iterator<char>(after_in)), {});

@@ -15,8 +15,8 @@ CommandResult RunSalsa(const std::string& args, const std::filesystem::path& cwd
 
 CommandResult RunSalsaWithPrefix(const std::string& prefix, const std::string& args,
                                  const std::filesystem::path& cwd) {
-  return RunShell("cd '" + cwd.string() + "' && CI=1 " + prefix + " '" SALSA_BINARY_DIR
-                  "/harness/salsa' " + args + " 2>&1");
+  return RunShell("cd '" + cwd.string() + "' && CI=1 " + prefix +
+                  " '" SALSA_BINARY_DIR "/harness/salsa' " + args + " 2>&1");
 }
 
 CommandResult RunShell(const std::string& command) {
@@ -71,7 +71,9 @@ std::string BoxRoomScene(bool with_feature) {
 }
 
 std::string BoxRoomScenario(const std::string& path, const std::string& extra) {
-  return "scene: room.xml\nseed: 3\nrobot:\n  start: {x_m: 1.0, y_m: 1.0, heading_deg: 0}\npath:\n" + path + extra;
+  return "scene: room.xml\nseed: 3\nrobot:\n  start: {x_m: 1.0, y_m: 1.0, heading_deg: "
+         "0}\npath:\n" +
+         path + extra;
 }
 
 }  // namespace salsa::harness::testing

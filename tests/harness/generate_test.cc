@@ -33,7 +33,9 @@ std::string Read(const fs::path& p) {
   return ss.str();
 }
 
-nlohmann::json Json(const fs::path& p) { return nlohmann::json::parse(Read(p)); }
+nlohmann::json Json(const fs::path& p) {
+  return nlohmann::json::parse(Read(p));
+}
 
 // Every file under dir, relative, sorted.
 std::vector<std::string> Files(const fs::path& dir) {
@@ -57,10 +59,12 @@ TEST(GenerateCli, WritesACompleteSelfContainedFolder) {
   EXPECT_EQ(j["seed"], 1000);
   EXPECT_EQ(j["set"], "test");
   EXPECT_FALSE(j["generator"]["version"].get<std::string>().empty());
-  for (const auto& tex : j["textures"]) EXPECT_TRUE(fs::is_regular_file(t / "a" / tex["file"].get<std::string>()));
+  for (const auto& tex : j["textures"])
+    EXPECT_TRUE(fs::is_regular_file(t / "a" / tex["file"].get<std::string>()));
   // Every texture the scene names is in the folder (nothing outside it).
   const std::string xml = Read(t / "a/scene.xml");
-  for (std::size_t at = xml.find("file=\""); at != std::string::npos; at = xml.find("file=\"", at + 1)) {
+  for (std::size_t at = xml.find("file=\""); at != std::string::npos;
+       at = xml.find("file=\"", at + 1)) {
     const std::string f = xml.substr(at + 6, xml.find('"', at + 6) - at - 6);
     EXPECT_EQ(f.rfind("assets/", 0), 0u) << f;
     EXPECT_TRUE(fs::is_regular_file(t / "a" / f)) << f;
@@ -78,7 +82,8 @@ TEST(GenerateCli, WritesACompleteSelfContainedFolder) {
   }
   EXPECT_GT(photos, 0);
   // Same thresholds as the shipped loop.
-  const Scenario shipped = LoadScenario(fs::path(SALSA_SOURCE_DIR) / "scenes/three_rooms/loop.yaml");
+  const Scenario shipped =
+      LoadScenario(fs::path(SALSA_SOURCE_DIR) / "scenes/three_rooms/loop.yaml");
   const Scenario gen = LoadScenario(t / "a/loop.yaml");
   ASSERT_EQ(gen.thresholds.size(), shipped.thresholds.size());
   for (std::size_t i = 0; i < gen.thresholds.size(); ++i) {
@@ -86,13 +91,15 @@ TEST(GenerateCli, WritesACompleteSelfContainedFolder) {
     EXPECT_EQ(gen.thresholds[i].min, shipped.thresholds[i].min);
     EXPECT_EQ(gen.thresholds[i].max, shipped.thresholds[i].max);
   }
-  // The scenario names the scene's content hash (scene.xml, then each texture in generate.json's order).
+  // The scenario names the scene's content hash (scene.xml, then each texture in generate.json's
+  // order).
   std::string hashed = xml;
   for (const auto& tex : j["textures"]) {
     const std::string f = tex["file"];
     hashed += "\n" + fs::path(f).stem().string() + "\n" + Read(t / "a" / f);
   }
-  EXPECT_NE(Read(t / "a/loop.yaml").find("content hash: " + ContentHash(hashed)), std::string::npos);
+  EXPECT_NE(Read(t / "a/loop.yaml").find("content hash: " + ContentHash(hashed)),
+            std::string::npos);
   // Nothing left beside it.
   for (const auto& e : fs::directory_iterator(t.path())) EXPECT_EQ(e.path().filename(), "a");
 }
@@ -153,7 +160,7 @@ TEST(GenerateCli, BadOptionsExit2NamingThemAndWriteNothing) {
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
     EXPECT_FALSE(fs::exists(t / "x")) << args;
   }
-  EXPECT_EQ(RunSalsa("generate --out x 2>&1", t.path()).exit_code, 2);           // no --seed
+  EXPECT_EQ(RunSalsa("generate --out x 2>&1", t.path()).exit_code, 2);            // no --seed
   EXPECT_EQ(RunSalsa("generate --seed -3 --out x 2>&1", t.path()).exit_code, 2);  // not a seed
   EXPECT_TRUE(fs::is_empty(t.path()));
 }
@@ -166,7 +173,10 @@ TEST(GenerateCli, AMissingImagePackageExits3NamingItAndTheInstallCommand) {
   EXPECT_NE(r.out.find("apt-get install mate-backgrounds"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(t / "x"));
   // Without photographs no package is needed.
-  EXPECT_EQ(RunSalsa("generate --seed 1 --out x --image-root /nonexistent --set photo_share=0", t.path()).exit_code, 0);
+  EXPECT_EQ(
+      RunSalsa("generate --seed 1 --out x --image-root /nonexistent --set photo_share=0", t.path())
+          .exit_code,
+      0);
 }
 
 TEST(GenerateCli, HelpListsEveryOptionWithItsDefault) {
@@ -186,11 +196,14 @@ struct Checked {
   int features = 0;
 };
 
-int Find(std::vector<int>& p, int i) { return p[i] == i ? i : p[i] = Find(p, p[i]); }
+int Find(std::vector<int>& p, int i) {
+  return p[i] == i ? i : p[i] = Find(p, p[i]);
+}
 
 bool Overlap(const nlohmann::json& a, const nlohmann::json& b) {
   for (int k = 0; k < 3; ++k) {
-    if (a["lo"][k].get<double>() >= b["hi"][k].get<double>() || b["lo"][k].get<double>() >= a["hi"][k].get<double>())
+    if (a["lo"][k].get<double>() >= b["hi"][k].get<double>() ||
+        b["lo"][k].get<double>() >= a["hi"][k].get<double>())
       return false;
   }
   return true;
@@ -203,8 +216,10 @@ void CheckApartment(const fs::path& dir, std::uint64_t seed) {
   const int n = static_cast<int>(j["rooms"].size());
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
-  for (const auto& d : j["doors"]) parent[Find(parent, d["rooms"][0])] = Find(parent, d["rooms"][1]);
-  for (int i = 0; i < n; ++i) EXPECT_EQ(Find(parent, i), Find(parent, 0)) << "room " << i << " unreachable";
+  for (const auto& d : j["doors"])
+    parent[Find(parent, d["rooms"][0])] = Find(parent, d["rooms"][1]);
+  for (int i = 0; i < n; ++i)
+    EXPECT_EQ(Find(parent, i), Find(parent, 0)) << "room " << i << " unreachable";
   // No two objects intersect.
   const auto& objects = j["objects"];
   for (std::size_t a = 0; a < objects.size(); ++a)
@@ -230,10 +245,12 @@ void CheckApartment(const fs::path& dir, std::uint64_t seed) {
     if (!o["feature"]) continue;
     EXPECT_GE(o["visible_frames"].get<int>(), 3) << o["name"];
     const auto& v = o["best_view"];
-    world.SetRobotPose({v[0].get<double>(), v[1].get<double>(), v[2].get<double>() * std::numbers::pi / 180.0});
+    world.SetRobotPose(
+        {v[0].get<double>(), v[1].get<double>(), v[2].get<double>() * std::numbers::pi / 180.0});
     const sim::StereoFrame frame = world.RenderStereo();
     bool seen = false;
-    for (const auto& vis : frame.visible) seen |= world.features()[vis.feature_index].body_name == o["name"];
+    for (const auto& vis : frame.visible)
+      seen |= world.features()[vis.feature_index].body_name == o["name"];
     EXPECT_TRUE(seen) << o["name"] << " not rendered from its best view";
   }
 
@@ -249,7 +266,8 @@ void CheckApartment(const fs::path& dir, std::uint64_t seed) {
     const double len = along_x ? x1 - x0 : y1 - y0;
     for (double s = 0.02; s < len - 0.02; s += 0.05) {
       const double px = along_x ? x0 + s : cx, py = along_x ? cy : y0 + s;
-      EXPECT_TRUE(grid.Occupied(grid.CellX(px), grid.CellY(py))) << w["name"] << " at " << px << ", " << py;
+      EXPECT_TRUE(grid.Occupied(grid.CellX(px), grid.CellY(py)))
+          << w["name"] << " at " << px << ", " << py;
     }
   }
   for (const auto& d : j["doors"]) {
@@ -262,7 +280,8 @@ TEST(GenerateValidity, FiftyTrainSeedsLoadAndCheckOut) {
   TempDir t;
   for (std::uint64_t seed = 0; seed < 50; ++seed) {
     const std::string out = "s" + std::to_string(seed);
-    const auto r = RunSalsa("generate --seed " + std::to_string(seed) + " --out " + out + " 2>&1", t.path());
+    const auto r =
+        RunSalsa("generate --seed " + std::to_string(seed) + " --out " + out + " 2>&1", t.path());
     ASSERT_EQ(r.exit_code, 0) << r.out;
     CheckApartment(t / out, seed);
   }
@@ -271,10 +290,13 @@ TEST(GenerateValidity, FiftyTrainSeedsLoadAndCheckOut) {
 TEST(GenerateValidity, OtherRoomCountsAndSizesCheckOut) {
   TempDir t;
   const std::vector<std::string> args = {"--rooms 2", "--rooms 4", "--rooms 5 --size-m 14x12",
-                                         "--rooms 6 --size-m 16x14 --set path_max_m=60", "--set aliasing=true"};
+                                         "--rooms 6 --size-m 16x14 --set path_max_m=60",
+                                         "--set aliasing=true"};
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string out = "v" + std::to_string(i);
-    const auto r = RunSalsa("generate --seed " + std::to_string(60 + i) + " --out " + out + " " + args[i] + " 2>&1", t.path());
+    const auto r = RunSalsa(
+        "generate --seed " + std::to_string(60 + i) + " --out " + out + " " + args[i] + " 2>&1",
+        t.path());
     ASSERT_EQ(r.exit_code, 0) << args[i] << ": " << r.out;
     CheckApartment(t / out, 60 + i);
   }
@@ -286,12 +308,15 @@ TEST(GenerateEndToEnd, RunAndDetectEvalOnAGeneratedApartment) {
   ASSERT_EQ(RunSalsa("generate --seed 1001 --out apt", t.path()).exit_code, 0);
   const auto j = Json(t / "apt/generate.json");
   const auto& w = j["path"]["waypoints"];
-  const std::string path = "'path=[[" + std::to_string(w[0][0].get<double>()) + "," + std::to_string(w[0][1].get<double>()) +
-                           "],[" + std::to_string(w[1][0].get<double>()) + "," + std::to_string(w[1][1].get<double>()) + "]]'";
+  const std::string path = "'path=[[" + std::to_string(w[0][0].get<double>()) + "," +
+                           std::to_string(w[0][1].get<double>()) + "],[" +
+                           std::to_string(w[1][0].get<double>()) + "," +
+                           std::to_string(w[1][1].get<double>()) + "]]'";
   // The default camera: the detector's defaults are for 640 x 480.
   const std::string small = " --set " + path;
   const auto run = RunSalsa("run apt/loop.yaml --out r" + small + " 2>&1", t.path());
-  EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 1) << run.out;  // thresholds are for the whole loop
+  EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 1)
+      << run.out;  // thresholds are for the whole loop
   const auto report = Json(t / "r/report.json");
   EXPECT_GT(report["metrics"]["landmarks_mapped"].get<double>(), 0);
   EXPECT_TRUE(report["metrics"]["detection_precision"].is_number());
@@ -304,7 +329,8 @@ TEST(GenerateEndToEnd, RunAndDetectEvalOnAGeneratedApartment) {
 // names the trials by apartment, and a second plan keeps them.
 TEST(GenerateSweep, PlanMakesTheApartmentsAndKeepsThemOnReplan) {
   TempDir t;
-  t.Write("spec.yaml", "generated: {set: train, seeds: 20-21, scenario: [loop, loop_reverse]}\nseeds: 1-2\n");
+  t.Write("spec.yaml",
+          "generated: {set: train, seeds: 20-21, scenario: [loop, loop_reverse]}\nseeds: 1-2\n");
   const auto r = RunSalsa("sweep plan spec.yaml --out sw 2>&1", t.path());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("apartment 2/2 (seed 21, train set) generated"), std::string::npos) << r.out;
@@ -315,11 +341,12 @@ TEST(GenerateSweep, PlanMakesTheApartmentsAndKeepsThemOnReplan) {
     names.insert(tr["scenario_name"]);
     EXPECT_TRUE(fs::is_regular_file(tr["scenario"].get<std::string>()));
   }
-  EXPECT_EQ(names, (std::set<std::string>{"apartment_20/loop", "apartment_20/loop_reverse", "apartment_21/loop",
-                                          "apartment_21/loop_reverse"}));
+  EXPECT_EQ(names, (std::set<std::string>{"apartment_20/loop", "apartment_20/loop_reverse",
+                                          "apartment_21/loop", "apartment_21/loop_reverse"}));
   // The apartments are those `salsa generate` writes.
   ASSERT_EQ(RunSalsa("generate --seed 20 --out g20", t.path()).exit_code, 0);
-  for (const auto& f : Files(t / "g20")) EXPECT_EQ(Read(t / "g20" / f), Read(t / "sw/apartments/20" / f)) << f;
+  for (const auto& f : Files(t / "g20"))
+    EXPECT_EQ(Read(t / "g20" / f), Read(t / "sw/apartments/20" / f)) << f;
   const auto again = RunSalsa("sweep plan spec.yaml --out sw 2>&1", t.path());
   ASSERT_EQ(again.exit_code, 0) << again.out;
   EXPECT_NE(again.out.find("(seed 21, train set) kept"), std::string::npos) << again.out;

@@ -47,12 +47,13 @@ TEST(Interrupt, SighupStopsARunWith129) {
 
 // Runs `salsa <args>` in dir at the lowest priority and, the moment `trigger`
 // (a path relative to dir) appears, freezes it, sends `signal` and lets it go on.
-testing::CommandResult SignalWhenWritten(const fs::path& dir, const std::string& args, const std::string& trigger,
-                                         const std::string& signal) {
-  return testing::RunShell("cd '" + dir.string() + "' && (CI=1 nice -n 19 '" SALSA_BINARY_DIR "/harness/salsa' " +
-                           args + " & p=$!; while [ ! -e '" + trigger +
-                           "' ] && kill -0 $p 2>/dev/null; do sleep 0.002; done; kill -STOP $p; kill -" + signal +
-                           " $p; kill -CONT $p; wait $p) 2>&1");
+testing::CommandResult SignalWhenWritten(const fs::path& dir, const std::string& args,
+                                         const std::string& trigger, const std::string& signal) {
+  return testing::RunShell(
+      "cd '" + dir.string() + "' && (CI=1 nice -n 19 '" SALSA_BINARY_DIR "/harness/salsa' " + args +
+      " & p=$!; while [ ! -e '" + trigger +
+      "' ] && kill -0 $p 2>/dev/null; do sleep 0.002; done; kill -STOP $p; kill -" + signal +
+      " $p; kill -CONT $p; wait $p) 2>&1");
 }
 
 // detect stops between its figures: a signal once the first stage picture is
@@ -60,7 +61,8 @@ testing::CommandResult SignalWhenWritten(const fs::path& dir, const std::string&
 TEST(Interrupt, DetectStopsBetweenItsFiguresWith130) {
   testing::TempDir dir;
   testing::WriteTestImage(dir / "img.png", 1200, 900);
-  const auto r = SignalWhenWritten(dir.path(), "detect img.png --out out", "out/fig03_hsv_h.png", "INT");
+  const auto r =
+      SignalWhenWritten(dir.path(), "detect img.png --out out", "out/fig03_hsv_h.png", "INT");
   ExpectStoppedCleanly(r, 130, dir / "out");
   EXPECT_TRUE(fs::exists(dir / "out/fig02_candidates.png"));
   EXPECT_FALSE(fs::exists(dir / "out/fig16_panel.png"));
@@ -83,9 +85,11 @@ TEST(Interrupt, RunStopsWhileWritingItsOutputs) {
 TEST(Interrupt, SecondSignalExitsAtOnce) {
   testing::TempDir dir;
   testing::WriteTestImage(dir / "big.png", 4000, 4000);
-  const auto r = testing::RunShell("cd '" + dir.path().string() + "' && (CI=1 '" SALSA_BINARY_DIR
-                                   "/harness/salsa' detect big.png --out out & p=$!; sleep 1.5; kill -INT $p; "
-                                   "sleep 0.6; kill -INT $p; wait $p) 2>&1");
+  const auto r =
+      testing::RunShell("cd '" + dir.path().string() +
+                        "' && (CI=1 '" SALSA_BINARY_DIR
+                        "/harness/salsa' detect big.png --out out & p=$!; sleep 1.5; kill -INT $p; "
+                        "sleep 0.6; kill -INT $p; wait $p) 2>&1");
   EXPECT_EQ(r.exit_code, 130) << r.out;
   EXPECT_NE(r.out.find("salsa: interrupted again; exiting at once"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("salsa: interrupted; "), std::string::npos) << r.out;
@@ -97,10 +101,11 @@ TEST(Interrupt, SecondSignalExitsAtOnce) {
 // sent together are one request to stop, not the second that exits at once.
 TEST(Interrupt, TwoSignalsSentTogetherStopCleanly) {
   testing::TempDir dir;
-  const auto r = testing::RunShell("cd '" + dir.path().string() + "' && (CI=1 '" SALSA_BINARY_DIR
-                                   "/harness/salsa' run " SALSA_SOURCE_DIR
-                                   "/scenes/three_rooms/loop.yaml --out out & p=$!; sleep 2; kill -TERM $p; "
-                                   "kill -HUP $p; wait $p) 2>&1");
+  const auto r =
+      testing::RunShell("cd '" + dir.path().string() +
+                        "' && (CI=1 '" SALSA_BINARY_DIR "/harness/salsa' run " SALSA_SOURCE_DIR
+                        "/scenes/three_rooms/loop.yaml --out out & p=$!; sleep 2; kill -TERM $p; "
+                        "kill -HUP $p; wait $p) 2>&1");
   EXPECT_TRUE(r.exit_code == 143 || r.exit_code == 129) << r.out;
   EXPECT_NE(r.out.find("salsa: interrupted; "), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("interrupted again"), std::string::npos) << r.out;

@@ -23,8 +23,8 @@ TEST(OutputManifest, RemovesTheListedFilesOnly) {
   }
   {
     OutputManifest m(dir / "out");
-    for (const char* f : {"a.png", "sub/b.png", "deep/c/d.txt", "keep/e.png", "input.yaml", "../outside.txt",
-                          "/etc/hostname", "sub", "missing.png"}) {
+    for (const char* f : {"a.png", "sub/b.png", "deep/c/d.txt", "keep/e.png", "input.yaml",
+                          "../outside.txt", "/etc/hostname", "sub", "missing.png"}) {
       m.Add(f);
     }
   }

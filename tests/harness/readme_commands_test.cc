@@ -25,8 +25,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ShownCommand {
-  std::string section;  // the "## ..." heading above the block
-  std::string command;  // without its comment
+  std::string section;     // the "## ..." heading above the block
+  std::string command;     // without its comment
   int expected_exit = -1;  // from "# exit N"; -1 when the comment does not say
 };
 
@@ -75,7 +75,8 @@ std::vector<ShownCommand> ShownCommands(const std::string& readme) {
   return out;
 }
 
-std::vector<ShownCommand> InSection(const std::vector<ShownCommand>& all, const std::string& section) {
+std::vector<ShownCommand> InSection(const std::vector<ShownCommand>& all,
+                                    const std::string& section) {
   std::vector<ShownCommand> out;
   for (const auto& c : all) {
     if (c.section == section) out.push_back(c);
@@ -149,8 +150,9 @@ TEST(Readme, RunningByHandCommandsExitAsDocumented) {
     EXPECT_EQ(r.exit_code, c.expected_exit) << r.out;
   }
   // What the by-hand block says it writes.
-  for (const char* f : {"runs/loop/report.json", "runs/render/left.png", "runs/detect/features.json",
-                        "runs/loop-dataset/index.json", "runs/detect-eval/detection_report.json"}) {
+  for (const char* f :
+       {"runs/loop/report.json", "runs/render/left.png", "runs/detect/features.json",
+        "runs/loop-dataset/index.json", "runs/detect-eval/detection_report.json"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
 }

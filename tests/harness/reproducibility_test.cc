@@ -44,10 +44,11 @@ TEST(Reproducibility, TwoRunsWithOneSeedGiveTheSameReportOnTwoThreadsOrOne) {
   ASSERT_LE(b.exit_code, 1) << b.out;
   EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "a/report.json"))["timing"]["threads"], 2);
   EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "b/report.json"))["timing"]["threads"], 1);
-  EXPECT_EQ(RunSalsa("run " + scenario + " --out d --threads 3 " + kSmall, dir.path()).exit_code, 2);
+  EXPECT_EQ(RunSalsa("run " + scenario + " --out d --threads 3 " + kSmall, dir.path()).exit_code,
+            2);
   EXPECT_EQ(ReportWithoutTiming(dir / "a/report.json"), ReportWithoutTiming(dir / "b/report.json"));
-  for (const char* f : {"odometry.csv", "observations.csv", "landmarks.csv", "estimate.tum", "smoothed.tum",
-                        "map_online.pgm", "map_smoothed.pgm"}) {
+  for (const char* f : {"odometry.csv", "observations.csv", "landmarks.csv", "estimate.tum",
+                        "smoothed.tum", "map_online.pgm", "map_smoothed.pgm"}) {
     EXPECT_EQ(Slurp(dir / "a" / f), Slurp(dir / "b" / f)) << f;
   }
   // Another seed gives other odometry.

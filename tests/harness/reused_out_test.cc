@@ -35,7 +35,8 @@ TEST(ReusedOut, ASecondRunHoldsExactlyItsOwnOutputsAndTheUsersFiles) {
   // A longer path: other frames get detection panels.
   dir.Write("long.yaml", testing::QuickBoxScenario("room.xml", "  - [1.0, 3.0]\n  - [1.0, 1.5]\n"));
   dir.Write("s.yaml", testing::QuickBoxScenario());
-  ASSERT_EQ(RunSalsa("run long.yaml --out out/", dir.path()).exit_code, 0);  // the same folder, spelt otherwise
+  ASSERT_EQ(RunSalsa("run long.yaml --out out/", dir.path()).exit_code,
+            0);  // the same folder, spelt otherwise
   const auto first = FilesUnder(dir / "out");
   dir.Write("out/notes.txt", "mine\n");
   dir.Write("out/detection/mine.txt", "mine too\n");
@@ -94,7 +95,8 @@ TEST(ReusedOut, TheFixedNamesListEveryTopLevelOutput) {
   detect_names.insert(kOutputManifest);
   detect_names.insert(kOutputLockFile);
   std::set<std::string> written;
-  for (const auto& e : fs::directory_iterator(dir / "detect")) written.insert(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(dir / "detect"))
+    written.insert(e.path().filename().string());
   EXPECT_EQ(written, detect_names);
 }
 

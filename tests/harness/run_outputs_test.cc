@@ -14,9 +14,10 @@ namespace {
 using testing::RunSalsa;
 using testing::TempDir;
 
-const std::string kScenario = testing::BoxRoomScenario(testing::kBoxRoomPath,
-                                                       "camera: {width_px: 320, height_px: 240}\n"
-                                                       "thresholds:\n  odometry_final_position_error_m: {max: 100}\n");
+const std::string kScenario =
+    testing::BoxRoomScenario(testing::kBoxRoomPath,
+                             "camera: {width_px: 320, height_px: 240}\n"
+                             "thresholds:\n  odometry_final_position_error_m: {max: 100}\n");
 
 TEST(RunOutputs, WritesEveryFileAndTheReportContract) {
   TempDir dir;
@@ -24,22 +25,25 @@ TEST(RunOutputs, WritesEveryFileAndTheReportContract) {
   dir.Write("s.yaml", kScenario);
   const auto r = RunSalsa("run s.yaml --out out", dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  for (const char* f : {"report.json", "junit.xml", "truth.tum", "estimate.tum", "smoothed.tum",
-                        "dead_reckoning.tum", "map_online.pgm", "map_online.yaml", "map_smoothed.pgm",
-                        "map_dead_reckoning.pgm", "map_truth.pgm", "odometry.csv", "observations.csv",
-                        "landmarks.csv", "map.png", "errors.png", "loop_closures/loop_closures.json"}) {
+  for (const char* f :
+       {"report.json", "junit.xml", "truth.tum", "estimate.tum", "smoothed.tum",
+        "dead_reckoning.tum", "map_online.pgm", "map_online.yaml", "map_smoothed.pgm",
+        "map_dead_reckoning.pgm", "map_truth.pgm", "odometry.csv", "observations.csv",
+        "landmarks.csv", "map.png", "errors.png", "loop_closures/loop_closures.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / f)) << f;
   }
   std::ifstream in(dir / "out/report.json");
   const auto j = nlohmann::json::parse(in);
-  for (const char* k : {"scenario", "seed", "passed", "failures", "metrics", "timing", "provenance"}) {
+  for (const char* k :
+       {"scenario", "seed", "passed", "failures", "metrics", "timing", "provenance"}) {
     EXPECT_TRUE(j.contains(k)) << k;
   }
   EXPECT_EQ(j["scenario"], "s");
   EXPECT_EQ(j["seed"], 3);
   EXPECT_TRUE(j["passed"].get<bool>());
-  for (const char* m : {"final_position_error_m", "ate_rmse_m", "odometry_ate_rmse_m", "landmarks_mapped",
-                        "detection_precision", "map_occupied_precision", "nees_pose_mean"}) {
+  for (const char* m :
+       {"final_position_error_m", "ate_rmse_m", "odometry_ate_rmse_m", "landmarks_mapped",
+        "detection_precision", "map_occupied_precision", "nees_pose_mean"}) {
     EXPECT_TRUE(j["metrics"].contains(m)) << m;
   }
   for (const char* s : {"render", "detect", "stereo", "ekf", "grid"}) {

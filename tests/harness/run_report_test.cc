@@ -47,15 +47,16 @@ TEST(BuildReport, KeepsTheWallClockOutOfTheMetrics) {
   EXPECT_DOUBLE_EQ(r.timing.stage_ms.at("detect"), 12.5);
   EXPECT_EQ(r.timing.threads, 1);
   EXPECT_TRUE(r.passed);
-  EXPECT_TRUE(std::isnan(BuildReport(WithThresholds({}), Data(0.0), scores, kRenderer).timing.real_time_factor));
+  EXPECT_TRUE(std::isnan(
+      BuildReport(WithThresholds({}), Data(0.0), scores, kRenderer).timing.real_time_factor));
 }
 
 TEST(BuildReport, ChecksATimingThresholdAgainstTheTiming) {
   RunScores scores;
   scores.metrics = {{"ate_rmse_m", 0.05}};
-  const Report r = BuildReport(
-      WithThresholds({{"ate_rmse_m", std::nullopt, 0.1}, {"timing.real_time_factor", 1.0, std::nullopt}}), Data(4.0),
-      scores, kRenderer);
+  const Report r = BuildReport(WithThresholds({{"ate_rmse_m", std::nullopt, 0.1},
+                                               {"timing.real_time_factor", 1.0, std::nullopt}}),
+                               Data(4.0), scores, kRenderer);
   ASSERT_EQ(r.failures.size(), 1u);
   EXPECT_EQ(r.failures[0].metric, "timing.real_time_factor");
   EXPECT_DOUBLE_EQ(r.failures[0].value, 0.5);
@@ -76,8 +77,8 @@ TEST(BuildReport, FillsTheProvenanceEveryCommandWrites) {
   const auto j = RunReportJson(r);
   keys.clear();
   for (const auto& [k, v] : j.items()) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "seed", "passed", "failures", "metrics", "timing",
-                                            "provenance"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "seed", "passed", "failures", "metrics",
+                                            "timing", "provenance"}));
   EXPECT_EQ(j["provenance"], r.provenance);
 }
 
@@ -88,7 +89,8 @@ TEST(ThresholdValues, AreTheMetricsAndEveryTimingMetric) {
   r.timing.real_time_factor = 1.5;
   const auto v = ThresholdValues(r);
   EXPECT_EQ(v.size(), r.metrics.size() + TimingMetrics().size());
-  for (const auto& m : TimingMetrics()) EXPECT_TRUE(v.count(m.name)) << m.name << " has no timing value";
+  for (const auto& m : TimingMetrics())
+    EXPECT_TRUE(v.count(m.name)) << m.name << " has no timing value";
   EXPECT_DOUBLE_EQ(v.at("timing.real_time_factor"), 1.5);
   EXPECT_DOUBLE_EQ(v.at("ate_rmse_m"), 0.05);
 }

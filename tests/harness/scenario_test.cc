@@ -52,7 +52,8 @@ TEST(Scenario, UnknownKeyIsAnErrorNamingIt) {
   EXPECT_NE(e.find("dir/s.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("camera.widht_px"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "colour: red\n").find("colour: unknown key"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "colour: red\n").find("colour: unknown key"),
+            std::string::npos);
 }
 
 TEST(Scenario, WrongTypeNamesKeyAndValue) {
@@ -68,22 +69,33 @@ TEST(Scenario, MalformedYamlNamesTheLine) {
 }
 
 TEST(Scenario, RangesAreValidated) {
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {width_px: 0}\n").find("width_px"), std::string::npos);
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {width_px: 5000}\n").find("width_px"), std::string::npos);
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {fovy_deg: 179}\n").find("fovy_deg"), std::string::npos);
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {fovy_deg: 1}\n").find("fovy_deg"), std::string::npos);
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {baseline_m: -0.1}\n").find("baseline_m"), std::string::npos);
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {rate_hz: 0}\n").find("rate_hz"), std::string::npos);
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "laser: {max_range_m: 0}\n").find("max_range_m"), std::string::npos);
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "drive: {speed_mps: -1}\n").find("speed_mps"), std::string::npos);
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {rate_hz: 7}\n").find("rate_hz"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {width_px: 0}\n").find("width_px"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {width_px: 5000}\n").find("width_px"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {fovy_deg: 179}\n").find("fovy_deg"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {fovy_deg: 1}\n").find("fovy_deg"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {baseline_m: -0.1}\n").find("baseline_m"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {rate_hz: 0}\n").find("rate_hz"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "laser: {max_range_m: 0}\n").find("max_range_m"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "drive: {speed_mps: -1}\n").find("speed_mps"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "camera: {rate_hz: 7}\n").find("rate_hz"),
+            std::string::npos);
 }
 
 // Every section's range errors name the file, the section, the key and the value.
 TEST(Scenario, RangeErrorsNameTheValue) {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"stereo: {plane_min_matches: 2}\n", "dir/s.yaml: stereo: plane_min_matches must be in [3, 10000] (got 2)"},
-      {"stereo: {sift: {sigma: 2}}\n", "stereo.sift: SIFT is set once, for both images, by detector.sift_*"},
+      {"stereo: {plane_min_matches: 2}\n",
+       "dir/s.yaml: stereo: plane_min_matches must be in [3, 10000] (got 2)"},
+      {"stereo: {sift: {sigma: 2}}\n",
+       "stereo.sift: SIFT is set once, for both images, by detector.sift_*"},
       {"grid: {cell_m: -0.5}\n", "dir/s.yaml: grid: cell_m must be in [0.01, 10] (got -0.5)"},
       {"slam: {anchor_gate_chi2: 0}\n", "anchor_gate_chi2 must be -1 (off) or in (0, 1e6] (got 0"},
       {"detector: {sift_nfeatures: -3}\n", "-3"},
@@ -103,7 +115,8 @@ TEST(Scenario, ValuesBeyondTheirDocumentedLimitsAreRejectedAtLoad) {
       {"robot.start.heading_deg=1e308", "robot.start.heading_deg: must be in [-360, 360]"},
       {"drive.speed_mps=1e-300", "drive.speed_mps must be in [0.001, 10]"},
       {"drive.turn_rate_dps=1e-300", "drive.turn_rate_dps must be in [0.1, 3600]"},
-      {"slam.ekf.scale_bias_var_per_m=1e3", "ekf.scale_bias_var_per_m must be in [0, 1] (got 1000)"},
+      {"slam.ekf.scale_bias_var_per_m=1e3",
+       "ekf.scale_bias_var_per_m must be in [0, 1] (got 1000)"},
       {"odometry.alpha2=1e308", "odometry.alpha2 must be in [0, 1]"},
       {"stereo.spread_weight=1e308", "spread_weight must be in [0, 100]"},
       {"stereo.covariance_scale=1e308", "covariance_scale must be in (0, 10000]"},
@@ -156,7 +169,9 @@ TEST(Scenario, RepeatedAndComplexKeysAreRejectedNamingThem) {
 // The README's rule: numbers are written plain; "320" in quotes is a string.
 TEST(Scenario, QuotedNumbersAndBooleansAreRejected) {
   std::string e = ErrorOf(std::string(kMinimal) + "camera: {width_px: \"320\"}\n");
-  EXPECT_NE(e.find("camera.width_px: must be an integer, got the quoted string '320'"), std::string::npos) << e;
+  EXPECT_NE(e.find("camera.width_px: must be an integer, got the quoted string '320'"),
+            std::string::npos)
+      << e;
   e = ErrorOf(kMinimal, {ParseOverride("seed='5'")});
   EXPECT_NE(e.find("seed: must be a non-negative integer"), std::string::npos) << e;
   e = ErrorOf(std::string(kMinimal) + "camera: {shadows: \"true\"}\n");
@@ -167,7 +182,8 @@ TEST(Scenario, QuotedNumbersAndBooleansAreRejected) {
 
 // Raw bytes in a value are shown escaped, never echoed onto the terminal.
 TEST(Scenario, BinaryValuesAreEscapedInMessages) {
-  const std::string e = ErrorOf(std::string(kMinimal) + "camera: {width_px: \"a\\x01\\x1b[2Jb\"}\n");
+  const std::string e =
+      ErrorOf(std::string(kMinimal) + "camera: {width_px: \"a\\x01\\x1b[2Jb\"}\n");
   EXPECT_NE(e.find("a\\x01\\x1b[2Jb"), std::string::npos) << e;
   EXPECT_EQ(e.find('\x1b'), std::string::npos) << e;
 }
@@ -175,35 +191,41 @@ TEST(Scenario, BinaryValuesAreEscapedInMessages) {
 TEST(Scenario, RequiredKeysAreNamed) {
   EXPECT_NE(ErrorOf("seed: 1\n").find("scene"), std::string::npos);
   EXPECT_NE(ErrorOf("scene: a.xml\npath: [[1, 1]]\n").find("robot"), std::string::npos);
-  EXPECT_NE(ErrorOf("scene: a.xml\nrobot: {start: {x_m: 1, y_m: 1}}\n").find("path"), std::string::npos);
+  EXPECT_NE(ErrorOf("scene: a.xml\nrobot: {start: {x_m: 1, y_m: 1}}\n").find("path"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("").find("empty"), std::string::npos);
 }
 
 TEST(Scenario, BadWaypointIsNamed) {
-  const std::string e = ErrorOf(
-      "scene: a.xml\nrobot: {start: {x_m: 1, y_m: 1}}\npath:\n  - [1, 2]\n  - [3]\n");
+  const std::string e =
+      ErrorOf("scene: a.xml\nrobot: {start: {x_m: 1, y_m: 1}}\npath:\n  - [1, 2]\n  - [3]\n");
   EXPECT_NE(e.find("path[1]"), std::string::npos) << e;
 }
 
 TEST(Scenario, ThresholdsNeedKnownMetrics) {
-  const Scenario s = ParseScenario(std::string(kMinimal) +
-                                       "thresholds:\n  ate_rmse_m: {max: 0.1}\n  detection_recall: {min: 0.8}\n",
-                                   "s.yaml");
+  const Scenario s =
+      ParseScenario(std::string(kMinimal) +
+                        "thresholds:\n  ate_rmse_m: {max: 0.1}\n  detection_recall: {min: 0.8}\n",
+                    "s.yaml");
   ASSERT_EQ(s.thresholds.size(), 2u);
   EXPECT_EQ(s.thresholds[0].metric, "ate_rmse_m");
   EXPECT_DOUBLE_EQ(*s.thresholds[0].max, 0.1);
   EXPECT_FALSE(s.thresholds[0].min.has_value());
-  const std::string e = ErrorOf(std::string(kMinimal) + "thresholds:\n  speed_of_light: {max: 1}\n");
+  const std::string e =
+      ErrorOf(std::string(kMinimal) + "thresholds:\n  speed_of_light: {max: 1}\n");
   EXPECT_NE(e.find("thresholds.speed_of_light"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown metric"), std::string::npos) << e;
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "thresholds:\n  ate_rmse_m: {maximum: 1}\n").find("maximum"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf(std::string(kMinimal) + "thresholds:\n  ate_rmse_m: {maximum: 1}\n").find("maximum"),
+      std::string::npos);
   // The bounds are checked by Threshold::Validate, with the key in front.
-  const std::string crossed = ErrorOf(std::string(kMinimal) + "thresholds:\n  ate_rmse_m: {min: 2, max: 1}\n");
+  const std::string crossed =
+      ErrorOf(std::string(kMinimal) + "thresholds:\n  ate_rmse_m: {min: 2, max: 1}\n");
   EXPECT_NE(crossed.find("thresholds.ate_rmse_m"), std::string::npos) << crossed;
   EXPECT_NE(crossed.find("min is greater than max"), std::string::npos) << crossed;
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "thresholds:\n  ate_rmse_m: {}\n").find("needs min or max"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf(std::string(kMinimal) + "thresholds:\n  ate_rmse_m: {}\n").find("needs min or max"),
+      std::string::npos);
 }
 
 TEST(Scenario, AThresholdMayNameTheRealTimeFactorUnderTimingOrByItsOldName) {
@@ -214,28 +236,35 @@ TEST(Scenario, AThresholdMayNameTheRealTimeFactorUnderTimingOrByItsOldName) {
   ASSERT_EQ(s.thresholds.size(), 2u);
   EXPECT_EQ(s.thresholds[0].metric, "timing.real_time_factor");
   EXPECT_EQ(s.thresholds[1].metric, "timing.real_time_factor");  // the bare name, read as timing's
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "thresholds:\n  timing.wall_s: {max: 9}\n").find("unknown metric"),
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "thresholds:\n  timing.wall_s: {max: 9}\n")
+                .find("unknown metric"),
             std::string::npos);
 }
 
 TEST(Scenario, OverridesAreValidatedLikeTheFile) {
-  const Scenario s = ParseScenario(kMinimal, "s.yaml",
-                                   {ParseOverride("camera.width_px=320"), ParseOverride("robot.start.x_m=1.5"),
-                                    ParseOverride("path=[[3, 3]]")});
+  const Scenario s =
+      ParseScenario(kMinimal, "s.yaml",
+                    {ParseOverride("camera.width_px=320"), ParseOverride("robot.start.x_m=1.5"),
+                     ParseOverride("path=[[3, 3]]")});
   EXPECT_EQ(s.camera.width_px, 320);
   EXPECT_DOUBLE_EQ(s.robot.start.x_m, 1.5);
   ASSERT_EQ(s.path.size(), 1u);
-  EXPECT_NE(ErrorOf(kMinimal, {ParseOverride("camera.width_pix=3")}).find("camera.width_pix"), std::string::npos);
-  EXPECT_NE(ErrorOf(kMinimal, {ParseOverride("camera.width_px=0")}).find("width_px"), std::string::npos);
-  EXPECT_NE(ErrorOf(kMinimal, {ParseOverride("seed.x=3")}).find("seed is not a mapping"), std::string::npos);
+  EXPECT_NE(ErrorOf(kMinimal, {ParseOverride("camera.width_pix=3")}).find("camera.width_pix"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kMinimal, {ParseOverride("camera.width_px=0")}).find("width_px"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(kMinimal, {ParseOverride("seed.x=3")}).find("seed is not a mapping"),
+            std::string::npos);
   EXPECT_THROW(ParseOverride("noequals"), InputError);
   EXPECT_THROW(ParseOverride("a..b=1"), InputError);
 }
 
 TEST(Scenario, EnumsAreSpelledOut) {
-  const Scenario s = ParseScenario(std::string(kMinimal) + "detector: {entropy_mode: normalised_shannon}\n", "s.yaml");
+  const Scenario s = ParseScenario(
+      std::string(kMinimal) + "detector: {entropy_mode: normalised_shannon}\n", "s.yaml");
   EXPECT_EQ(s.detector.entropy_mode, saliency::EntropyMode::kNormalisedShannon);
-  EXPECT_NE(ErrorOf(std::string(kMinimal) + "detector: {entropy_mode: fancy}\n").find("weighted"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kMinimal) + "detector: {entropy_mode: fancy}\n").find("weighted"),
+            std::string::npos);
 }
 
 // detector.preset: paper starts from DetectorOptions::Paper(); the section's
@@ -252,12 +281,14 @@ TEST(Scenario, DetectorPresetPaperIsThePapersReadingAndOtherKeysChangeIt) {
   EXPECT_EQ(p.detector.candidate_form, paper.candidate_form);
   EXPECT_EQ(p.detector.scale_large_region_entropy, paper.scale_large_region_entropy);
   EXPECT_EQ(p.detector.min_contrast_ratio, paper.min_contrast_ratio);
-  const Scenario q = ParseScenario(std::string(kMinimal) + "detector: {ring_px: 9, preset: paper}\n", "s.yaml",
-                                   {ParseOverride("detector.min_contrast_ratio=1.7")});
+  const Scenario q =
+      ParseScenario(std::string(kMinimal) + "detector: {ring_px: 9, preset: paper}\n", "s.yaml",
+                    {ParseOverride("detector.min_contrast_ratio=1.7")});
   EXPECT_EQ(q.detector.cluster_link_frac, paper.cluster_link_frac);
   EXPECT_EQ(q.detector.ring_px, 9);
   EXPECT_EQ(q.detector.min_contrast_ratio, 1.7);
-  const Scenario d = ParseScenario(std::string(kMinimal), "s.yaml", {ParseOverride("detector.preset=defaults")});
+  const Scenario d =
+      ParseScenario(std::string(kMinimal), "s.yaml", {ParseOverride("detector.preset=defaults")});
   EXPECT_EQ(d.detector.cluster_link_frac, defaults.cluster_link_frac);
   const std::string bad = ErrorOf(std::string(kMinimal) + "detector: {preset: papers}\n");
   EXPECT_NE(bad.find("detector.preset"), std::string::npos) << bad;
@@ -268,7 +299,8 @@ TEST(Scenario, EveryShippedScenarioLoads) {
   int n = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(SALSA_SOURCE_DIR "/scenes")) {
     if (e.path().extension() != ".yaml") continue;
-    if (e.path().parent_path().filename() == "sweeps") continue;  // sweep specs (sweep_spec_test.cc)
+    if (e.path().parent_path().filename() == "sweeps")
+      continue;  // sweep specs (sweep_spec_test.cc)
     SCOPED_TRACE(e.path().string());
     const Scenario s = LoadScenario(e.path());
     EXPECT_TRUE(std::filesystem::is_regular_file(s.scene_path)) << s.scene_path;

@@ -21,15 +21,18 @@ TEST(RigFor, TakesTheMountAndIntrinsicsOfTheSimulatorsCamera) {
   EXPECT_DOUBLE_EQ(rig.baseline_m, 0.3);
   EXPECT_EQ(rig.fx, camera.Intrinsics().fx);
   EXPECT_EQ(rig.cx, camera.Intrinsics().cx);
-  EXPECT_TRUE(rig.T_robot_left_camera.translation().isApprox(Eigen::Vector3d(0.0, 0.15, 0.8), 1e-15));
+  EXPECT_TRUE(
+      rig.T_robot_left_camera.translation().isApprox(Eigen::Vector3d(0.0, 0.15, 0.8), 1e-15));
   EXPECT_TRUE(rig.T_robot_left_camera.linear().isApprox(stereo::ForwardLookingRotation(), 1e-15));
 }
 
 // The rig against the poses MuJoCo renders the two cameras at, in a scenario
 // whose camera is lower and wider than the default.
 TEST(RigFor, MatchesTheCamerasTheSimulatorRendersWith) {
-  const std::vector<Override> camera = {{"camera.baseline_m", "0.25"}, {"camera.height_m", "0.7"},
-                                        {"camera.width_px", "64"},     {"camera.height_px", "48"}};
+  const std::vector<Override> camera = {{"camera.baseline_m", "0.25"},
+                                        {"camera.height_m", "0.7"},
+                                        {"camera.width_px", "64"},
+                                        {"camera.height_px", "48"}};
   const Scenario sc = LoadScenario(SALSA_SOURCE_DIR "/scenes/three_rooms/quick.yaml", camera);
   sim::World world = LoadWorld(sc, false);
   const stereo::StereoRig rig = RigFor(world);
@@ -38,7 +41,8 @@ TEST(RigFor, MatchesTheCamerasTheSimulatorRendersWith) {
   world.SetRobotPose(pose);
   const sim::StereoFrame f = world.RenderStereo();
   Eigen::Isometry3d T_world_robot = Eigen::Isometry3d::Identity();
-  T_world_robot.linear() = Eigen::AngleAxisd(pose.theta_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T_world_robot.linear() =
+      Eigen::AngleAxisd(pose.theta_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T_world_robot.translation() = Eigen::Vector3d(pose.x_m, pose.y_m, 0.0);
   const Eigen::Isometry3d left = T_world_robot * rig.T_robot_left_camera;
   EXPECT_TRUE(left.translation().isApprox(f.T_world_left_camera.translation(), 1e-9));

@@ -15,9 +15,10 @@ namespace fs = std::filesystem;
 using testing::RunSalsa;
 using testing::RunSalsaWithPrefix;
 
-const std::string kScenario = testing::BoxRoomScenario(testing::kBoxRoomPath,
-                                                       "camera: {width_px: 160, height_px: 120}\n"
-                                                       "thresholds:\n  odometry_final_position_error_m: {max: 1.0}\n");
+const std::string kScenario =
+    testing::BoxRoomScenario(testing::kBoxRoomPath,
+                             "camera: {width_px: 160, height_px: 120}\n"
+                             "thresholds:\n  odometry_final_position_error_m: {max: 1.0}\n");
 
 std::string Read(const fs::path& p) {
   std::ifstream in(p);
@@ -26,7 +27,9 @@ std::string Read(const fs::path& p) {
   return ss.str();
 }
 
-int Lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+int Lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
 
 class SweepCli : public ::testing::Test {
  protected:
@@ -35,7 +38,8 @@ class SweepCli : public ::testing::Test {
     dir_.Write("s.yaml", kScenario);
     dir_.Write("spec.yaml",
                "scenarios: [s.yaml]\nseeds: 1-3\n"
-               "gates:\n  pass_rate: {min: 0.9}\n  odometry_final_position_error_m: {median: {max: 1.0}}\n");
+               "gates:\n  pass_rate: {min: 0.9}\n  odometry_final_position_error_m: {median: {max: "
+               "1.0}}\n");
   }
   testing::TempDir dir_;
 };
@@ -92,7 +96,8 @@ TEST_F(SweepCli, MergeWarnsWhenTrialsComeFromDifferentBuilds) {
 TEST_F(SweepCli, OneTrialAtATimeGivesTheSameSummaryAsJobsInParallel) {
   ASSERT_EQ(RunSalsa("sweep plan spec.yaml --out a", dir_.path()).exit_code, 0);
   for (int i = 0; i < 3; ++i) {
-    const auto r = RunSalsaWithPrefix("SALSA_TRIAL_INDEX=" + std::to_string(i), "sweep run a", dir_.path());
+    const auto r =
+        RunSalsaWithPrefix("SALSA_TRIAL_INDEX=" + std::to_string(i), "sweep run a", dir_.path());
     ASSERT_EQ(r.exit_code, 0) << r.out;
     EXPECT_NE(r.out.find("1 of 3 trials selected (SALSA_TRIAL_INDEX)"), std::string::npos) << r.out;
   }
@@ -103,14 +108,17 @@ TEST_F(SweepCli, OneTrialAtATimeGivesTheSameSummaryAsJobsInParallel) {
   // One trial at a time runs it on two threads, -j 2 each on one (timing.csv's last column).
   for (const auto& [folder, threads] : {std::pair{"a", ",2\n"}, std::pair{"b", ",1\n"}}) {
     const std::string timing = Read(dir_ / folder / "timing.csv");
-    EXPECT_EQ(timing.rfind("id,index,wall_s,simulated_s,real_time_factor,threads\n", 0), 0u) << timing;
+    EXPECT_EQ(timing.rfind("id,index,wall_s,simulated_s,real_time_factor,threads\n", 0), 0u)
+        << timing;
     int rows = 0;
-    for (std::size_t p = timing.find('\n'); (p = timing.find(threads, p)) != std::string::npos; ++p) ++rows;
+    for (std::size_t p = timing.find('\n'); (p = timing.find(threads, p)) != std::string::npos; ++p)
+      ++rows;
     EXPECT_EQ(rows, 3) << folder << ": " << timing;
   }
 
   // Compared with itself: nothing is better or worse.
-  const auto c = RunSalsa("sweep compare a b --metric odometry_final_position_error_m", dir_.path());
+  const auto c =
+      RunSalsa("sweep compare a b --metric odometry_final_position_error_m", dir_.path());
   EXPECT_EQ(c.exit_code, 0) << c.out;
   EXPECT_NE(c.out.find("no detectable change"), std::string::npos) << c.out;
   EXPECT_TRUE(fs::exists(dir_ / "b" / "compare.json"));
@@ -130,7 +138,8 @@ TEST_F(SweepCli, MergeBeforeEveryShardRanNamesWhatIsMissing) {
 
 TEST_F(SweepCli, AFailedTrialIsCountedAndNamedNeverDropped) {
   // The path runs into the pillar: `salsa run` refuses it (exit 2) in every trial.
-  dir_.Write("wall.yaml", std::string(kScenario).replace(std::string(kScenario).find("[3.0, 3.0]"), 10, "[1.0, 3.0]"));
+  dir_.Write("wall.yaml", std::string(kScenario).replace(std::string(kScenario).find("[3.0, 3.0]"),
+                                                         10, "[1.0, 3.0]"));
   dir_.Write("bad.yaml", "scenarios: [wall.yaml]\nseeds: 1\n");
   const auto r = RunSalsa("sweep bad.yaml --out sw", dir_.path());
   EXPECT_EQ(r.exit_code, 1) << r.out;
@@ -162,10 +171,12 @@ TEST_F(SweepCli, BadInputIsExitTwoWithNothingWritten) {
 
 TEST_F(SweepCli, CtrlCStopsCleanlyAndKeepsFinishedTrials) {
   dir_.Write("many.yaml", "scenarios: [s.yaml]\nseeds: 1-40\n");
-  const auto r = RunSalsaWithPrefix("timeout --preserve-status -s INT 4", "sweep many.yaml --out sw", dir_.path());
+  const auto r = RunSalsaWithPrefix("timeout --preserve-status -s INT 4",
+                                    "sweep many.yaml --out sw", dir_.path());
   EXPECT_EQ(r.exit_code, 130) << r.out;
   for (const auto& e : fs::directory_iterator(dir_ / "sw" / "trials")) {
-    EXPECT_EQ(e.path().filename().string().rfind(".partial", 0), std::string::npos) << "staging left behind";
+    EXPECT_EQ(e.path().filename().string().rfind(".partial", 0), std::string::npos)
+        << "staging left behind";
     EXPECT_TRUE(fs::exists(e.path() / "trial.json")) << e.path();
   }
 }
@@ -184,7 +195,8 @@ TEST_F(SweepCli, APlanRunsFromAnyFolderAndRefusesAChangedScenario) {
 }
 
 TEST_F(SweepCli, TheAllInOneFormRunsEveryTrialWhateverEngineVariablesSay) {
-  const auto r = RunSalsaWithPrefix("CI_NODE_INDEX=1 CI_NODE_TOTAL=3", "sweep spec.yaml --out sw", dir_.path());
+  const auto r = RunSalsaWithPrefix("CI_NODE_INDEX=1 CI_NODE_TOTAL=3", "sweep spec.yaml --out sw",
+                                    dir_.path());
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("3 of 3 trials selected (all)"), std::string::npos) << r.out;
 }

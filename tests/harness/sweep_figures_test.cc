@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <set>
 #include <opencv2/imgcodecs.hpp>
+#include <set>
 
 #include "harness/figures/figure_style.h"
 #include "harness/sweep_summary.h"
@@ -23,14 +23,17 @@ bool Near(const cv::Vec3b& px, const cv::Scalar& c, int tol = 40) {
 // Pixels Near `colour` in row y between x0 and x1 (inclusive).
 int CountInRow(const cv::Mat& img, int y, int x0, int x1, const cv::Scalar& colour, int tol = 40) {
   int n = 0;
-  for (int x = std::max(0, x0); x <= std::min(img.cols - 1, x1); ++x) n += Near(img.at<cv::Vec3b>(y, x), colour, tol);
+  for (int x = std::max(0, x0); x <= std::min(img.cols - 1, x1); ++x)
+    n += Near(img.at<cv::Vec3b>(y, x), colour, tol);
   return n;
 }
 
 // Pixels Near `colour` in column x between y0 and y1 (inclusive).
-int CountInColumn(const cv::Mat& img, int x, int y0, int y1, const cv::Scalar& colour, int tol = 40) {
+int CountInColumn(const cv::Mat& img, int x, int y0, int y1, const cv::Scalar& colour,
+                  int tol = 40) {
   int n = 0;
-  for (int y = std::max(0, y0); y <= std::min(img.rows - 1, y1); ++y) n += Near(img.at<cv::Vec3b>(y, x), colour, tol);
+  for (int y = std::max(0, y0); y <= std::min(img.rows - 1, y1); ++y)
+    n += Near(img.at<cv::Vec3b>(y, x), colour, tol);
   return n;
 }
 
@@ -44,7 +47,9 @@ int Distinct(const cv::Mat& img) {
   return static_cast<int>(colours.size());
 }
 
-int Round(double v) { return static_cast<int>(std::lround(v)); }
+int Round(double v) {
+  return static_cast<int>(std::lround(v));
+}
 
 const cv::Scalar kRed = figure::kEstimate;
 const cv::Scalar kBlue{200, 90, 20};
@@ -162,12 +167,15 @@ TEST(SweepAneesFigure, DrawsBoundsDashedAndThreeAsAReference) {
   EXPECT_FALSE(area.log_y) << "a narrow range stays linear";
   const int x0 = area.rect.x + 2, x1 = area.rect.x + area.rect.width - 3;
   for (double b : {2.2, 3.9}) {
-    const double on = static_cast<double>(CountInRow(img, Round(area.YToPixel(b)), x0, x1, kGrey, 30)) / (x1 - x0);
+    const double on =
+        static_cast<double>(CountInRow(img, Round(area.YToPixel(b)), x0, x1, kGrey, 30)) /
+        (x1 - x0);
     EXPECT_GT(on, 0.3) << b;
     EXPECT_LT(on, 0.85) << b;
   }
   const int ref = Round(area.YToPixel(3.0));
-  EXPECT_GT(CountInRow(img, ref, x0, x1, figure::kTruth, 40), (x1 - x0) / 2) << "3: a solid green line";
+  EXPECT_GT(CountInRow(img, ref, x0, x1, figure::kTruth, 40), (x1 - x0) / 2)
+      << "3: a solid green line";
   // The series: at tick 16 (sin(1.6) ~ 1) the blue line is near 4.
   const int u = Round(area.XToPixel(16));
   const int v = Round(area.YToPixel(3.0 + std::sin(1.6)));
@@ -182,7 +190,8 @@ TEST(SweepAneesFigure, WideRangeUsesALogAxis) {
   ASSERT_FALSE(DrawAneesFigure(in, &area).empty());
   EXPECT_TRUE(area.log_y);
   EXPECT_LT(area.YToPixel(100.0), area.YToPixel(10.0));
-  EXPECT_NEAR(area.YToPixel(10.0) - area.YToPixel(100.0), area.YToPixel(1.0) - area.YToPixel(10.0), 1e-9);
+  EXPECT_NEAR(area.YToPixel(10.0) - area.YToPixel(100.0), area.YToPixel(1.0) - area.YToPixel(10.0),
+              1e-9);
 }
 
 TEST(SweepAneesFigure, NoFiniteValueGivesNoFigure) {
@@ -214,8 +223,10 @@ TEST(SweepGridFigure, MediansSitAtTheirGridValuesWithErrorBars) {
   // The interval of x = 8 spans 0.15 .. 0.3 in the bar's colour (above the dot).
   const int u = Round(area.XToPixel(8));
   const int top = Round(area.YToPixel(0.3)), below_dot = Round(area.YToPixel(0.2)) - 8;
-  EXPECT_GT(CountInColumn(img, u, top, below_dot, cv::Scalar(110, 80, 40), 40), (below_dot - top) / 2);
-  EXPECT_GT(CountInRow(img, Round(area.YToPixel(0.25)), area.rect.x + 2, area.rect.x + area.rect.width - 3, kRed),
+  EXPECT_GT(CountInColumn(img, u, top, below_dot, cv::Scalar(110, 80, 40), 40),
+            (below_dot - top) / 2);
+  EXPECT_GT(CountInRow(img, Round(area.YToPixel(0.25)), area.rect.x + 2,
+                       area.rect.x + area.rect.width - 3, kRed),
             area.rect.width / 3);
 }
 
@@ -227,7 +238,7 @@ TEST(SweepGridFigure, NoFiniteMedianGivesNoFigure) {
 }
 
 TEST(SweepPareto, FrontHoldsTheUndominatedPointsSortedBySpeed) {
-  const std::vector<ParetoPoint> pts = {{"a", 1.0, 0.1}, {"b", 2.0, 0.2}, {"c", 1.5, 0.3},
+  const std::vector<ParetoPoint> pts = {{"a", 1.0, 0.1},          {"b", 2.0, 0.2}, {"c", 1.5, 0.3},
                                         {"d", std::nan(""), 0.0}, {"e", 0.5, 0.1}, {"f", 2.0, 0.2}};
   // c is dominated by b; e by a (slower, same error); b and f tie: neither dominates.
   EXPECT_EQ(ParetoFront(pts), (std::vector<int>{0, 1, 5}));
@@ -256,28 +267,33 @@ TEST(SweepPareto, FigureHighlightsTheFront) {
 // A plan made from a spec text (no scenario is loaded).
 SweepPlan PlanOf(const testing::TempDir& dir, const std::string& grid_and_gates) {
   dir.Write("s.yaml", "scene: x.xml\n");
-  return MakePlan(ParseSweepSpec("scenarios: [s.yaml]\nseeds: 1-3\n" + grid_and_gates, dir / "spec.yaml"));
+  return MakePlan(
+      ParseSweepSpec("scenarios: [s.yaml]\nseeds: 1-3\n" + grid_and_gates, dir / "spec.yaml"));
 }
 
 TEST(SweepFigurePlan, SingleNumericGridAxisOnlyForOneAxisOfNumbers) {
   testing::TempDir dir;
   std::string key;
-  const auto one = SingleNumericGridAxis(PlanOf(dir, "grid: {slam.min_descriptor_matches: [6, 10]}\n"), &key);
+  const auto one =
+      SingleNumericGridAxis(PlanOf(dir, "grid: {slam.min_descriptor_matches: [6, 10]}\n"), &key);
   ASSERT_TRUE(one.has_value());
   EXPECT_EQ(*one, (std::vector<double>{6, 10}));
   EXPECT_EQ(key, "slam.min_descriptor_matches");
   EXPECT_FALSE(SingleNumericGridAxis(PlanOf(dir, "")).has_value()) << "no grid";
-  EXPECT_FALSE(SingleNumericGridAxis(
-                   PlanOf(dir, "grid: {slam.min_descriptor_matches: [6, 10], camera.width_px: [160, 320]}\n"))
-                   .has_value());
+  EXPECT_FALSE(
+      SingleNumericGridAxis(
+          PlanOf(dir,
+                 "grid: {slam.min_descriptor_matches: [6, 10], camera.width_px: [160, 320]}\n"))
+          .has_value());
 }
 
 TEST(SweepFigurePlan, FigureMetricsAreTheGatedOnesElseFinalPositionError) {
   testing::TempDir dir;
-  EXPECT_EQ(SweepFigureMetrics(PlanOf(dir, "gates:\n  pass_rate: {min: 0.5}\n"
-                                           "  ate_rmse_m: {median: {max: 0.2}, p90: {max: 0.4}}\n"
-                                           "  anees_pose: {within_chi2_95: true}\n"
-                                           "  final_heading_error_deg: {max: {max: 5}}\n")),
+  EXPECT_EQ(SweepFigureMetrics(PlanOf(dir,
+                                      "gates:\n  pass_rate: {min: 0.5}\n"
+                                      "  ate_rmse_m: {median: {max: 0.2}, p90: {max: 0.4}}\n"
+                                      "  anees_pose: {within_chi2_95: true}\n"
+                                      "  final_heading_error_deg: {max: {max: 5}}\n")),
             (std::vector<std::string>{"ate_rmse_m", "final_heading_error_deg"}));
   EXPECT_EQ(SweepFigureMetrics(PlanOf(dir, "gates:\n  pass_rate: {min: 0.5}\n")),
             (std::vector<std::string>{"final_position_error_m"}));
@@ -285,10 +301,11 @@ TEST(SweepFigurePlan, FigureMetricsAreTheGatedOnesElseFinalPositionError) {
 
 TEST(SweepFigureFiles, WritesEachFigureWithDataAndSkipsTheOthers) {
   testing::TempDir dir;
-  const SweepPlan plan = PlanOf(dir, "grid: {slam.min_descriptor_matches: [6, 10]}\n"
-                                     "gates:\n  ate_rmse_m: {median: {max: 0.2}}\n"
-                                     "  landmark_rmse_m: {median: {max: 0.2}}\n"
-                                     "  anees_pose: {within_chi2_95: true}\n");
+  const SweepPlan plan = PlanOf(dir,
+                                "grid: {slam.min_descriptor_matches: [6, 10]}\n"
+                                "gates:\n  ate_rmse_m: {median: {max: 0.2}}\n"
+                                "  landmark_rmse_m: {median: {max: 0.2}}\n"
+                                "  anees_pose: {within_chi2_95: true}\n");
   std::vector<TrialResult> results;
   for (const auto& t : plan.trials) {
     TrialResult r;
@@ -307,9 +324,9 @@ TEST(SweepFigureFiles, WritesEachFigureWithDataAndSkipsTheOthers) {
   const auto variants = SummariseSweep(plan, results);
   const OutputDir out(dir / "sweep");
   const auto files = WriteSweepFigures(out, plan, results, variants);
-  EXPECT_EQ(files, (std::vector<std::string>{"figures/box_ate_rmse_m.png", "figures/grid_ate_rmse_m.png",
-                                             "figures/pareto.png", "figures/anees_0_s.png",
-                                             "figures/anees_1_s.png"}));
+  EXPECT_EQ(files, (std::vector<std::string>{"figures/box_ate_rmse_m.png",
+                                             "figures/grid_ate_rmse_m.png", "figures/pareto.png",
+                                             "figures/anees_0_s.png", "figures/anees_1_s.png"}));
   for (const auto& f : files) {
     const cv::Mat img = cv::imread((out.path() / f).string(), cv::IMREAD_COLOR);
     ASSERT_FALSE(img.empty()) << f;

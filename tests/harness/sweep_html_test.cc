@@ -23,14 +23,16 @@ namespace fs = std::filesystem;
 std::vector<std::string> References(const std::string& html) {
   std::vector<std::string> out;
   const std::regex re(R"re((?:src|href)="([^"]*)")re");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), re); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), re); it != std::sregex_iterator();
+       ++it)
     out.push_back((*it)[1].str());
   return out;
 }
 
 size_t Count(const std::string& text, const std::string& what) {
   size_t n = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size()))
+    ++n;
   return n;
 }
 
@@ -63,13 +65,14 @@ class SweepHtmlTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_.Write("s.yaml", "scene: x.xml\n");
-    plan_ = MakePlan(ParseSweepSpec("scenarios: [s.yaml]\nseeds: 1-3\n"
-                                    "grid: {slam.min_descriptor_matches: [6, 10]}\n"
-                                    "gates:\n  pass_rate: {min: 0.5}\n"
-                                    "  ate_rmse_m: {median: {max: 0.2}}\n"
-                                    "  final_position_error_m: {p90: {max: 0.3}}\n"
-                                    "  anees_pose: {within_chi2_95: true}\n",
-                                    dir_ / "spec.yaml"));
+    plan_ =
+        MakePlan(ParseSweepSpec("scenarios: [s.yaml]\nseeds: 1-3\n"
+                                "grid: {slam.min_descriptor_matches: [6, 10]}\n"
+                                "gates:\n  pass_rate: {min: 0.5}\n"
+                                "  ate_rmse_m: {median: {max: 0.2}}\n"
+                                "  final_position_error_m: {p90: {max: 0.3}}\n"
+                                "  anees_pose: {within_chi2_95: true}\n",
+                                dir_ / "spec.yaml"));
     for (const auto& t : plan_.trials) {
       TrialResult r;
       r.trial = &t;
@@ -104,20 +107,23 @@ class SweepHtmlTest : public ::testing::Test {
 TEST_F(SweepHtmlTest, NamesEveryGateOfEveryVariantAndLinksEachTrialThatRan) {
   const std::string html = FormatSweepIndexHtml(plan_, results_, variants_, {});
   for (const auto& g : plan_.gates) {
-    EXPECT_EQ(Count(html, "<code>" + g.Name() + "</code>"), variants_.size() + 1) << "in the plan and per variant: " << g.Name();
+    EXPECT_EQ(Count(html, "<code>" + g.Name() + "</code>"), variants_.size() + 1)
+        << "in the plan and per variant: " << g.Name();
   }
   for (const auto& r : results_) {
     const std::string dir = "trials/" + r.trial->id + "/";
     if (r.has_report) {
       EXPECT_EQ(Count(html, "href=\"" + dir + "report.json\""), 1u) << r.trial->index;
     } else if (r.ran) {
-      EXPECT_EQ(Count(html, "href=\"" + dir + "trial.json\""), 1u) << "a failed trial links its trial.json";
+      EXPECT_EQ(Count(html, "href=\"" + dir + "trial.json\""), 1u)
+          << "a failed trial links its trial.json";
     } else {
       EXPECT_EQ(Count(html, dir), 0u) << "a trial that did not run has no folder to link";
     }
   }
   EXPECT_NE(html.find(plan_.plan_hash), std::string::npos);
-  EXPECT_NE(html.find(plan_.trials[1].id + " (s seed 2, exit 3)"), std::string::npos) << "the failed trial named";
+  EXPECT_NE(html.find(plan_.trials[1].id + " (s seed 2, exit 3)"), std::string::npos)
+      << "the failed trial named";
   EXPECT_NE(html.find(">MISS<"), std::string::npos);
   EXPECT_NE(html.find(">missed<"), std::string::npos);
   EXPECT_NE(html.find(">not_run<"), std::string::npos);
@@ -126,11 +132,13 @@ TEST_F(SweepHtmlTest, NamesEveryGateOfEveryVariantAndLinksEachTrialThatRan) {
 TEST_F(SweepHtmlTest, ShowsPassRateIntervalAndMetricStatistics) {
   const std::string html = FormatSweepIndexHtml(plan_, results_, variants_, {});
   const auto& v = variants_[0];
-  EXPECT_NE(html.find("[" + FormatNumber(v.pass_rate_ci.lo, 3) + ", " + FormatNumber(v.pass_rate_ci.hi, 3) + "]"),
+  EXPECT_NE(html.find("[" + FormatNumber(v.pass_rate_ci.lo, 3) + ", " +
+                      FormatNumber(v.pass_rate_ci.hi, 3) + "]"),
             std::string::npos);
   const auto& ate = v.metrics.at("ate_rmse_m");
   EXPECT_NE(html.find(FormatNumber(ate.summary.median, 4)), std::string::npos);
-  EXPECT_NE(html.find("[" + FormatNumber(ate.median_ci.lo, 4) + ", " + FormatNumber(ate.median_ci.hi, 4) + "]"),
+  EXPECT_NE(html.find("[" + FormatNumber(ate.median_ci.lo, 4) + ", " +
+                      FormatNumber(ate.median_ci.hi, 4) + "]"),
             std::string::npos);
   EXPECT_EQ(Count(html, "<h2 id=\"variant-"), 2u);
 }
@@ -173,7 +181,8 @@ class RunHtmlTest : public ::testing::Test {
       "provenance": {"version": "0.1.0", "renderer": {"egl_vendor": "Mesa"}, "seed": 3}})");
     const cv::Mat png(8, 8, CV_8UC3, cv::Scalar(10, 200, 30));
     for (const char* f : {"map.png", "errors.png", "loop_closures/closure_0001.png",
-                          "detection/frame_000010/features.png", "detection/frame_000002/camera.png", "extra.png"}) {
+                          "detection/frame_000010/features.png",
+                          "detection/frame_000002/camera.png", "extra.png"}) {
       fs::create_directories((dir_ / f).parent_path());
       cv::imwrite((dir_ / f).string(), png);
     }
@@ -187,8 +196,8 @@ class RunHtmlTest : public ::testing::Test {
 TEST_F(RunHtmlTest, ListsTheFiguresThatExistInOrder) {
   EXPECT_EQ(RunFigurePaths(dir_.path()),
             (std::vector<std::string>{"map.png", "errors.png", "loop_closures/closure_0001.png",
-                                      "detection/frame_000002/camera.png", "detection/frame_000010/features.png",
-                                      "extra.png"}));
+                                      "detection/frame_000002/camera.png",
+                                      "detection/frame_000010/features.png", "extra.png"}));
 }
 
 TEST_F(RunHtmlTest, PageHasTheThresholdsMetricsProvenanceAndFigures) {
@@ -201,22 +210,27 @@ TEST_F(RunHtmlTest, PageHasTheThresholdsMetricsProvenanceAndFigures) {
   EXPECT_EQ(html.find("box<room>"), std::string::npos);
   EXPECT_NE(html.find("FAILED 1 threshold(s)"), std::string::npos);
   // Thresholds: one row each, ate failing, final position passing.
-  EXPECT_NE(html.find("<td><code>ate_rmse_m</code></td><td class=\"num\">0.31</td><td>&lt;= 0.1</td>"
-                      "<td class=\"miss\">FAIL</td>"),
-            std::string::npos);
-  EXPECT_NE(html.find("<td><code>final_position_error_m</code></td><td class=\"num\">0.02</td><td>&lt;= 0.05</td>"
+  EXPECT_NE(
+      html.find("<td><code>ate_rmse_m</code></td><td class=\"num\">0.31</td><td>&lt;= 0.1</td>"
+                "<td class=\"miss\">FAIL</td>"),
+      std::string::npos);
+  EXPECT_NE(html.find("<td><code>final_position_error_m</code></td><td "
+                      "class=\"num\">0.02</td><td>&lt;= 0.05</td>"
                       "<td class=\"ok\">pass</td>"),
             std::string::npos);
-  EXPECT_NE(html.find("<code>landmark_rmse_m</code></td><td class=\"num\">null</td>"), std::string::npos);
+  EXPECT_NE(html.find("<code>landmark_rmse_m</code></td><td class=\"num\">null</td>"),
+            std::string::npos);
   EXPECT_NE(html.find("renderer.egl_vendor"), std::string::npos);
   EXPECT_NE(html.find("stage_ms.render"), std::string::npos);
-  for (const auto& f : RunFigurePaths(dir_.path())) EXPECT_EQ(Count(html, "<img src=\"" + f + "\""), 1u) << f;
+  for (const auto& f : RunFigurePaths(dir_.path()))
+    EXPECT_EQ(Count(html, "<img src=\"" + f + "\""), 1u) << f;
 }
 
 TEST_F(RunHtmlTest, WithoutThresholdsListsTheFailures) {
   const std::string html = FormatRunIndexHtml(dir_.path());
-  EXPECT_NE(html.find("<td><code>ate_rmse_m</code></td><td class=\"num\">0.31</td><td>&lt;= 0.1</td>"),
-            std::string::npos);
+  EXPECT_NE(
+      html.find("<td><code>ate_rmse_m</code></td><td class=\"num\">0.31</td><td>&lt;= 0.1</td>"),
+      std::string::npos);
 }
 
 TEST(RunHtml, MissingOrCorruptReportIsAnInputError) {

@@ -11,9 +11,11 @@ namespace fs = std::filesystem;
 
 void ExpectTrialSignalStopsTheSweep(const std::string& signal) {
   testing::TempDir dir;
-  dir.Write("spec.yaml", "scenarios: [" SALSA_SOURCE_DIR "/scenes/three_rooms/loop.yaml]\nseeds: 1-1\n");
+  dir.Write("spec.yaml",
+            "scenarios: [" SALSA_SOURCE_DIR "/scenes/three_rooms/loop.yaml]\nseeds: 1-1\n");
   // The trial (the sweep's child) is signalled 2 s into its half-minute run.
-  const auto r = testing::RunShell("cd '" + dir.path().string() + "' && (CI=1 '" SALSA_BINARY_DIR
+  const auto r = testing::RunShell("cd '" + dir.path().string() +
+                                   "' && (CI=1 '" SALSA_BINARY_DIR
                                    "/harness/salsa' sweep spec.yaml --out sw & p=$!; "
                                    "until c=$(pgrep -P $p); do sleep 0.05; done; sleep 2; kill -" +
                                    signal + " $c; wait $p) 2>&1");
@@ -26,9 +28,13 @@ void ExpectTrialSignalStopsTheSweep(const std::string& signal) {
   EXPECT_FALSE(fs::exists(dir / "sw/summary.json"));
 }
 
-TEST(SweepInterrupt, ATrialStoppedBySigtermStopsTheSweep) { ExpectTrialSignalStopsTheSweep("TERM"); }
+TEST(SweepInterrupt, ATrialStoppedBySigtermStopsTheSweep) {
+  ExpectTrialSignalStopsTheSweep("TERM");
+}
 
-TEST(SweepInterrupt, ATrialStoppedBySighupStopsTheSweep) { ExpectTrialSignalStopsTheSweep("HUP"); }
+TEST(SweepInterrupt, ATrialStoppedBySighupStopsTheSweep) {
+  ExpectTrialSignalStopsTheSweep("HUP");
+}
 
 }  // namespace
 }  // namespace salsa::harness

@@ -21,9 +21,10 @@ class SweepPlanTest : public ::testing::Test {
 };
 
 TEST_F(SweepPlanTest, OrdersVariantsThenScenariosThenSeeds) {
-  const SweepPlan p = MakePlan(Spec("scenarios: [a.yaml, b.yaml]\nseeds: [3, 1]\n"
-                                    "grid: {slam.min_descriptor_matches: [6, 8], camera.width_px: [320, 640]}\n"
-                                    "set: {camera.height_px: 240}\n"));
+  const SweepPlan p =
+      MakePlan(Spec("scenarios: [a.yaml, b.yaml]\nseeds: [3, 1]\n"
+                    "grid: {slam.min_descriptor_matches: [6, 8], camera.width_px: [320, 640]}\n"
+                    "set: {camera.height_px: 240}\n"));
   ASSERT_EQ(p.variants.size(), 4u);
   EXPECT_EQ(p.variants[0].name, "slam.min_descriptor_matches=6,camera.width_px=320");
   EXPECT_EQ(p.variants[1].name, "slam.min_descriptor_matches=6,camera.width_px=640");
@@ -63,8 +64,9 @@ TEST_F(SweepPlanTest, IdsAreStableAndFollowTheContent) {
 }
 
 TEST_F(SweepPlanTest, JsonRoundTripsAndRejectsTampering) {
-  const SweepPlan p = MakePlan(Spec("scenarios: [a.yaml, b.yaml]\nseeds: 1-3\n"
-                                    "grid: {camera.width_px: [320, 640]}\ngates: {pass_rate: {min: 0.5}}\n"));
+  const SweepPlan p =
+      MakePlan(Spec("scenarios: [a.yaml, b.yaml]\nseeds: 1-3\n"
+                    "grid: {camera.width_px: [320, 640]}\ngates: {pass_rate: {min: 0.5}}\n"));
   const nlohmann::json j = nlohmann::json::parse(FormatPlanJson(p));
   const SweepPlan q = PlanFromJson(j, "plan.json");
   ASSERT_EQ(q.trials.size(), p.trials.size());

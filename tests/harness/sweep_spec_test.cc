@@ -78,17 +78,22 @@ TEST(SweepSpec, BadSpecsNameTheKey) {
   ExpectInputError("scenarios: [a.yaml, a.yaml]\nseeds: 1\n", "twice");
   ExpectInputError("scenarios: [a.yaml]\nseeds: 1\ngrid: {x: 3}\n", "grid.x");
   ExpectInputError("scenarios: [a.yaml]\nseeds: 1\nset: {seed: 3}\n", "set.seed");
-  ExpectInputError("scenarios: [a.yaml]\nseeds: 1\ngates: {ate_rmse: {mean: {max: 1}}}\n", "gates.ate_rmse");
-  ExpectInputError("scenarios: [a.yaml]\nseeds: 1\ngates: {ate_rmse_m: {mode: {max: 1}}}\n", "mode");
-  ExpectInputError("scenarios: [a.yaml]\nseeds: 1\ngates: {ate_rmse_m: {mean: {below: 1}}}\n", "below");
+  ExpectInputError("scenarios: [a.yaml]\nseeds: 1\ngates: {ate_rmse: {mean: {max: 1}}}\n",
+                   "gates.ate_rmse");
+  ExpectInputError("scenarios: [a.yaml]\nseeds: 1\ngates: {ate_rmse_m: {mode: {max: 1}}}\n",
+                   "mode");
+  ExpectInputError("scenarios: [a.yaml]\nseeds: 1\ngates: {ate_rmse_m: {mean: {below: 1}}}\n",
+                   "below");
   ExpectInputError("scenarios: [a.yaml]\nseeds: 1\ngates: {ate_rmse_m: {mean: {max: x}}}\n", "max");
   ExpectInputError("scenarios: [a.yaml]\nseeds: 1\ngates: {pass_rate: {min: 1.5}}\n", "[0, 1]");
-  ExpectInputError("scenarios: [a.yaml]\nseeds: 1\ngates: {anees_pose: {within_chi2_95: false}}\n", "anees_pose");
+  ExpectInputError("scenarios: [a.yaml]\nseeds: 1\ngates: {anees_pose: {within_chi2_95: false}}\n",
+                   "anees_pose");
   ExpectInputError("seeds: 1\ngenerated: {set: dev}\n", "generated.set");
   ExpectInputError("seeds: 1\ngenerated: {set: test, seeds: 999-1001}\n", "not in the test set");
   ExpectInputError("seeds: 1\ngenerated: {set: train, scenario: drift}\n", "generated.scenario");
   ExpectInputError("seeds: 1\ngenerated: {set: train, scenario: [loop, loop]}\n", "twice");
-  ExpectInputError("seeds: 1\ngenerated: {set: train, options: {posters_max: 99}}\n", "posters_max");
+  ExpectInputError("seeds: 1\ngenerated: {set: train, options: {posters_max: 99}}\n",
+                   "posters_max");
   ExpectInputError("seeds: 1\ngenerated: {set: train, options: {rooms: 9}}\n", "rooms");
   ExpectInputError("seeds: 1\ngenerated: {set: train, bogus: 1}\n", "generated.bogus");
   ExpectInputError("seeds: 1\ngenerated: [train]\n", "generated");
@@ -98,11 +103,13 @@ TEST(SweepSpec, BadSpecsNameTheKey) {
 
 TEST(SweepSpec, GeneratedApartmentsFromANamedSet) {
   const SweepSpec s = ParseSweepSpec(
-      "seeds: 1-3\ngenerated: {set: test, seeds: 1000-1004, scenario: [loop, loop_reverse], options: {rooms: 4, "
+      "seeds: 1-3\ngenerated: {set: test, seeds: 1000-1004, scenario: [loop, loop_reverse], "
+      "options: {rooms: 4, "
       "posters_max: 10}}\n",
       "spec.yaml");
   ASSERT_TRUE(s.generated.has_value());
-  EXPECT_TRUE(s.scenarios.empty());  // the apartments' scenarios are added when the sweep is planned
+  EXPECT_TRUE(
+      s.scenarios.empty());  // the apartments' scenarios are added when the sweep is planned
   EXPECT_EQ(s.generated->set, "test");
   EXPECT_EQ(s.generated->seeds, (std::vector<std::uint64_t>{1000, 1001, 1002, 1003, 1004}));
   EXPECT_EQ(s.generated->scenarios, (std::vector<std::string>{"loop", "loop_reverse"}));

@@ -15,11 +15,12 @@ class SweepSummaryTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_.Write("a.yaml", "scene: x.xml\n");
-    plan_ = MakePlan(ParseSweepSpec("scenarios: [a.yaml]\nseeds: 1-4\ngrid: {slam.min_descriptor_matches: [6, 8]}\n"
-                                    "gates:\n  pass_rate: {min: 0.7}\n"
-                                    "  ate_rmse_m: {median: {max: 0.1}, max: {max: 0.3}}\n"
-                                    "  anees_pose: {within_chi2_95: true}\n",
-                                    dir_ / "spec.yaml"));
+    plan_ = MakePlan(ParseSweepSpec(
+        "scenarios: [a.yaml]\nseeds: 1-4\ngrid: {slam.min_descriptor_matches: [6, 8]}\n"
+        "gates:\n  pass_rate: {min: 0.7}\n"
+        "  ate_rmse_m: {median: {max: 0.1}, max: {max: 0.3}}\n"
+        "  anees_pose: {within_chi2_95: true}\n",
+        dir_ / "spec.yaml"));
     for (const auto& t : plan_.trials) {
       TrialResult r;
       r.trial = &t;

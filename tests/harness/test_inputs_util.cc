@@ -39,7 +39,9 @@ void WriteTestImage(const std::filesystem::path& file, int width, int height) {
   for (int i = 0; i < n; ++i) {
     const cv::Point a(rng.uniform(0, width), rng.uniform(0, height));
     const cv::Point b = a + cv::Point(rng.uniform(8, 60), rng.uniform(8, 60));
-    cv::rectangle(img, a, b, cv::Scalar(rng.uniform(0, 255), rng.uniform(0, 255), rng.uniform(0, 255)), cv::FILLED);
+    cv::rectangle(img, a, b,
+                  cv::Scalar(rng.uniform(0, 255), rng.uniform(0, 255), rng.uniform(0, 255)),
+                  cv::FILLED);
   }
   if (!cv::imwrite(file.string(), img)) throw std::runtime_error("cannot write " + file.string());
 }

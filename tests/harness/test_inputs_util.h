@@ -9,7 +9,8 @@ namespace salsa::harness::testing {
 
 // A scenario on scene `scene` (written beside it by the test) at 320x240 that
 // passes its one threshold; `extra_waypoints` lengthens the path ("  - [1.0, 3.0]\n").
-std::string QuickBoxScenario(const std::string& scene = "room.xml", const std::string& extra_waypoints = "");
+std::string QuickBoxScenario(const std::string& scene = "room.xml",
+                             const std::string& extra_waypoints = "");
 
 // Writes room.xml and s.yaml (QuickBoxScenario) into dir.
 void WriteQuickBoxRun(const std::filesystem::path& dir);

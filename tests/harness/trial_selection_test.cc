@@ -39,33 +39,46 @@ TEST(TrialSelection, ExplicitIndexAndShard) {
 }
 
 TEST(TrialSelection, EnginesInTheDocumentedOrder) {
-  EXPECT_EQ(SelectTrials(9, {}, {}, Env({{"SALSA_TRIAL_INDEX", "2"}, {"SLURM_ARRAY_TASK_ID", "5"}})).indices,
+  EXPECT_EQ(SelectTrials(9, {}, {}, Env({{"SALSA_TRIAL_INDEX", "2"}, {"SLURM_ARRAY_TASK_ID", "5"}}))
+                .indices,
             (std::vector<int>{2}));
-  auto slurm = SelectTrials(9, {}, {}, Env({{"SLURM_ARRAY_TASK_ID", "5"}, {"SLURM_ARRAY_TASK_COUNT", "9"},
-                                             {"JOB_COMPLETION_INDEX", "1"}}));
+  auto slurm = SelectTrials(9, {}, {},
+                            Env({{"SLURM_ARRAY_TASK_ID", "5"},
+                                 {"SLURM_ARRAY_TASK_COUNT", "9"},
+                                 {"JOB_COMPLETION_INDEX", "1"}}));
   EXPECT_EQ(slurm.indices, (std::vector<int>{5}));
   EXPECT_EQ(slurm.source, "SLURM_ARRAY_TASK_ID");
-  EXPECT_EQ(SelectTrials(9, {}, {}, Env({{"JOB_COMPLETION_INDEX", "1"}, {"CI_NODE_INDEX", "1"}})).indices,
-            (std::vector<int>{1}));
-  EXPECT_EQ(SelectTrials(9, {}, {}, Env({{"AWS_BATCH_JOB_ARRAY_INDEX", "8"}})).indices, (std::vector<int>{8}));
+  EXPECT_EQ(
+      SelectTrials(9, {}, {}, Env({{"JOB_COMPLETION_INDEX", "1"}, {"CI_NODE_INDEX", "1"}})).indices,
+      (std::vector<int>{1}));
+  EXPECT_EQ(SelectTrials(9, {}, {}, Env({{"AWS_BATCH_JOB_ARRAY_INDEX", "8"}})).indices,
+            (std::vector<int>{8}));
   // GitLab is 1-based.
   EXPECT_EQ(SelectTrials(5, {}, {}, Env({{"CI_NODE_INDEX", "1"}, {"CI_NODE_TOTAL", "2"}})).indices,
             (std::vector<int>{0, 2, 4}));
-  EXPECT_THROW(SelectTrials(5, {}, {}, Env({{"CI_NODE_INDEX", "0"}, {"CI_NODE_TOTAL", "2"}})), InputError);
+  EXPECT_THROW(SelectTrials(5, {}, {}, Env({{"CI_NODE_INDEX", "0"}, {"CI_NODE_TOTAL", "2"}})),
+               InputError);
   EXPECT_THROW(SelectTrials(5, {}, {}, Env({{"CI_NODE_INDEX", "1"}})), InputError);
-  const auto g = SelectTrials(5, {}, {}, Env({{"GTEST_SHARD_INDEX", "1"}, {"GTEST_TOTAL_SHARDS", "2"},
-                                              {"GTEST_SHARD_STATUS_FILE", "/tmp/x"}}));
+  const auto g = SelectTrials(5, {}, {},
+                              Env({{"GTEST_SHARD_INDEX", "1"},
+                                   {"GTEST_TOTAL_SHARDS", "2"},
+                                   {"GTEST_SHARD_STATUS_FILE", "/tmp/x"}}));
   EXPECT_EQ(g.indices, (std::vector<int>{1, 3}));
   EXPECT_EQ(g.status_file, "/tmp/x");
 }
 
 TEST(TrialSelection, ArraysSmallerThanThePlanShardAndLargerOnesIdle) {
   // 4 Slurm tasks over 10 trials: task 1 takes 1, 5, 9.
-  EXPECT_EQ(SelectTrials(10, {}, {}, Env({{"SLURM_ARRAY_TASK_ID", "1"}, {"SLURM_ARRAY_TASK_COUNT", "4"}})).indices,
-            (std::vector<int>{1, 5, 9}));
+  EXPECT_EQ(
+      SelectTrials(10, {}, {}, Env({{"SLURM_ARRAY_TASK_ID", "1"}, {"SLURM_ARRAY_TASK_COUNT", "4"}}))
+          .indices,
+      (std::vector<int>{1, 5, 9}));
   // An array starting at 1 (--array=1-4).
-  EXPECT_EQ(SelectTrials(10, {}, {}, Env({{"SLURM_ARRAY_TASK_ID", "1"}, {"SLURM_ARRAY_TASK_COUNT", "4"},
-                                           {"SLURM_ARRAY_TASK_MIN", "1"}})).indices,
+  EXPECT_EQ(SelectTrials(10, {}, {},
+                         Env({{"SLURM_ARRAY_TASK_ID", "1"},
+                              {"SLURM_ARRAY_TASK_COUNT", "4"},
+                              {"SLURM_ARRAY_TASK_MIN", "1"}}))
+                .indices,
             (std::vector<int>{0, 4, 8}));
   EXPECT_TRUE(SelectTrials(3, {}, {}, Env({{"JOB_COMPLETION_INDEX", "7"}})).indices.empty());
   EXPECT_THROW(SelectTrials(3, {}, {}, Env({{"SLURM_ARRAY_TASK_ID", "x"}})), InputError);

@@ -16,8 +16,8 @@ using testing::WriteScene;
 class CameraTest : public testing::StrictMujocoTest {};
 
 // Pixel (u, v) of a world point in a camera (OpenCV axes), or nullopt when behind it.
-std::optional<cv::Point2d> Project(const Eigen::Isometry3d& T_world_camera, const CameraIntrinsics& k,
-                                   const Eigen::Vector3d& p_world) {
+std::optional<cv::Point2d> Project(const Eigen::Isometry3d& T_world_camera,
+                                   const CameraIntrinsics& k, const Eigen::Vector3d& p_world) {
   const Eigen::Vector3d p = T_world_camera.inverse() * p_world;
   if (p.z() <= 0) return std::nullopt;
   return cv::Point2d(k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy);
@@ -35,7 +35,7 @@ TEST_F(CameraTest, FeatureCentreProjectsOntoItsOwnMaskPixel) {
   struct Case {
     Pose2D pose;
     int feature;
-  } cases[] = {{{0, 0, 0}, 0},       {{0.5, -0.5, 0.3}, 0}, {{-1, 0.5, -0.2}, 0},
+  } cases[] = {{{0, 0, 0}, 0},        {{0.5, -0.5, 0.3}, 0}, {{-1, 0.5, -0.2}, 0},
                {{0, 0, M_PI / 2}, 1}, {{0.9, -0.6, 2.0}, 1}, {{-0.5, 0.2, 1.2}, 1}};
   for (const Case& c : cases) {
     world.SetRobotPose(c.pose);
@@ -67,7 +67,8 @@ TEST_F(CameraTest, CameraPosesAreRectifiedAlongCameraX) {
   EXPECT_NEAR(f.T_world_left_camera.translation().z(), 1.2, 1e-12);
   EXPECT_NEAR(f.T_world_left_camera.translation().x(), 0.3 - 0.1 * std::sin(0.7), 1e-12);
   EXPECT_NEAR(f.T_world_left_camera.translation().y(), -0.2 + 0.1 * std::cos(0.7), 1e-12);
-  EXPECT_LT(f.T_world_left_camera.linear().col(1).dot(Eigen::Vector3d::UnitZ()), -0.999);  // image y = world down
+  EXPECT_LT(f.T_world_left_camera.linear().col(1).dot(Eigen::Vector3d::UnitZ()),
+            -0.999);  // image y = world down
 }
 
 TEST_F(CameraTest, TheCamerasRenderFromTheirMount) {
@@ -81,12 +82,15 @@ TEST_F(CameraTest, TheCamerasRenderFromTheirMount) {
   world.SetRobotPose(pose);
   const StereoFrame f = world.RenderStereo();
   Eigen::Isometry3d T_world_robot = Eigen::Isometry3d::Identity();
-  T_world_robot.linear() = Eigen::AngleAxisd(pose.theta_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T_world_robot.linear() =
+      Eigen::AngleAxisd(pose.theta_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T_world_robot.translation() = Eigen::Vector3d(pose.x_m, pose.y_m, 0.0);
-  for (const auto& [cam, T_world_camera] :
-       {std::pair{mount.left, f.T_world_left_camera}, std::pair{mount.right, f.T_world_right_camera}}) {
-    EXPECT_TRUE((T_world_robot * cam.position_robot_m).isApprox(T_world_camera.translation(), 1e-12));
-    EXPECT_TRUE((T_world_robot.linear() * cam.R_robot_camera).isApprox(T_world_camera.linear(), 1e-12));
+  for (const auto& [cam, T_world_camera] : {std::pair{mount.left, f.T_world_left_camera},
+                                            std::pair{mount.right, f.T_world_right_camera}}) {
+    EXPECT_TRUE(
+        (T_world_robot * cam.position_robot_m).isApprox(T_world_camera.translation(), 1e-12));
+    EXPECT_TRUE(
+        (T_world_robot.linear() * cam.R_robot_camera).isApprox(T_world_camera.linear(), 1e-12));
   }
 }
 
@@ -105,8 +109,8 @@ TEST_F(CameraTest, DisparityOfPosterCentreIsFocalTimesBaselineOverDepth) {
     cv::cvtColor(f.right_bgr, right_gray, cv::COLOR_BGR2GRAY);
     // Wide enough to hold the whole poster and its edges: the checker alone repeats.
     const int half_w = 75, half_h = 15;
-    const cv::Rect patch(static_cast<int>(uv->x) - half_w, static_cast<int>(uv->y) - half_h, 2 * half_w + 1,
-                         2 * half_h + 1);
+    const cv::Rect patch(static_cast<int>(uv->x) - half_w, static_cast<int>(uv->y) - half_h,
+                         2 * half_w + 1, 2 * half_h + 1);
     const int search = 80;
     const cv::Rect strip(patch.x - search, patch.y - 3, patch.width + search, patch.height + 6);
     cv::Mat score;
@@ -131,8 +135,8 @@ TEST_F(CameraTest, LinearisedDepthMatchesRayAlongOpticalAxis) {
   o.laser.fov_deg = 1;
   o.laser.height_m = o.camera.height_m;
   World world = World::Load(WriteScene("depth", kBoxRoom), o);
-  for (const Pose2D pose : {Pose2D{0, 0, 0}, Pose2D{0.3, -0.4, 0.5}, Pose2D{-0.7, 1.1, 2.5}, Pose2D{1.2, 0.3, -1.9},
-                            Pose2D{-1.5, -1.5, 0.8}}) {
+  for (const Pose2D pose : {Pose2D{0, 0, 0}, Pose2D{0.3, -0.4, 0.5}, Pose2D{-0.7, 1.1, 2.5},
+                            Pose2D{1.2, 0.3, -1.9}, Pose2D{-1.5, -1.5, 0.8}}) {
     world.SetRobotPose(pose);
     const StereoFrame f = world.RenderStereo();
     const double depth = f.depth_m.at<float>(60, 80);
@@ -141,7 +145,8 @@ TEST_F(CameraTest, LinearisedDepthMatchesRayAlongOpticalAxis) {
     world.SetRobotPose({c.x(), c.y(), pose.theta_rad});
     const LaserScan scan = world.CastLaserNoiseFree();
     ASSERT_TRUE(scan.Hit(0));
-    EXPECT_NEAR(depth, scan.truth_ranges_m[0], 1e-3) << pose.x_m << "," << pose.y_m << "," << pose.theta_rad;
+    EXPECT_NEAR(depth, scan.truth_ranges_m[0], 1e-3)
+        << pose.x_m << "," << pose.y_m << "," << pose.theta_rad;
   }
 }
 
@@ -175,7 +180,8 @@ TEST_F(CameraTest, VisibleObjectReportsAreaBoxAndFractionInsideImage) {
   EXPECT_NEAR(f.visible[0].in_image_fraction, 1.0, 1e-9);
   EXPECT_NEAR(f.visible[0].depth_m, 1.99, 1e-9);
   EXPECT_NEAR(f.visible[0].bbox_px.width, 0.6 * world.intrinsics().fx / 1.985, 2.0);
-  EXPECT_NEAR(f.visible[0].pixel_area, f.visible[0].bbox_px.area(), f.visible[0].bbox_px.area() * 0.02);
+  EXPECT_NEAR(f.visible[0].pixel_area, f.visible[0].bbox_px.area(),
+              f.visible[0].bbox_px.area() * 0.02);
   // Camera at y = 0.66, 0.985 m from the poster: about y in [-0.10, 0.3] of [-0.3, 0.3] is in view.
   world.SetRobotPose({1.0, 0.6, 0.0});
   f = world.RenderStereo();

@@ -18,8 +18,10 @@ class ScopedEnv {
     setenv(name, value, 1);
   }
   ~ScopedEnv() {
-    if (old_) setenv(name_, old_->c_str(), 1);
-    else unsetenv(name_);
+    if (old_)
+      setenv(name_, old_->c_str(), 1);
+    else
+      unsetenv(name_);
   }
 
  private:
@@ -51,7 +53,8 @@ TEST(EglContext, HonoursTheDeviceIdAndRefusesAnInvalidOne) {
         EXPECT_EQ(ctx.info().egl_platform, "device:0");
       }
     } catch (const EnvironmentError& e) {  // a device 0 that cannot render is named, not skipped
-      EXPECT_NE(std::string(e.what()).find("MUJOCO_EGL_DEVICE_ID=0"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("MUJOCO_EGL_DEVICE_ID=0"), std::string::npos)
+          << e.what();
     }
   }
   // A typo must not quietly fall back to software rendering: an environment error naming it.
@@ -61,7 +64,8 @@ TEST(EglContext, HonoursTheDeviceIdAndRefusesAnInvalidOne) {
       EglContext ctx;
       ADD_FAILURE() << "MUJOCO_EGL_DEVICE_ID=" << bad << " gave " << ctx.info().egl_platform;
     } catch (const EnvironmentError& e) {
-      EXPECT_NE(std::string(e.what()).find(std::string("MUJOCO_EGL_DEVICE_ID=") + bad), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find(std::string("MUJOCO_EGL_DEVICE_ID=") + bad),
+                std::string::npos)
           << e.what();
     }
   }

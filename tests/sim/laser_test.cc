@@ -35,7 +35,8 @@ double AnalyticRange(double x, double y, double a) {
 
 TEST_F(LaserTest, NoiseFreeRangesMatchAnalyticDistances) {
   World world = World::Load(WriteScene("laser", kBoxRoom), WorldOptions{});
-  for (const Pose2D pose : {Pose2D{0.3, -0.5, 0.7}, Pose2D{-0.4, -0.6, -2.0}, Pose2D{1.5, 1.2, 3.0}}) {
+  for (const Pose2D pose :
+       {Pose2D{0.3, -0.5, 0.7}, Pose2D{-0.4, -0.6, -2.0}, Pose2D{1.5, 1.2, 3.0}}) {
     world.SetRobotPose(pose);
     const LaserScan scan = world.CastLaserNoiseFree();
     ASSERT_EQ(scan.ranges_m.size(), 361u);

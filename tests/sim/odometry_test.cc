@@ -59,7 +59,8 @@ TEST(OdometryNoise, SampleMeanAndCovarianceMatchTheModel) {
   OdometryNoise noise(o, OdometrySeeds::FromScenarioSeed(42));
   const OdometryReading truth{0.1, 0.5, -0.2};
   const Eigen::Vector3d mean_model(0.1, 0.5 * 1.03, -0.2 + 0.02 * 0.5);
-  const Eigen::Vector3d var_model(0.1 * 0.01 + 0.2 * 0.25, 0.3 * 0.25 + 0.4 * (0.01 + 0.04), 0.1 * 0.04 + 0.2 * 0.25);
+  const Eigen::Vector3d var_model(0.1 * 0.01 + 0.2 * 0.25, 0.3 * 0.25 + 0.4 * (0.01 + 0.04),
+                                  0.1 * 0.04 + 0.2 * 0.25);
   constexpr int kN = 40000;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d sum2 = Eigen::Matrix3d::Zero();
@@ -100,7 +101,8 @@ TEST(OdometryNoise, SameSeedsSameReadingsAndStreamsAreIndependent) {
 double DriftFraction(const Pose2D& start, const std::vector<Waypoint>& path) {
   const auto truth = DriveTrajectory(start, path, DriveOptions{});
   double distance = 0;
-  for (std::size_t k = 1; k < truth.size(); ++k) distance += IncrementBetween(truth[k - 1], truth[k]).dtrans_m;
+  for (std::size_t k = 1; k < truth.size(); ++k)
+    distance += IncrementBetween(truth[k - 1], truth[k]).dtrans_m;
   double error_sum = 0;
   constexpr int kSeeds = 40;
   for (int seed = 1; seed <= kSeeds; ++seed) {
@@ -118,7 +120,8 @@ TEST(OdometryNoise, DefaultsDriftTwoToFivePercentOfDistance) {
   // An open 10 m path with two turns, a 14 m rectangular loop, a 40 m double loop.
   const double open = DriftFraction({0, 0, 0}, {{4, 0}, {4, 3}, {7, 3}});
   const double loop = DriftFraction({0, 0, 0}, {{4, 0}, {4, 3}, {0, 3}, {0, 0}});
-  const double twice = DriftFraction({0, 0, 0}, {{6, 0}, {6, 4}, {0, 4}, {0, 0}, {6, 0}, {6, 4}, {0, 4}, {0, 0}});
+  const double twice =
+      DriftFraction({0, 0, 0}, {{6, 0}, {6, 4}, {0, 4}, {0, 0}, {6, 0}, {6, 4}, {0, 4}, {0, 0}});
   RecordProperty("drift_open_percent", std::to_string(100 * open));
   RecordProperty("drift_loop_percent", std::to_string(100 * loop));
   RecordProperty("drift_double_loop_percent", std::to_string(100 * twice));

@@ -13,7 +13,9 @@ using testing::WriteScene;
 
 class TruthGridTest : public testing::StrictMujocoTest {};
 
-bool At(const TruthGrid& g, double x, double y) { return g.Occupied(g.CellX(x), g.CellY(y)); }
+bool At(const TruthGrid& g, double x, double y) {
+  return g.Occupied(g.CellX(x), g.CellY(y));
+}
 
 TEST_F(TruthGridTest, WallsAndPillarLandInTheirCells) {
   World world = World::Load(WriteScene("grid", kBoxRoom), WorldOptions{});
@@ -55,13 +57,14 @@ TEST_F(TruthGridTest, ThinAndRotatedObstaclesAreNotMissed) {
     <geom name="shelf" type="box" pos="2 -2 1" size="0.2 0.2 0.5"/>
     <body name="feature_box" pos="0 -1 0.3"><geom type="box" size="0.05 0.05 0.05"/></body>
   </worldbody>
-</mujoco>)"), WorldOptions{});
+</mujoco>)"),
+                            WorldOptions{});
   const TruthGrid g = world.RasterizeTruthGrid(0.1);
   EXPECT_TRUE(At(g, 0.55, 0.0));  // 2 cm wall inside one 10 cm column
   EXPECT_FALSE(At(g, 0.45, 0.0));
   EXPECT_FALSE(At(g, 0.65, 0.0));
   EXPECT_TRUE(At(g, -1.0, 2.0));
-  EXPECT_TRUE(At(g, -1.0, 2.0 + 0.4));   // the rotated crate's corner reaches 0.42 along +y
+  EXPECT_TRUE(At(g, -1.0, 2.0 + 0.4));         // the rotated crate's corner reaches 0.42 along +y
   EXPECT_FALSE(At(g, -1.0 + 0.3, 2.0 + 0.3));  // but not the axis-aligned box's corner
   // Sphere of r = 0.15 centred 0.1 above the plane: a circle of r = 0.112.
   EXPECT_TRUE(At(g, 2.05, 2.05));

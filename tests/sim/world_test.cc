@@ -65,12 +65,14 @@ TEST_F(WorldTest, MissingFileIsAnInputErrorNamingIt) {
     World::Load("/nonexistent/dir/scene.xml", WorldOptions{});
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/scene.xml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/scene.xml"), std::string::npos)
+        << e.what();
   }
 }
 
 TEST_F(WorldTest, CompileErrorPassesMujocoMessageOn) {
-  const auto path = WriteScene("broken", R"(<mujoco><worldbody><geom type="box" size="1 1"/></worldbody></mujoco>)");
+  const auto path = WriteScene(
+      "broken", R"(<mujoco><worldbody><geom type="box" size="1 1"/></worldbody></mujoco>)");
   try {
     World::Load(path, WorldOptions{});
     FAIL() << "no exception";
@@ -83,7 +85,8 @@ TEST_F(WorldTest, CompileErrorPassesMujocoMessageOn) {
 }
 
 TEST_F(WorldTest, MissingTextureIsAnInputErrorOnOneLine) {
-  const auto path = WriteScene("notexture", R"(<mujoco><asset><texture name="t" type="2d" file="nope.png"/></asset>
+  const auto path = WriteScene(
+      "notexture", R"(<mujoco><asset><texture name="t" type="2d" file="nope.png"/></asset>
       <worldbody><geom type="box" size="1 1 1"/></worldbody></mujoco>)");
   try {
     World::Load(path, WorldOptions{});
@@ -108,7 +111,8 @@ TEST_F(WorldTest, InvalidOptionsAreAnInputErrorNamingTheField) {
 
 TEST_F(WorldTest, SceneWithoutFeaturesWarns) {
   World world = World::Load(
-      WriteScene("nofeature", R"(<mujoco><worldbody><geom name="wall" type="box" size="1 1 1" pos="3 0 1"/>
+      WriteScene("nofeature",
+                 R"(<mujoco><worldbody><geom name="wall" type="box" size="1 1 1" pos="3 0 1"/>
                                  </worldbody></mujoco>)"),
       WorldOptions{});
   ASSERT_EQ(world.warnings().size(), 1u);
@@ -116,7 +120,8 @@ TEST_F(WorldTest, SceneWithoutFeaturesWarns) {
 }
 
 TEST_F(WorldTest, ReservedRobotNameInSceneIsAnInputError) {
-  const auto path = WriteScene("reserved", R"(<mujoco><worldbody><body name="robot_dock" pos="1 0 0">
+  const auto path =
+      WriteScene("reserved", R"(<mujoco><worldbody><body name="robot_dock" pos="1 0 0">
       <geom type="box" size="0.1 0.1 0.1"/></body></worldbody></mujoco>)");
   EXPECT_THROW(World::Load(path, WorldOptions{}), InputError);
 }

@@ -23,12 +23,9 @@ struct Segment {
 // Two rooms in a 10 m x 10 m box: a wall at x = 5 from y = 0 to 6 (door above),
 // and a 1 m x 1 m box at [7, 8] x [2, 3].
 std::vector<Segment> Walls() {
-  auto s = [](double ax, double ay, double bx, double by) {
-    return Segment{{ax, ay}, {bx, by}};
-  };
-  return {s(0, 0, 10, 0), s(10, 0, 10, 10), s(10, 10, 0, 10), s(0, 10, 0, 0),
-          s(5, 0, 5, 6),  s(7, 2, 8, 2),    s(8, 2, 8, 3),    s(8, 3, 7, 3),
-          s(7, 3, 7, 2)};
+  auto s = [](double ax, double ay, double bx, double by) { return Segment{{ax, ay}, {bx, by}}; };
+  return {s(0, 0, 10, 0), s(10, 0, 10, 10), s(10, 10, 0, 10), s(0, 10, 0, 0), s(5, 0, 5, 6),
+          s(7, 2, 8, 2),  s(8, 2, 8, 3),    s(8, 3, 7, 3),    s(7, 3, 7, 2)};
 }
 
 // Exact range along a ray to the nearest wall, NaN when beyond max range.
@@ -115,9 +112,8 @@ TEST(OccupancyGrid, RebuildFromTheTrueTrajectoryReproducesTheWalls) {
       }
       if (truth[flat(c)]) {
         ++truth_cells;
-        truth_found += near(c, [&](const CellIndex& n) {
-          return grid.Classify(n) == CellState::kOccupied;
-        });
+        truth_found +=
+            near(c, [&](const CellIndex& n) { return grid.Classify(n) == CellState::kOccupied; });
       }
       // Open floor at least 0.3 m from any wall should be free.
       const Eigen::Vector2d p = grid.CellCenter(c);

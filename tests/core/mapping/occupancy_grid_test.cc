@@ -35,7 +35,9 @@ ScanView OneBeam(const std::vector<double>& ranges, double angle_rad = 0.0,
   return s;
 }
 
-TEST(GridOptions, DefaultsAreValid) { EXPECT_FALSE(GridOptions{}.Validate().has_value()); }
+TEST(GridOptions, DefaultsAreValid) {
+  EXPECT_FALSE(GridOptions{}.Validate().has_value());
+}
 
 TEST(GridOptions, ValidateNamesTheBrokenField) {
   GridOptions o;
@@ -182,8 +184,8 @@ TEST(OccupancyGrid, ThresholdsMatchRosMapServer) {
 
 TEST(OccupancyGrid, ImageRowZeroIsTheTopOfTheMap) {
   OccupancyGrid grid(NoMargin(), GridBounds{0.0, 0.0, 1.0, 2.0});  // 10 x 20 cells
-  grid.SetLogOdds({0, 19}, 3.0);   // top-left in the world
-  grid.SetLogOdds({9, 0}, -3.0);   // bottom-right
+  grid.SetLogOdds({0, 19}, 3.0);                                   // top-left in the world
+  grid.SetLogOdds({9, 0}, -3.0);                                   // bottom-right
   const OccupancyImage image = grid.ToImage();
   ASSERT_EQ(image.width, 10);
   ASSERT_EQ(image.height, 20);

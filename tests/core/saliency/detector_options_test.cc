@@ -71,8 +71,10 @@ TEST(DetectorOptions, EachBrokenFieldIsNamedWithItsValue) {
       {"close_kernel_px", [](DetectorOptions& o) { o.close_kernel_px = 0; }},
       {"min_contour_area_px", [](DetectorOptions& o) { o.min_contour_area_px = -5.0; }},
       {"max_contour_area_frac", [](DetectorOptions& o) { o.max_contour_area_frac = 1.5; }},
-      {"contour_levels", [](DetectorOptions& o) { o.contour_levels = static_cast<ContourLevels>(5); }},
-      {"candidate_form", [](DetectorOptions& o) { o.candidate_form = static_cast<CandidateForm>(9); }},
+      {"contour_levels",
+       [](DetectorOptions& o) { o.contour_levels = static_cast<ContourLevels>(5); }},
+      {"candidate_form",
+       [](DetectorOptions& o) { o.candidate_form = static_cast<CandidateForm>(9); }},
       {"contour_attach_frac", [](DetectorOptions& o) { o.contour_attach_frac = 0.0; }},
       {"min_saturation_for_hue", [](DetectorOptions& o) { o.min_saturation_for_hue = 300; }},
       {"sigma_hue_deg", [](DetectorOptions& o) { o.sigma_hue_deg = 0.0; }},
@@ -91,8 +93,7 @@ TEST(DetectorOptions, EachBrokenFieldIsNamedWithItsValue) {
     c.breaks(o);
     const auto error = o.Validate();
     ASSERT_TRUE(error.has_value()) << c.field;
-    EXPECT_EQ(error->find(c.field + " must be"), 0u)
-        << c.field << ": " << *error;
+    EXPECT_EQ(error->find(c.field + " must be"), 0u) << c.field << ": " << *error;
   }
 }
 

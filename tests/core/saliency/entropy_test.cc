@@ -110,7 +110,8 @@ TEST(ComputeEntropy, UniformImageHasZeroEntropyEverywhere) {
 TEST(EntropyMap, LargeRegionsAreScaledByTheNeighbourhoodDiscOverTheirArea) {
   cv::Mat levels(200, 200, CV_8U, cv::Scalar(0));
   for (int r = 0; r < 5; ++r)
-    for (int c = 0; c < 5; ++c) levels(cv::Rect(80 + 8 * c, 80 + 8 * r, 6, 6)).setTo(1 + (r + c) % 3);
+    for (int c = 0; c < 5; ++c)
+      levels(cv::Rect(80 + 8 * c, 80 + 8 * r, 6, 6)).setTo(1 + (r + c) % 3);
   const double sigma = 4.0;
   const cv::Mat plain = EntropyMap(levels, 4, sigma, EntropyMode::kWeighted, false);
   const cv::Mat scaled = EntropyMap(levels, 4, sigma, EntropyMode::kWeighted, true);
@@ -119,7 +120,8 @@ TEST(EntropyMap, LargeRegionsAreScaledByTheNeighbourhoodDiscOverTheirArea) {
   const double area = 200 * 200 - 25 * 36;
   // Normalised by the maximum, a small square's value is the same in both maps.
   EXPECT_FLOAT_EQ(scaled.at<float>(square), plain.at<float>(square));
-  EXPECT_NEAR(scaled.at<float>(flat), plain.at<float>(flat) * CV_PI * 9 * sigma * sigma / area, 1e-6);
+  EXPECT_NEAR(scaled.at<float>(flat), plain.at<float>(flat) * CV_PI * 9 * sigma * sigma / area,
+              1e-6);
 }
 
 TEST(EntropyMap, RegionsBelowMinimumSizeGetZero) {

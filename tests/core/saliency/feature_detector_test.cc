@@ -131,8 +131,8 @@ TEST(FeatureDetector, TimingsAreFilled) {
   EXPECT_GT(r.timings.sift_ms, 0.0);
   EXPECT_GT(r.timings.total_ms, r.timings.sift_ms);
   const StageTimings& t = r.timings;
-  const double stages = t.sift_ms + t.clusters_ms + t.contours_ms + t.components_ms + t.hsv_ms + t.uniformity_ms +
-                        t.entropy_ms + t.saliency_ms + t.selection_ms;
+  const double stages = t.sift_ms + t.clusters_ms + t.contours_ms + t.components_ms + t.hsv_ms +
+                        t.uniformity_ms + t.entropy_ms + t.saliency_ms + t.selection_ms;
   EXPECT_GT(t.selection_ms, 0.0);
   EXPECT_GT(t.saliency_ms, 0.0);
   EXPECT_LE(stages, t.total_ms);
@@ -201,8 +201,8 @@ TEST(FeatureDetector, DegenerateImagesGiveNoFeaturesAndNoNan) {
 
 TEST(FeatureDetector, RandomTinyImagesNeverCrashOrGiveNan) {
   const FeatureDetector detector{DetectorOptions{}};
-  for (cv::Size s : {cv::Size(1, 1), cv::Size(3, 2), cv::Size(8, 8), cv::Size(17, 15),
-                     cv::Size(40, 30)}) {
+  for (cv::Size s :
+       {cv::Size(1, 1), cv::Size(3, 2), cv::Size(8, 8), cv::Size(17, 15), cv::Size(40, 30)}) {
     cv::Mat img(s, CV_8UC3);
     cv::randu(img, 0, 256);
     DetectionDebug debug;
@@ -307,7 +307,8 @@ TEST(ComputeCandidates, SplitKeepsAPosterApartFromTheWallOutlineAroundIt) {
     double best = 0.0;  // share of the candidate's pixels on the poster
     for (const Candidate& r : c.regions) {
       const cv::Mat full = FullImageMask(r.mask, r.bbox, img.size());
-      if (cv::countNonZero(full(poster)) > 0) best = std::max(best, cv::countNonZero(full(poster)) / double(r.area_px));
+      if (cv::countNonZero(full(poster)) > 0)
+        best = std::max(best, cv::countNonZero(full(poster)) / double(r.area_px));
     }
     return best;
   };

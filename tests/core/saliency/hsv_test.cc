@@ -38,10 +38,10 @@ TEST(ToHsv, MatchesOpenCvFloatConversionInDegrees) {
 
 TEST(ToHsv, PrimaryColoursHaveTheirHue) {
   cv::Mat bgr(1, 4, CV_8UC3);
-  bgr.at<cv::Vec3b>(0, 0) = {0, 0, 255};    // red
-  bgr.at<cv::Vec3b>(0, 1) = {0, 255, 0};    // green
-  bgr.at<cv::Vec3b>(0, 2) = {255, 0, 0};    // blue
-  bgr.at<cv::Vec3b>(0, 3) = {10, 0, 255};   // red, slightly blue: just below 360
+  bgr.at<cv::Vec3b>(0, 0) = {0, 0, 255};   // red
+  bgr.at<cv::Vec3b>(0, 1) = {0, 255, 0};   // green
+  bgr.at<cv::Vec3b>(0, 2) = {255, 0, 0};   // blue
+  bgr.at<cv::Vec3b>(0, 3) = {10, 0, 255};  // red, slightly blue: just below 360
   const HsvImage hsv = ToHsv(bgr, 30);
   EXPECT_EQ(hsv.hue_deg.at<uint16_t>(0, 0), 0);
   EXPECT_EQ(hsv.hue_deg.at<uint16_t>(0, 1), 120);

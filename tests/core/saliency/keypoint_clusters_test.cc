@@ -59,10 +59,13 @@ TEST(ClusterKeypoints, CorePointsStopASparseChainBridgingTwoDenseGroups) {
 std::vector<int> AllPairsGroupSizes(const std::vector<cv::KeyPoint>& k, double link) {
   std::vector<int> parent(k.size());
   std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+  std::function<int(int)> find = [&](int x) {
+    return parent[x] == x ? x : parent[x] = find(parent[x]);
+  };
   for (size_t i = 0; i < k.size(); ++i)
     for (size_t j = i + 1; j < k.size(); ++j)
-      if (cv::norm(k[i].pt - k[j].pt) < link) parent[find(static_cast<int>(i))] = find(static_cast<int>(j));
+      if (cv::norm(k[i].pt - k[j].pt) < link)
+        parent[find(static_cast<int>(i))] = find(static_cast<int>(j));
   std::map<int, int> size;
   for (size_t i = 0; i < k.size(); ++i) ++size[find(static_cast<int>(i))];
   std::vector<int> sizes;

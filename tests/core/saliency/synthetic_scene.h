@@ -12,9 +12,9 @@
 namespace salsa::saliency::testing {
 
 struct SyntheticScene {
-  cv::Mat bgr;                     // CV_8UC3
-  std::vector<cv::Rect> posters;   // true visual features
-  cv::Rect camouflage;             // textured, but only in wall colours
+  cv::Mat bgr;                    // CV_8UC3
+  std::vector<cv::Rect> posters;  // true visual features
+  cv::Rect camouflage;            // textured, but only in wall colours
 };
 
 // Wall colour at a row: the base colour scaled from 0.86 (top) to 1.0 (wall bottom).
@@ -54,7 +54,8 @@ enum class Camouflage {
 
 inline void DrawCamouflage(cv::Mat& img, const cv::Rect& r, int wall_bottom, std::mt19937& rng,
                            Camouflage kind) {
-  const cv::Vec3b dark = WallColour(0, wall_bottom), light = WallColour(wall_bottom - 1, wall_bottom);
+  const cv::Vec3b dark = WallColour(0, wall_bottom),
+                  light = WallColour(wall_bottom - 1, wall_bottom);
   if (kind == Camouflage::kWallShades) {
     img(r).setTo(cv::Scalar(light[0], light[1], light[2]));
   } else {

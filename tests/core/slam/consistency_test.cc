@@ -32,7 +32,8 @@ bool SymmetricPsd(const Eigen::MatrixXd& P) {
 
 TEST(PoseNees, WrapsHeadingAndWeighsByCovariance) {
   const Eigen::Matrix3d P = Eigen::Vector3d(0.04, 0.01, 0.0001).asDiagonal();
-  EXPECT_NEAR(PoseNees({0.2, 0.0, 3.14}, P, {0.0, 0.1, -3.14}), 1.0 + 1.0 + std::pow(2 * geometry::kPi - 6.28, 2) / 1e-4, 1e-6);
+  EXPECT_NEAR(PoseNees({0.2, 0.0, 3.14}, P, {0.0, 0.1, -3.14}),
+              1.0 + 1.0 + std::pow(2 * geometry::kPi - 6.28, 2) / 1e-4, 1e-6);
   EXPECT_TRUE(std::isinf(PoseNees({}, Eigen::Matrix3d::Zero(), {})));
   EXPECT_NEAR(Nis({1.0, 0.0}, Eigen::Matrix2d::Identity() * 4.0), 0.25, 1e-12);
 }

@@ -18,7 +18,8 @@ using testing::MakeObservation;
 using testing::NoisyCopy;
 using testing::RandomDescriptors;
 
-const Eigen::Matrix2d kR = Eigen::Vector2d(0.05 * 0.05, std::pow(geometry::DegToRad(1.0), 2)).asDiagonal();
+const Eigen::Matrix2d kR =
+    Eigen::Vector2d(0.05 * 0.05, std::pow(geometry::DegToRad(1.0), 2)).asDiagonal();
 
 // z of a world point seen from the filter's current pose.
 stereo::Observation See(const EkfSlam& slam, const Eigen::Vector2d& p, const cv::Mat& d) {
@@ -39,7 +40,8 @@ class Association : public ::testing::Test {
 };
 
 TEST_F(Association, FirstSightingsStartLandmarks) {
-  const UpdateSummary s = slam_.Update(std::vector{See(slam_, a_, desc_a_), See(slam_, b_, desc_b_)});
+  const UpdateSummary s =
+      slam_.Update(std::vector{See(slam_, a_, desc_a_), See(slam_, b_, desc_b_)});
   ASSERT_EQ(s.outcomes.size(), 2u);
   EXPECT_EQ(s.outcomes[0].decision, AD::kNewLandmark);
   EXPECT_EQ(s.outcomes[0].landmark_id, 0);
@@ -56,9 +58,9 @@ TEST_F(Association, CloseLandmarksWithDifferentDescriptorsStayApart) {
   for (int frame = 0; frame < 10; ++frame) {
     // B measured 3 cm towards A: A is the nearer landmark in position, B in appearance.
     const Eigen::Vector2d b_seen = b_ + Eigen::Vector2d(0.0, -0.03);
-    const UpdateSummary s = slam_.Update(
-        std::vector{See(slam_, b_seen, NoisyCopy(desc_b_, 0.02, rng_)),
-                    See(slam_, a_, NoisyCopy(desc_a_, 0.02, rng_))});
+    const UpdateSummary s =
+        slam_.Update(std::vector{See(slam_, b_seen, NoisyCopy(desc_b_, 0.02, rng_)),
+                                 See(slam_, a_, NoisyCopy(desc_a_, 0.02, rng_))});
     EXPECT_EQ(s.outcomes[0].decision, AD::kAssociated);
     EXPECT_EQ(s.outcomes[0].landmark_id, 1);
     EXPECT_EQ(s.outcomes[1].decision, AD::kAssociated);
@@ -73,7 +75,8 @@ TEST_F(Association, CloseLandmarksWithDifferentDescriptorsStayApart) {
 TEST_F(Association, IdenticalDescriptorsFarOutsideTheGateDoNotAssociate) {
   slam_.Update(std::vector{See(slam_, a_, desc_a_)});
   // The same poster elsewhere (perceptual aliasing): 3 m to the side.
-  const UpdateSummary s = slam_.Update(std::vector{See(slam_, {3.0, 3.0}, NoisyCopy(desc_a_, 0.02, rng_))});
+  const UpdateSummary s =
+      slam_.Update(std::vector{See(slam_, {3.0, 3.0}, NoisyCopy(desc_a_, 0.02, rng_))});
   EXPECT_EQ(s.outcomes[0].decision, AD::kNewLandmark);
   EXPECT_EQ(s.outcomes[0].landmark_id, 1);
   EXPECT_GT(s.outcomes[0].mahalanobis_sq, SlamOptions{}.new_landmark_gate_chi2);
@@ -95,7 +98,8 @@ Eigen::Vector2d BetweenTheGates(const EkfSlam& slam, const Eigen::Vector2d& from
 TEST_F(Association, TheSameObjectBetweenTheGatesDoesNeither) {
   slam_.Update(std::vector{See(slam_, a_, desc_a_)});
   const Eigen::Vector2d p = BetweenTheGates(slam_, a_);
-  const double d2 = slam_.state().Innovate(0, PredictObservation(slam_.pose(), p), kR).mahalanobis_sq;
+  const double d2 =
+      slam_.state().Innovate(0, PredictObservation(slam_.pose(), p), kR).mahalanobis_sq;
   ASSERT_GT(d2, slam_.options().association_gate_chi2);
   ASSERT_LT(d2, slam_.options().new_landmark_gate_chi2);
   const Eigen::VectorXd X0 = slam_.state().mean();
@@ -149,10 +153,11 @@ TEST_F(Association, AFewMatchesInsideTheGateAreNoDescriptorMatch) {
 
 TEST_F(Association, OneObservationPerLandmarkPerFrame) {
   slam_.Update(std::vector{See(slam_, a_, desc_a_)});
-  const UpdateSummary s = slam_.Update(std::vector{
-      See(slam_, a_ + Eigen::Vector2d(0, 0.02),
-          desc_a_.rowRange(0, SlamOptions{}.min_descriptor_matches).clone()),  // a candidate, fewer matches
-      See(slam_, a_, NoisyCopy(desc_a_, 0.02, rng_))});
+  const UpdateSummary s =
+      slam_.Update(std::vector{See(slam_, a_ + Eigen::Vector2d(0, 0.02),
+                                   desc_a_.rowRange(0, SlamOptions{}.min_descriptor_matches)
+                                       .clone()),  // a candidate, fewer matches
+                               See(slam_, a_, NoisyCopy(desc_a_, 0.02, rng_))});
   EXPECT_EQ(s.outcomes[1].decision, AD::kAssociated);  // more descriptor matches wins
   EXPECT_EQ(s.outcomes[0].decision, AD::kLostConflict);
   EXPECT_EQ(s.associated, 1);
@@ -164,9 +169,9 @@ TEST_F(Association, NewLandmarkNeedsRangeBoundsAndDescriptors) {
   const UpdateSummary s = slam_.Update(std::vector{
       MakeObservation(o.max_new_landmark_range_m + 1.0, 0.0, kR, desc_a_),
       MakeObservation(o.min_new_landmark_range_m / 2, 0.0, kR, desc_a_),
-      MakeObservation(2.0, 1.0, kR, desc_a_.rowRange(0, o.min_new_landmark_descriptors - 1).clone()),
-      MakeObservation(std::nan(""), 0.0, kR, desc_a_),
-      MakeObservation(2.0, 0.0, -kR, desc_a_)});
+      MakeObservation(2.0, 1.0, kR,
+                      desc_a_.rowRange(0, o.min_new_landmark_descriptors - 1).clone()),
+      MakeObservation(std::nan(""), 0.0, kR, desc_a_), MakeObservation(2.0, 0.0, -kR, desc_a_)});
   EXPECT_EQ(s.outcomes[0].decision, AD::kRangeOutOfBounds);
   EXPECT_EQ(s.outcomes[1].decision, AD::kRangeOutOfBounds);
   EXPECT_EQ(s.outcomes[2].decision, AD::kTooFewDescriptors);
@@ -206,10 +211,12 @@ stereo::Observation ViewOfRows(const EkfSlam& slam, const Keypoints& k, int firs
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (int r = first; r < last; ++r) mean += k.world[r] / (last - first);
   const Eigen::Vector2d z = PredictObservation(slam.pose(), mean);
-  const Eigen::Matrix2d R = Eigen::Vector2d(0.05 * 0.05, std::pow(geometry::DegToRad(1.5), 2)).asDiagonal();
+  const Eigen::Matrix2d R =
+      Eigen::Vector2d(0.05 * 0.05, std::pow(geometry::DegToRad(1.5), 2)).asDiagonal();
   stereo::Observation o =
       MakeObservation(z.x(), z.y(), R, NoisyCopy(k.descriptors.rowRange(first, last), 0.02, rng));
-  for (int r = first; r < last; ++r) o.row_points_robot_m.push_back(k.world[r]);  // pose is the origin
+  for (int r = first; r < last; ++r)
+    o.row_points_robot_m.push_back(k.world[r]);  // pose is the origin
   return o;
 }
 

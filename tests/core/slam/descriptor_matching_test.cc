@@ -48,10 +48,10 @@ TEST(MatchDescriptors, PartialOverlapCountsOnlySharedKeypoints) {
 TEST(MatchDescriptors, PairsEachMatchedRowWithItsNearestLandmarkRow) {
   sim::GaussianStream rng(6);
   const cv::Mat base = RandomDescriptors(5, rng);
-  cv::Mat set = NoisyCopy(base, 0.05, rng);  // rows 0-4: a far view
+  cv::Mat set = NoisyCopy(base, 0.05, rng);    // rows 0-4: a far view
   set.push_back(NoisyCopy(base, 0.005, rng));  // rows 5-9: a near view of the same keypoints
   cv::Mat obs = NoisyCopy(base, 0.005, rng);
-  obs.push_back(RandomDescriptors(2, rng));   // rows 5, 6: not on the landmark
+  obs.push_back(RandomDescriptors(2, rng));  // rows 5, 6: not on the landmark
   const DescriptorMatch m = MatchDescriptors(obs, set, 0.8);
   ASSERT_EQ(m.landmark_row.size(), 7u);
   for (int r = 0; r < 5; ++r) EXPECT_EQ(m.landmark_row[r], 5 + r);

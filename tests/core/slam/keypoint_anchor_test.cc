@@ -18,7 +18,8 @@ using geometry::Pose2;
 // An object of 12 keypoints along a wall segment, centred on `centre`.
 std::vector<Eigen::Vector2d> ObjectKeypoints(const Eigen::Vector2d& centre) {
   std::vector<Eigen::Vector2d> out;
-  for (int k = 0; k < 12; ++k) out.push_back(centre + Eigen::Vector2d(-0.33 + 0.06 * k, 0.02 * (k % 3)));
+  for (int k = 0; k < 12; ++k)
+    out.push_back(centre + Eigen::Vector2d(-0.33 + 0.06 * k, 0.02 * (k % 3)));
   return out;
 }
 
@@ -29,7 +30,8 @@ stereo::Observation View(const Pose2& pose, const std::vector<Eigen::Vector2d>& 
   const Eigen::Vector2d z = PredictObservation(pose, point);
   const Eigen::Matrix2d R = Eigen::Vector2d(0.03 * 0.03, std::pow(DegToRad(1.0), 2)).asDiagonal();
   sim::GaussianStream rng(1);
-  stereo::Observation o = testing::MakeObservation(z.x(), z.y(), R, testing::RandomDescriptors(rows.size(), rng));
+  stereo::Observation o =
+      testing::MakeObservation(z.x(), z.y(), R, testing::RandomDescriptors(rows.size(), rng));
   const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
   for (const Eigen::Vector2d& w : rows) {
     const Eigen::Vector2d d = w - pose.translation();
@@ -48,7 +50,9 @@ TEST(KeypointAnchor, OffsetsAreWorldFrameAndViewIndependent) {
     EXPECT_NEAR((a[k] - (kps[k] - centre)).norm(), 0.0, 1e-9);
     EXPECT_NEAR((b[k] - a[k]).norm(), 0.0, 1e-9);
   }
-  EXPECT_TRUE(RowOffsets(testing::MakeObservation(1.0, 0.0, Eigen::Matrix2d::Identity(), cv::Mat()), 0.0).empty());
+  EXPECT_TRUE(
+      RowOffsets(testing::MakeObservation(1.0, 0.0, Eigen::Matrix2d::Identity(), cv::Mat()), 0.0)
+          .empty());
 }
 
 // First sighting: the whole object. Later, from elsewhere and turned, a region
@@ -75,7 +79,9 @@ TEST(KeypointAnchor, PartOfTheObjectDisagreesWithItsAnchor) {
   const stereo::Observation whole = View(later, kps, centre);
   std::vector<int> all(12);
   for (int k = 0; k < 12; ++k) all[k] = k;
-  EXPECT_NEAR(AnchorDisagreementChi2(whole, *AnchoredPoint(whole, all, offsets, later.theta_rad, 3)), 0.0, 1e-12);
+  EXPECT_NEAR(
+      AnchorDisagreementChi2(whole, *AnchoredPoint(whole, all, offsets, later.theta_rad, 3)), 0.0,
+      1e-12);
 
   // Too few pairs, or no geometry on either side: no anchor.
   EXPECT_FALSE(AnchoredPoint(o, {8, -1, -1, -1}, offsets, later.theta_rad, 3));
@@ -90,7 +96,8 @@ TEST(KeypointAnchor, MedianIgnoresAWrongPair) {
   std::vector<int> pairs(12);
   for (int k = 0; k < 12; ++k) pairs[k] = k;
   pairs[0] = 11;  // a descriptor mismatch pairs the leftmost keypoint with the rightmost row
-  EXPECT_NEAR((*AnchoredPoint(o, pairs, offsets, 0.0, 3) - Eigen::Vector2d(3.0, 0.0)).norm(), 0.0, 0.02);
+  EXPECT_NEAR((*AnchoredPoint(o, pairs, offsets, 0.0, 3) - Eigen::Vector2d(3.0, 0.0)).norm(), 0.0,
+              0.02);
 }
 
 }  // namespace

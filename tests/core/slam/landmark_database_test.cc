@@ -12,7 +12,9 @@ namespace {
 
 using testing::RandomDescriptors;
 
-bool SameRow(const cv::Mat& a, const cv::Mat& b) { return cv::norm(a, b, cv::NORM_L2) == 0.0; }
+bool SameRow(const cv::Mat& a, const cv::Mat& b) {
+  return cv::norm(a, b, cv::NORM_L2) == 0.0;
+}
 
 TEST(LandmarkDatabase, AddKeepsFirstSightingAndTimes) {
   sim::GaussianStream rng(1);

@@ -12,16 +12,17 @@ namespace salsa::slam::testing {
 
 struct LoopRun {
   SyntheticWorld world;
-  std::vector<Pose2> truth;               // node 0 (start) .. node K, one per Predict
-  std::vector<int> frame_of_node;         // Update frame that follows Predict k (node k)
+  std::vector<Pose2> truth;        // node 0 (start) .. node K, one per Predict
+  std::vector<int> frame_of_node;  // Update frame that follows Predict k (node k)
   std::vector<LoopClosureEvent> closures;
-  std::vector<double> error_before_frame; // position error before each frame's update
-  std::vector<double> error_after_frame;  // ... after it
+  std::vector<double> error_before_frame;  // position error before each frame's update
+  std::vector<double> error_after_frame;   // ... after it
 };
 
 inline std::vector<OdometryIncrement> SquareLoopIncrements(double side_m, double step_m,
                                                            double extra_m) {
-  const std::vector<Eigen::Vector2d> corners{{side_m, 0}, {side_m, side_m}, {0, side_m}, {0, 0}, {extra_m, 0}};
+  const std::vector<Eigen::Vector2d> corners{
+      {side_m, 0}, {side_m, side_m}, {0, side_m}, {0, 0}, {extra_m, 0}};
   std::vector<OdometryIncrement> out;
   Pose2 p{0, 0, 0};
   for (const Eigen::Vector2d& c : corners) {
@@ -72,8 +73,13 @@ inline SlamOptions LoopOptions() {
   SlamOptions o;
   // This world's odometry noise is the alpha model alone (NoisyOdometry samples the
   // filter's own Q), so the rate-independent terms are off.
-  o.ekf = {.alpha1 = 0.02, .alpha2 = 0.002, .alpha3 = 0.01, .alpha4 = 0.0005,
-           .trans_var_per_m = 0.0, .rot_var_per_m = 0.0, .rot_var_per_rad = 0.0};
+  o.ekf = {.alpha1 = 0.02,
+           .alpha2 = 0.002,
+           .alpha3 = 0.01,
+           .alpha4 = 0.0005,
+           .trans_var_per_m = 0.0,
+           .rot_var_per_m = 0.0,
+           .rot_var_per_rad = 0.0};
   o.loop_min_travel_m = 10.0;
   return o;
 }

@@ -11,9 +11,9 @@ namespace salsa::slam::testing {
 
 // d f / d x at x0 by central differences with step `step`; the output rows in
 // `angle_rows` are wrapped (a heading difference across +-pi stays small).
-inline Eigen::MatrixXd NumericJacobian(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,
-                                       const Eigen::VectorXd& x0, const std::vector<int>& angle_rows,
-                                       double step = 1e-6) {
+inline Eigen::MatrixXd NumericJacobian(
+    const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f, const Eigen::VectorXd& x0,
+    const std::vector<int>& angle_rows, double step = 1e-6) {
   const Eigen::VectorXd y0 = f(x0);
   Eigen::MatrixXd J(y0.size(), x0.size());
   for (Eigen::Index c = 0; c < x0.size(); ++c) {

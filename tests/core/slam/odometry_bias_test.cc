@@ -20,8 +20,12 @@ using geometry::OdometryIncrement;
 using geometry::Pose2;
 using testing::NumericJacobian;
 
-Eigen::Vector3d V(const OdometryIncrement& u) { return {u.drot1_rad, u.dtrans_m, u.drot2_rad}; }
-OdometryIncrement U(const Eigen::VectorXd& v) { return {v(0), v(1), v(2)}; }
+Eigen::Vector3d V(const OdometryIncrement& u) {
+  return {u.drot1_rad, u.dtrans_m, u.drot2_rad};
+}
+OdometryIncrement U(const Eigen::VectorXd& v) {
+  return {v(0), v(1), v(2)};
+}
 
 // The simulator's systematic errors (sim/odometry_options.h) written out.
 OdometryIncrement Biased(const OdometryIncrement& u, double scale, double drift) {
@@ -41,10 +45,14 @@ TEST(OdometryBias, CorrectionJacobiansMatchNumericDifferentiation) {
   const double s = 0.04, h = 0.015;
   const BiasCorrection c = CorrectOdometryBias(um, s, h);
   const Eigen::MatrixXd Jb = NumericJacobian(
-      [&](const Eigen::VectorXd& b) -> Eigen::VectorXd { return V(CorrectOdometryBias(um, b(0), b(1)).u); },
+      [&](const Eigen::VectorXd& b) -> Eigen::VectorXd {
+        return V(CorrectOdometryBias(um, b(0), b(1)).u);
+      },
       Eigen::Vector2d(s, h), {});
   const Eigen::MatrixXd Jm = NumericJacobian(
-      [&](const Eigen::VectorXd& v) -> Eigen::VectorXd { return V(CorrectOdometryBias(U(v), s, h).u); },
+      [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+        return V(CorrectOdometryBias(U(v), s, h).u);
+      },
       V(um), {});
   EXPECT_LT((Jb - c.du_dbias).cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_LT((Jm - c.du_dmeasured).cwiseAbs().maxCoeff(), 1e-8);
@@ -77,7 +85,8 @@ TEST(OdometryBias, PredictPropagatesTheFullRobotBlockAndLeavesTheMapAlone) {
   EkfOptions o;
   o.estimate_odometry_bias = true;
   const Eigen::Matrix2d R = Eigen::Vector2d(0.01, 0.001).asDiagonal();
-  EkfState s = EkfState::ForOptions({0.5, -0.2, 0.3}, Eigen::Vector3d(0.01, 0.02, 0.005).asDiagonal(), o);
+  EkfState s =
+      EkfState::ForOptions({0.5, -0.2, 0.3}, Eigen::Vector3d(0.01, 0.02, 0.005).asDiagonal(), o);
   ASSERT_EQ(s.robot_dim(), 5);
   s.Predict({0.1, 1.0, 0.05}, o);
   s.AddLandmark({2.0, 0.3}, R);
@@ -94,7 +103,8 @@ TEST(OdometryBias, PredictPropagatesTheFullRobotBlockAndLeavesTheMapAlone) {
   const Eigen::MatrixXd Prr = F * P0.topLeftCorner(5, 5) * F.transpose() + t.process_noise;
   EXPECT_LT((P.topLeftCorner(5, 5) - Prr).cwiseAbs().maxCoeff(), 1e-14);
   // The bias random walk grows with the distance driven.
-  EXPECT_NEAR(t.process_noise(3, 3), o.scale_bias_var_per_m * 0.8 / (1.0 + s.odometry_bias()(0)), 1e-12);
+  EXPECT_NEAR(t.process_noise(3, 3), o.scale_bias_var_per_m * 0.8 / (1.0 + s.odometry_bias()(0)),
+              1e-12);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(P);
   EXPECT_GT(es.eigenvalues().minCoeff(), -1e-12);
   EXPECT_EQ(s.landmark_count(), 2);
@@ -129,7 +139,8 @@ TEST(OdometryBias, ValidateRejectsANonPositivePriorSigma) {
 
 // Drives circles around a ring of landmarks with a biased odometry (the simulator's
 // model); returns the filter at the end.
-EkfSlam DriveBiased(double scale, double drift, bool estimate, std::uint64_t seed, double* max_err) {
+EkfSlam DriveBiased(double scale, double drift, bool estimate, std::uint64_t seed,
+                    double* max_err) {
   sim::GaussianStream rng(seed);
   testing::SyntheticWorld w = testing::RingWorld(8, 5.0, rng);
   w.sigma_range_m = 0.05;
@@ -153,7 +164,8 @@ EkfSlam DriveBiased(double scale, double drift, bool estimate, std::uint64_t see
       // Only look outwards and only half of the time: stretches without landmarks.
       if ((k / 50) % 2 == 0) slam.Update(w.Observe(truth, rng, nullptr));
     }
-    *max_err = std::max(*max_err, std::hypot(slam.pose().x_m - truth.x_m, slam.pose().y_m - truth.y_m));
+    *max_err =
+        std::max(*max_err, std::hypot(slam.pose().x_m - truth.x_m, slam.pose().y_m - truth.y_m));
   }
   return slam;
 }

@@ -45,7 +45,8 @@ TEST(SlamOptions, ValidateNamesTheBrokenField) {
               "anchor_descriptors_per_landmark");
   ExpectNamed([](SlamOptions& o) { o.min_new_landmark_descriptors = -2; },
               "min_new_landmark_descriptors");
-  ExpectNamed([](SlamOptions& o) { o.min_new_landmark_range_m = -0.1; }, "min_new_landmark_range_m");
+  ExpectNamed([](SlamOptions& o) { o.min_new_landmark_range_m = -0.1; },
+              "min_new_landmark_range_m");
   ExpectNamed([](SlamOptions& o) { o.max_new_landmark_range_m = 0.1; }, "max_new_landmark_range_m");
   ExpectNamed([](SlamOptions& o) { o.loop_min_travel_m = -1; }, "loop_min_travel_m");
 }

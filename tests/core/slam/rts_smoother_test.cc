@@ -150,7 +150,8 @@ void ExpectSmootherMatchesCloning(int update_every, bool estimate_bias) {
       ref.Predict(u, options.ekf);
     }
     if (k % update_every == 0) observe(truth);
-    if (std::find(clone_nodes.begin(), clone_nodes.end(), static_cast<int>(k)) != clone_nodes.end()) {
+    if (std::find(clone_nodes.begin(), clone_nodes.end(), static_cast<int>(k)) !=
+        clone_nodes.end()) {
       clone_offsets.push_back(ref.ClonePose());
     }
   }
@@ -168,13 +169,16 @@ void ExpectSmootherMatchesCloning(int update_every, bool estimate_bias) {
     const Eigen::Vector3d d{p.x_m - ref.mean()(o), p.y_m - ref.mean()(o + 1),
                             WrapAngle(p.theta_rad - ref.mean()(o + 2))};
     EXPECT_LT(d.cwiseAbs().maxCoeff(), 1e-8) << "node " << clone_nodes[c];
-    EXPECT_LT((smoothed.covariances[clone_nodes[c]] - ref.cov().block<3, 3>(o, o)).cwiseAbs().maxCoeff(),
-              1e-10)
+    EXPECT_LT(
+        (smoothed.covariances[clone_nodes[c]] - ref.cov().block<3, 3>(o, o)).cwiseAbs().maxCoeff(),
+        1e-10)
         << "node " << clone_nodes[c];
   }
 }
 
-TEST(RtsSmoother, MapConditionedMatchesStochasticCloning) { ExpectSmootherMatchesCloning(1, false); }
+TEST(RtsSmoother, MapConditionedMatchesStochasticCloning) {
+  ExpectSmootherMatchesCloning(1, false);
+}
 
 // Nodes after predictions alone take the O(n) propagation path.
 TEST(RtsSmoother, MapConditionedMatchesCloningWithUpdatesEveryThirdStep) {

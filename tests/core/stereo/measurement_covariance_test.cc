@@ -52,7 +52,7 @@ TEST(Triangulation, ProjectingATriangulatedPixelRoundTrips) {
 TEST(Triangulation, JacobianMatchesNumeric) {
   const StereoRig rig = TiltedRig();
   for (const Eigen::Vector3d& uvd : {Eigen::Vector3d(400, 200, 17.5), Eigen::Vector3d(20, 470, 4.0),
-                                    Eigen::Vector3d(318, 242, 80.0)}) {
+                                     Eigen::Vector3d(318, 242, 80.0)}) {
     const auto numeric =
         NumericJacobian<3>([&](const Eigen::Vector3d& x) { return TriangulatePixel(rig, x); }, uvd);
     EXPECT_LT((JacobianPointWrtUvd(rig, uvd) - numeric).norm(), 1e-6 * numeric.norm());
@@ -64,8 +64,8 @@ TEST(Triangulation, JacobianMatchesNumeric) {
 }
 
 TEST(RangeBearing, JacobianMatchesNumeric) {
-  for (const Eigen::Vector2d& p : {Eigen::Vector2d(3, 1), Eigen::Vector2d(-0.5, 2),
-                                  Eigen::Vector2d(0.2, -4)}) {
+  for (const Eigen::Vector2d& p :
+       {Eigen::Vector2d(3, 1), Eigen::Vector2d(-0.5, 2), Eigen::Vector2d(0.2, -4)}) {
     Eigen::Matrix2d numeric;
     for (int k = 0; k < 2; ++k) {
       Eigen::Vector2d a = p, b = p;
@@ -86,7 +86,7 @@ TEST(RangeBearing, PointToTheLeftHasPositiveBearing) {
 TEST(MeasurementCovariance, FullJacobianMatchesNumeric) {
   const StereoRig rig = TiltedRig();
   for (const Eigen::Vector3d& uvd : {Eigen::Vector3d(400, 200, 17.5), Eigen::Vector3d(60, 300, 6.0),
-                                    Eigen::Vector3d(600, 100, 40.0)}) {
+                                     Eigen::Vector3d(600, 100, 40.0)}) {
     const auto numeric = NumericJacobian<2>(
         [&](const Eigen::Vector3d& x) { return RangeBearingOfUvd(rig, x); }, uvd);
     const Eigen::Matrix<double, 2, 3> J = JacobianRangeBearingWrtUvd(rig, uvd);
@@ -136,7 +136,7 @@ TEST(MeasurementCovariance, IsSymmetricPositiveDefiniteWithFloorsAndSpread) {
   o.spread_weight = 1.0;
   o.covariance_scale = 2.0;
   for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.5, 0.1, 1.0), Eigen::Vector3d(-2, 0.3, 6.0),
-                                  Eigen::Vector3d(0, 0, 0.5)}) {
+                                   Eigen::Vector3d(0, 0, 0.5)}) {
     const Eigen::Matrix2d C = RangeBearingCovariance(rig, o, p, 4, Eigen::Vector3d(0.2, 0.1, 0.05));
     EXPECT_EQ(C, C.transpose());
     EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(C).eigenvalues().minCoeff(), 0.0);

@@ -50,7 +50,8 @@ FeatureKeypoints Rasterise(const StereoRig& rig, const Eigen::Matrix3d& R_camera
       const double t = n.dot(c) / n.dot(ray);
       if (!(t > 0.0)) continue;
       const Eigen::Vector3d q = t * ray - c;
-      if (std::abs(q.dot(au)) <= rect.half_u && std::abs(q.dot(av)) <= rect.half_v) full.at<uchar>(v, u) = 255;
+      if (std::abs(q.dot(au)) <= rect.half_u && std::abs(q.dot(av)) <= rect.half_v)
+        full.at<uchar>(v, u) = 255;
     }
   }
   FeatureKeypoints f;
@@ -61,7 +62,8 @@ FeatureKeypoints Rasterise(const StereoRig& rig, const Eigen::Matrix3d& R_camera
 }
 
 // World azimuth (about the camera's vertical axis) of the pixel (u, v) seen by R_camera_world.
-double WorldAzimuth(const StereoRig& rig, const Eigen::Matrix3d& R_camera_world, const Eigen::Vector2d& uv) {
+double WorldAzimuth(const StereoRig& rig, const Eigen::Matrix3d& R_camera_world,
+                    const Eigen::Vector2d& uv) {
   const Eigen::Vector3d ray_camera((uv.x() - rig.cx) / rig.fx, (uv.y() - rig.cy) / rig.fy, 1.0);
   const Eigen::Vector3d ray_world = R_camera_world.transpose() * ray_camera;
   return std::atan2(ray_world.x(), ray_world.z());
@@ -119,8 +121,8 @@ TEST(RegionRayCentroid, IsThePixelCentroidForASmallCentredRegion) {
 }
 
 // (u, v, d) of points on the poster, with disparity noise and a few outliers.
-std::vector<Eigen::Vector3d> PosterMatches(const StereoRig& rig, const Rectangle& r, int n, double sigma_d,
-                                           int outliers, std::uint64_t seed) {
+std::vector<Eigen::Vector3d> PosterMatches(const StereoRig& rig, const Rectangle& r, int n,
+                                           double sigma_d, int outliers, std::uint64_t seed) {
   sim::GaussianStream rng(seed);
   std::vector<Eigen::Vector3d> uvds;
   for (int i = 0; i < n; ++i) {
@@ -141,7 +143,8 @@ TEST(FitDisparityPlane, RecoversAPlaneDespiteOutliers) {
   ASSERT_TRUE(plane);
   EXPECT_EQ(plane->inliers, 36);  // the four 8-px outliers are out
   EXPECT_LT(plane->rms_px, 0.5);
-  for (const Eigen::Vector3d& p : std::vector<Eigen::Vector3d>{poster.centre, poster.centre + 0.3 * poster.axis_u}) {
+  for (const Eigen::Vector3d& p :
+       std::vector<Eigen::Vector3d>{poster.centre, poster.centre + 0.3 * poster.axis_u}) {
     const Eigen::Vector3d uvd = ProjectToUvd(rig, p);
     EXPECT_NEAR(plane->At(uvd.x(), uvd.y()), uvd.z(), 0.2);
   }

@@ -15,7 +15,8 @@ cv::Mat Texture(std::uint64_t seed) {
   sim::GaussianStream rng(seed);
   cv::Mat img(480, 640, CV_8UC1, cv::Scalar(128));
   for (int i = 0; i < 400; ++i) {
-    const cv::Point c(static_cast<int>(640 * rng.Uniform01()), static_cast<int>(480 * rng.Uniform01()));
+    const cv::Point c(static_cast<int>(640 * rng.Uniform01()),
+                      static_cast<int>(480 * rng.Uniform01()));
     const int r = 3 + static_cast<int>(12 * rng.Uniform01());
     const cv::Scalar grey(255 * rng.Uniform01());
     if (i % 2)
@@ -99,7 +100,8 @@ TEST(ComputeRightFeatures, InARegionGivesFullImageKeypointsInsideIt) {
   const RightFeatures whole = ComputeRightFeatures(img);
   int found_in_whole = 0;
   for (const auto& k : part.keypoints) {
-    EXPECT_TRUE(region.contains(cv::Point(static_cast<int>(k.pt.x), static_cast<int>(k.pt.y)))) << k.pt;
+    EXPECT_TRUE(region.contains(cv::Point(static_cast<int>(k.pt.x), static_cast<int>(k.pt.y))))
+        << k.pt;
     for (const auto& w : whole.keypoints) {
       if (cv::norm(w.pt - k.pt) < 0.5) {
         ++found_in_whole;

@@ -119,9 +119,9 @@ Eigen::Vector2d TruthRangeBearing(const StereoRig& rig, const Eigen::Vector3d& p
 }
 
 struct Consistency {
-  double nees_mean = 0.0;        // 2-D (range, bearing)
-  double range_nes_mean = 0.0;   // range alone
-  double within_3sigma = 0.0;    // fraction with |range error| < 3 σ_range
+  double nees_mean = 0.0;       // 2-D (range, bearing)
+  double range_nes_mean = 0.0;  // range alone
+  double within_3sigma = 0.0;   // fraction with |range error| < 3 σ_range
   int ok = 0;
 };
 
@@ -243,7 +243,7 @@ TEST(StereoMeasurer, RowConstraintRejectsAMatchOffByThreePixels) {
 TEST(StereoMeasurer, RatioTestRejectsAmbiguousMatches) {
   const StereoRig rig;
   PairBuilder pair(rig, 6);
-  pair.AddFeature(0, {0.0, 0.0, 3.0}, 6, 0.2);  // disparity 20 px
+  pair.AddFeature(0, {0.0, 0.0, 3.0}, 6, 0.2);                  // disparity 20 px
   for (int i = 0; i < 6; ++i) pair.AddRightDuplicate(i, -8.0);  // same descriptor, d = 28 px
   const StereoResult r = pair.Measure(StereoMeasurer(rig, StereoOptions{}));
   EXPECT_EQ(r.features[0].status, StereoStatus::kTooFewMatches);
@@ -342,7 +342,8 @@ TEST(StereoMeasurer, ObservationCarriesTheMatchedLeftDescriptors) {
   for (int i = 0; i < 8; ++i) {
     const cv::Point2f& kp = f.keypoints[i].pt;
     const Eigen::Vector3d p = TriangulatePixel(rig, {kp.x, kp.y, rig.fx * rig.baseline_m / 2.5});
-    EXPECT_NEAR((o.row_points_robot_m[i] - (rig.T_robot_left_camera * p).head<2>()).norm(), 0.0, 1e-4);
+    EXPECT_NEAR((o.row_points_robot_m[i] - (rig.T_robot_left_camera * p).head<2>()).norm(), 0.0,
+                1e-4);
   }
 }
 
@@ -409,8 +410,9 @@ TEST(StereoMeasurer, RegionCentroidGivesTheBearingAndItsDisagreementWidensIt) {
   ASSERT_EQ(centroid.features[0].status, StereoStatus::kOk);
   const Observation& c = *centroid.features[0].observation;
   EXPECT_NEAR(c.bearing_rad, truth.y(), 0.2 / rig.fx);  // centroid at a pixel centre
-  EXPECT_NEAR(c.point_camera_m.z(), 4.0, 1e-3);          // depth from the matches
-  EXPECT_NEAR(std::sqrt(c.covariance(1, 1)), o.region_sigma_px / rig.fx, 0.1 * o.region_sigma_px / rig.fx);
+  EXPECT_NEAR(c.point_camera_m.z(), 4.0, 1e-3);         // depth from the matches
+  EXPECT_NEAR(std::sqrt(c.covariance(1, 1)), o.region_sigma_px / rig.fx,
+              0.1 * o.region_sigma_px / rig.fx);
 
   o.centroid_offset_weight = 1.0;
   // The result must outlive the reference (ASan: a reference into a temporary
@@ -419,8 +421,8 @@ TEST(StereoMeasurer, RegionCentroidGivesTheBearingAndItsDisagreementWidensIt) {
   const Observation& w = *weighted.features[0].observation;
   EXPECT_NEAR(w.bearing_rad, c.bearing_rad, 1e-12);
   const double offset_px = 0.2 * rig.fx / 4.0;  // ≈ |centroid - keypoint median|
-  EXPECT_NEAR(std::sqrt(w.covariance(1, 1)) * rig.fx,
-              std::hypot(o.region_sigma_px, offset_px), 0.3 * offset_px);
+  EXPECT_NEAR(std::sqrt(w.covariance(1, 1)) * rig.fx, std::hypot(o.region_sigma_px, offset_px),
+              0.3 * offset_px);
 
   o.feature_point = FeaturePoint::kMatchedKeypoints;
   const StereoResult keypoints = pair.Measure(StereoMeasurer(rig, o));
@@ -446,7 +448,8 @@ TEST(StereoMeasurer, RegionAtTheImageBorderIsRejected) {
   EXPECT_EQ(r.features[0].status, StereoStatus::kOk);
   // Without an image size there is no border to test.
   pair.mutable_features()[0].image_size = cv::Size();
-  EXPECT_EQ(pair.Measure(StereoMeasurer(rig, StereoOptions{})).features[0].status, StereoStatus::kOk);
+  EXPECT_EQ(pair.Measure(StereoMeasurer(rig, StereoOptions{})).features[0].status,
+            StereoStatus::kOk);
 }
 
 TEST(StereoStatus, HasAName) {

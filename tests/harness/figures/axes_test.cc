@@ -20,7 +20,8 @@ MapFrame Frame() {
 }
 
 cv::Mat Canvas(const MapFrame& f) {
-  return cv::Mat(f.rect.y + f.rect.height + kAxisBottomPx, f.rect.x + f.rect.width + 20, CV_8UC3, kWhite);
+  return cv::Mat(f.rect.y + f.rect.height + kAxisBottomPx, f.rect.x + f.rect.width + 20, CV_8UC3,
+                 kWhite);
 }
 
 int DarkPixels(const cv::Mat& img, const cv::Rect& r) {

@@ -22,7 +22,9 @@ ErrorFigureInput Flat() {
   return in;
 }
 
-int MidRow(const cv::Rect& r) { return r.y + r.height / 2; }
+int MidRow(const cv::Rect& r) {
+  return r.y + r.height / 2;
+}
 
 TEST(ErrorFigure, APeakRisesAboveTheMiddleAndAFlatSeriesStaysLow) {
   ErrorFigureInput peak = Flat();
@@ -58,13 +60,18 @@ TEST(ErrorFigure, TheSigmaBandCoversFromZeroToTheBound) {
                         L.position_plot.height);
   const int band_top = TopmostRow(img, column, figure::kSigmaBand, 6);
   ASSERT_GE(band_top, 0);
-  const double frac = 1.0 - static_cast<double>(band_top - L.position_plot.y) / (L.position_plot.height - 1);
+  const double frac =
+      1.0 - static_cast<double>(band_top - L.position_plot.y) / (L.position_plot.height - 1);
   EXPECT_NEAR(frac, 0.5 / 0.6, 0.03);
   // Inside the band, off the grid lines and the dead-reckoning line: 0.35 m.
-  const int row = L.position_plot.y + static_cast<int>(std::lround((L.position_plot.height - 1) * (1.0 - 0.35 / 0.6)));
-  EXPECT_TRUE(testing::Near(img.at<cv::Vec3b>(row, column.x), figure::kSigmaBand, 6)) << img.at<cv::Vec3b>(row, column.x);
+  const int row = L.position_plot.y +
+                  static_cast<int>(std::lround((L.position_plot.height - 1) * (1.0 - 0.35 / 0.6)));
+  EXPECT_TRUE(testing::Near(img.at<cv::Vec3b>(row, column.x), figure::kSigmaBand, 6))
+      << img.at<cv::Vec3b>(row, column.x);
   // And not above the bound: 0.55 m.
-  const int above = L.position_plot.y + static_cast<int>(std::lround((L.position_plot.height - 1) * (1.0 - 0.55 / 0.6)));
+  const int above =
+      L.position_plot.y +
+      static_cast<int>(std::lround((L.position_plot.height - 1) * (1.0 - 0.55 / 0.6)));
   EXPECT_TRUE(testing::Near(img.at<cv::Vec3b>(above, column.x), figure::kWhite, 0));
 }
 
@@ -88,8 +95,8 @@ TEST(ErrorFigure, SignedHeadingErrorsGoBelowZero) {
   in.slam_heading_error_deg[0] = 1.0;
   const ErrorFigureLayout L = LayoutErrorFigure(in);
   const cv::Mat img = DrawErrorFigure(in);
-  const cv::Rect lower_half(L.heading_plot.x + 10, MidRow(L.heading_plot), L.heading_plot.width - 20,
-                            L.heading_plot.height / 2);
+  const cv::Rect lower_half(L.heading_plot.x + 10, MidRow(L.heading_plot),
+                            L.heading_plot.width - 20, L.heading_plot.height / 2);
   EXPECT_GE(TopmostRow(img, lower_half, figure::kEstimate), 0);
 }
 

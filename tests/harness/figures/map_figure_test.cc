@@ -48,7 +48,8 @@ MapFigureInput RoomInput() {
 
 cv::Vec3b PixelAt(const cv::Mat& img, const MapFigureLayout& L, Eigen::Vector2d p) {
   const cv::Point2d px = L.ToPixel(p);
-  return img.at<cv::Vec3b>(static_cast<int>(std::lround(px.y)), static_cast<int>(std::lround(px.x)));
+  return img.at<cv::Vec3b>(static_cast<int>(std::lround(px.y)),
+                           static_cast<int>(std::lround(px.x)));
 }
 
 TEST(MapFigure, SizeFollowsScaleAndExtent) {
@@ -128,7 +129,8 @@ TEST(MapFigure, TheEllipseReachesTwoSigmaAlongTheMajorAxis) {
     const cv::Point2d c = L.ToPixel(p);
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
-        if (Near(img.at<cv::Vec3b>(std::lround(c.y) + dy, std::lround(c.x) + dx), figure::kLandmark, 70))
+        if (Near(img.at<cv::Vec3b>(std::lround(c.y) + dy, std::lround(c.x) + dx), figure::kLandmark,
+                 70))
           return true;
     return false;
   };
@@ -154,18 +156,22 @@ TEST(MapFigure, TheMapLeavesMarginsForItsAxesAndTheirLabelsAreDrawnThere) {
   EXPECT_EQ(L.map_rect.x, figure::kAxisLeftPx);
   EXPECT_GE(L.image_size.height, L.map_rect.y + L.map_rect.height + figure::kAxisBottomPx);
   const cv::Mat img = DrawMapFigure(in);
-  const cv::Rect below(L.map_rect.x, L.map_rect.y + L.map_rect.height, L.map_rect.width, figure::kAxisBottomPx);
+  const cv::Rect below(L.map_rect.x, L.map_rect.y + L.map_rect.height, L.map_rect.width,
+                       figure::kAxisBottomPx);
   const cv::Rect left(0, L.map_rect.y, figure::kAxisLeftPx, L.map_rect.height);
   EXPECT_GT(DarkPixels(img, below), 200);  // tick labels -0 … 10 and "x (m)"
   EXPECT_GT(DarkPixels(img, left), 200);
   // A tick mark under the map at x = 0, 5 and 10 m (ticks every metre at 60 px/m).
   for (double x : {0.0, 5.0, 10.0}) {
     const int u = static_cast<int>(std::lround(L.ToPixel({x, 0.0}).x));
-    EXPECT_TRUE(Near(img.at<cv::Vec3b>(L.map_rect.y + L.map_rect.height + 2, u), figure::kBlack, 60)) << x;
+    EXPECT_TRUE(
+        Near(img.at<cv::Vec3b>(L.map_rect.y + L.map_rect.height + 2, u), figure::kBlack, 60))
+        << x;
   }
   // And no text under the legend panel's part of the bottom margin is needed: the
   // margin right of the map stays white.
-  const cv::Rect right_of(L.map_rect.x + L.map_rect.width + 1, L.map_rect.y + L.map_rect.height + 5, 5, 20);
+  const cv::Rect right_of(L.map_rect.x + L.map_rect.width + 1, L.map_rect.y + L.map_rect.height + 5,
+                          5, 20);
   EXPECT_EQ(DarkPixels(img, right_of), 0);
 }
 
@@ -176,7 +182,8 @@ TEST(MapFigure, TheOriginMarkerIsAtTheWorldOrigin) {
   const MapFigureLayout L = LayoutMapFigure(in);
   const cv::Mat img = DrawMapFigure(in);
   testing::MaybeDump(img, "map_figure_origin");
-  EXPECT_TRUE(Near(PixelAt(img, L, {0.0, 0.0}), figure::kOrigin, 60)) << PixelAt(img, L, {0.0, 0.0});
+  EXPECT_TRUE(Near(PixelAt(img, L, {0.0, 0.0}), figure::kOrigin, 60))
+      << PixelAt(img, L, {0.0, 0.0});
   const cv::Point2d o = L.ToPixel({0.0, 0.0});
   EXPECT_TRUE(Near(img.at<cv::Vec3b>(std::lround(o.y), std::lround(o.x) + 7), figure::kOrigin, 60));
   EXPECT_FALSE(Near(PixelAt(img, L, {1.0, 1.0}), figure::kOrigin, 60));
@@ -185,7 +192,8 @@ TEST(MapFigure, TheOriginMarkerIsAtTheWorldOrigin) {
   const MapFigureLayout far = LayoutMapFigure(in);
   EXPECT_GT(far.min_x_m, 0.0);
   const cv::Mat none = DrawMapFigure(in);
-  EXPECT_EQ(DarkPixels(none, {far.map_rect.x + 2, far.map_rect.y + far.map_rect.height - 12, 10, 10}), 0);
+  EXPECT_EQ(
+      DarkPixels(none, {far.map_rect.x + 2, far.map_rect.y + far.map_rect.height - 12, 10, 10}), 0);
 }
 
 TEST(MapFigure, TwoLandmarksAtTheSameSpotGetLabelsThatDoNotOverlap) {
@@ -205,7 +213,8 @@ TEST(MapFigure, TwoLandmarksAtTheSameSpotGetLabelsThatDoNotOverlap) {
   for (size_t i = 0; i < placed.size(); ++i) {
     EXPECT_EQ(placed[i].box & L.map_rect, placed[i].box) << i;
     EXPECT_FALSE(placed[i].box.contains({static_cast<int>(dot.x), static_cast<int>(dot.y)})) << i;
-    for (size_t j = i + 1; j < placed.size(); ++j) EXPECT_TRUE((placed[i].box & placed[j].box).empty()) << i << j;
+    for (size_t j = i + 1; j < placed.size(); ++j)
+      EXPECT_TRUE((placed[i].box & placed[j].box).empty()) << i << j;
   }
   testing::MaybeDump(DrawMapFigure(in), "map_figure_labels");
 }

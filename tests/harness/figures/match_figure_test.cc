@@ -11,13 +11,14 @@ namespace salsa::harness {
 namespace {
 
 TEST(DrawMatchPair, PutsTheImagesSideBySideAboveTheCaption) {
-  const cv::Mat a(100, 200, CV_8UC3, cv::Scalar(90, 90, 90)), b(120, 150, CV_8UC3, cv::Scalar(60, 60, 60));
+  const cv::Mat a(100, 200, CV_8UC3, cv::Scalar(90, 90, 90)),
+      b(120, 150, CV_8UC3, cv::Scalar(60, 60, 60));
   const cv::Mat img = DrawMatchPair(a, {}, b, {}, {}, "no matches");
   EXPECT_EQ(img.type(), CV_8UC3);
   EXPECT_EQ(img.cols, 350);
   EXPECT_GE(img.rows, 120);
   EXPECT_EQ(img.rows, 120 + kCaptionStripPx);
-  EXPECT_EQ(img.at<cv::Vec3b>(50, 100), cv::Vec3b(90, 90, 90));  // the first image, untouched
+  EXPECT_EQ(img.at<cv::Vec3b>(50, 100), cv::Vec3b(90, 90, 90));   // the first image, untouched
   EXPECT_EQ(img.at<cv::Vec3b>(110, 300), cv::Vec3b(60, 60, 60));  // the second, right of it
 }
 
@@ -29,7 +30,8 @@ TEST(DrawMatchPair, AMatchIsALineThroughTheSegmentMidpoint) {
                                     "loop closure: landmark 3, 1 descriptor match, d2 = 2.1");
   testing::MaybeDump(img, "match_figure_one");
   // From (50, 50) to (200 + 75, 90): midpoint (162.5, 70).
-  EXPECT_TRUE(testing::Near(img.at<cv::Vec3b>(70, 162), figure::kMatchLine, 60)) << img.at<cv::Vec3b>(70, 162);
+  EXPECT_TRUE(testing::Near(img.at<cv::Vec3b>(70, 162), figure::kMatchLine, 60))
+      << img.at<cv::Vec3b>(70, 162);
   EXPECT_TRUE(testing::Near(img.at<cv::Vec3b>(70, 163), figure::kMatchLine, 60));
   // Away from the line the image is untouched.
   EXPECT_EQ(img.at<cv::Vec3b>(20, 162), cv::Vec3b(90, 90, 90));
@@ -39,7 +41,8 @@ TEST(DrawMatchPair, EmptyImagesAndMatchesGiveACaptionStrip) {
   const cv::Mat img = DrawMatchPair({}, {}, {}, {}, {}, "nothing");
   EXPECT_EQ(img.cols, kMinMatchFigureWidthPx);
   EXPECT_EQ(img.rows, kCaptionStripPx);
-  const cv::Mat one = DrawMatchPair(cv::Mat(40, 60, CV_8UC3, cv::Scalar::all(0)), {}, {}, {}, {{0, 0}}, "");
+  const cv::Mat one =
+      DrawMatchPair(cv::Mat(40, 60, CV_8UC3, cv::Scalar::all(0)), {}, {}, {}, {{0, 0}}, "");
   EXPECT_EQ(one.cols, 60);
 }
 
@@ -84,7 +87,8 @@ TEST(MatchDescriptors, EmptyOrSingleRows) {
   EXPECT_TRUE(MatchDescriptors(cv::Mat(), RandomRows(3, 8, 1)).empty());
   EXPECT_TRUE(MatchDescriptors(RandomRows(3, 8, 1), cv::Mat()).empty());
   const cv::Mat one = RandomRows(1, 8, 2);
-  EXPECT_EQ(MatchDescriptors(RandomRows(2, 8, 3), one).size(), 1u);  // no second neighbour: kept, once
+  EXPECT_EQ(MatchDescriptors(RandomRows(2, 8, 3), one).size(),
+            1u);  // no second neighbour: kept, once
 }
 
 }  // namespace

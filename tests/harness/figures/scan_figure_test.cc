@@ -51,7 +51,8 @@ TEST(ScanFigure, TheGridFillsTheMapAtTheScaleAndNorthIsUp) {
   testing::MaybeDump(img, "scan_figure_room");
   ASSERT_EQ(img.size(), L.image_size);
   EXPECT_TRUE(Near(At(img, L.frame.ToPixel({-0.95, 1.55})), figure::kBlack, 40));  // left wall
-  EXPECT_TRUE(Near(At(img, L.frame.ToPixel({0.55, 1.55})), figure::kWhite, 10));   // free, off the grid lines
+  EXPECT_TRUE(Near(At(img, L.frame.ToPixel({0.55, 1.55})), figure::kWhite,
+                   10));  // free, off the grid lines
 }
 
 TEST(ScanFigure, ReturnsAndTheRobotAreDrawnWhereTheyAre) {

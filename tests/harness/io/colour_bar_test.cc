@@ -39,10 +39,10 @@ TEST(ColourBar, TheHorizontalBarShowsTheScaleLeftToRightWithLabels) {
   ASSERT_EQ(bar.type(), CV_8UC3);
   EXPECT_EQ(bar.cols, 300);
   EXPECT_EQ(bar.rows, kBarStripPx);
-  const int y = 26;  // inside the gradient
-  EXPECT_LT(bar.at<cv::Vec3b>(y, 14)[0], 20);    // lo: black
-  EXPECT_GT(bar.at<cv::Vec3b>(y, 285)[0], 235);  // hi: white
-  EXPECT_GT(DarkPixels(bar(cv::Rect(0, 0, 300, 18))), 20);             // caption
+  const int y = 26;                                                        // inside the gradient
+  EXPECT_LT(bar.at<cv::Vec3b>(y, 14)[0], 20);                              // lo: black
+  EXPECT_GT(bar.at<cv::Vec3b>(y, 285)[0], 235);                            // hi: white
+  EXPECT_GT(DarkPixels(bar(cv::Rect(0, 0, 300, 18))), 20);                 // caption
   EXPECT_GT(DarkPixels(bar(cv::Rect(0, 36, 300, kBarStripPx - 36))), 20);  // tick labels
   EXPECT_EQ(HorizontalColourBar(s, 50, "x").cols, kMinBarStripWidthPx);
   s.hue_band = true;

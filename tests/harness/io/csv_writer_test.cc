@@ -69,9 +69,15 @@ TEST(FormatObservationsCsv, WritesEveryColumnInTheDesignOrder) {
 }
 
 TEST(FormatLandmarksCsv, WritesNanForAFalseLandmarksError) {
-  const auto lines = Lines(FormatLandmarksCsv(
-      {{.id = 2, .x_m = 1.0, .y_m = -2.0, .cov_xx = 0.01, .cov_xy = 0.0, .cov_yy = 0.02,
-        .truth_object = "none", .error_m = std::numeric_limits<double>::quiet_NaN()}}));
+  const auto lines =
+      Lines(FormatLandmarksCsv({{.id = 2,
+                                 .x_m = 1.0,
+                                 .y_m = -2.0,
+                                 .cov_xx = 0.01,
+                                 .cov_xy = 0.0,
+                                 .cov_yy = 0.02,
+                                 .truth_object = "none",
+                                 .error_m = std::numeric_limits<double>::quiet_NaN()}}));
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0], "id,x_m,y_m,cov_xx,cov_xy,cov_yy,truth_object,error_m");
   EXPECT_EQ(lines[1], "2,1,-2,0.01,0,0.02,none,nan");

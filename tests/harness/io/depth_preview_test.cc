@@ -10,7 +10,9 @@
 namespace salsa::harness {
 namespace {
 
-int Sum(const cv::Vec3b& p) { return p[0] + p[1] + p[2]; }
+int Sum(const cv::Vec3b& p) {
+  return p[0] + p[1] + p[2];
+}
 
 // 60 × 80: columns 0–19 at 1 m, 20–39 at 8 m, 40–49 inf, 50–59 NaN, 60–69 at
 // 0 m (no depth), 70–79 at 25 m (beyond the range).

@@ -106,7 +106,8 @@ TEST_F(DetectOutputsTest, OverwritesAnEarlierRun) {
 TEST_F(DetectOutputsTest, RefusesAnEmptyDebugAndWritesNothing) {
   const auto scene = saliency::testing::MakeSyntheticRoom({160, 120});
   const auto result = saliency::FeatureDetector(saliency::DetectorOptions{}).Detect(scene.bgr);
-  EXPECT_THROW(WriteDetectOutputs(scene.bgr, result, saliency::DetectionDebug{}, saliency::DetectorOptions{}, dir_),
+  EXPECT_THROW(WriteDetectOutputs(scene.bgr, result, saliency::DetectionDebug{},
+                                  saliency::DetectorOptions{}, dir_),
                std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir_));
 }
@@ -125,7 +126,8 @@ TEST_F(DetectOutputsTest, StageImagesHaveATitleStripAboveTheUnchangedMap) {
   const auto scene = saliency::testing::MakeSyntheticRoom({320, 240});
   saliency::DetectionDebug debug;
   const saliency::DetectorOptions options = saliency::DetectorOptions::Paper();
-  const saliency::DetectionResult result = saliency::FeatureDetector(options).Detect(scene.bgr, &debug);
+  const saliency::DetectionResult result =
+      saliency::FeatureDetector(options).Detect(scene.bgr, &debug);
   WriteDetectOutputs(scene.bgr, result, debug, options, dir_);
   for (int i = 1; i <= 16; ++i) {  // fig03_hsv_h … fig15_selected
     const cv::Mat img = cv::imread((dir_ / kFiles[i]).string(), cv::IMREAD_COLOR);
@@ -141,9 +143,11 @@ TEST_F(DetectOutputsTest, StageImagesHaveATitleStripAboveTheUnchangedMap) {
   debug.saliency.convertTo(expected, CV_8U, 255.0);
   bool found = false;
   for (int y = 0; y + expected.rows <= fig14.rows && !found; ++y)
-    found = cv::norm(fig14(cv::Rect(0, y, expected.cols, expected.rows)), expected, cv::NORM_INF) == 0.0;
+    found = cv::norm(fig14(cv::Rect(0, y, expected.cols, expected.rows)), expected, cv::NORM_INF) ==
+            0.0;
   EXPECT_TRUE(found) << "the saliency map is not in fig14 unchanged";
-  EXPECT_FALSE(cv::norm(fig14(cv::Rect(0, 0, expected.cols, expected.rows)), expected, cv::NORM_INF) == 0.0);
+  EXPECT_FALSE(
+      cv::norm(fig14(cv::Rect(0, 0, expected.cols, expected.rows)), expected, cv::NORM_INF) == 0.0);
 }
 
 }  // namespace

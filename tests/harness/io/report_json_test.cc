@@ -17,7 +17,9 @@ Report Sample() {
                {"landmark_rmse_m", std::numeric_limits<double>::quiet_NaN()},
                {"final_position_error_m", 0.05}};
   r.failures = CheckThresholds(r.metrics, {{"ate_rmse_m", std::nullopt, 0.1}});
-  r.timing = {.wall_s = 12.3456789, .simulated_s = 60, .real_time_factor = 4.86,
+  r.timing = {.wall_s = 12.3456789,
+              .simulated_s = 60,
+              .real_time_factor = 4.86,
               .stage_ms = {{"render", 1.5}, {"ekf", 0.25}}};
   r.provenance = {{"version", "v0.1.0-3-gabc"},
                   {"renderer", {{"egl_platform", "device:0"}, {"gl_renderer", "NVIDIA H100"}}},

@@ -35,14 +35,15 @@ TEST(FormatRosPgm, WritesTheTopRowMaxYFirst) {
 }
 
 TEST(FormatRosMapYaml, WritesMapServersKeys) {
-  EXPECT_EQ(FormatRosMapYaml("map.pgm", {.resolution_m = 0.05, .origin_x_m = -1.25, .origin_y_m = 2}),
-            "image: map.pgm\n"
-            "resolution: 0.05\n"
-            "origin: [-1.25, 2, 0.0]\n"
-            "negate: 0\n"
-            "occupied_thresh: 0.65\n"
-            "free_thresh: 0.196\n"
-            "mode: trinary\n");
+  EXPECT_EQ(
+      FormatRosMapYaml("map.pgm", {.resolution_m = 0.05, .origin_x_m = -1.25, .origin_y_m = 2}),
+      "image: map.pgm\n"
+      "resolution: 0.05\n"
+      "origin: [-1.25, 2, 0.0]\n"
+      "negate: 0\n"
+      "occupied_thresh: 0.65\n"
+      "free_thresh: 0.196\n"
+      "mode: trinary\n");
 }
 
 TEST_F(RosMapWriter, ThePgmReadsBackAsTheGridFlipped) {
@@ -54,7 +55,8 @@ TEST_F(RosMapWriter, ThePgmReadsBackAsTheGridFlipped) {
   cv::Mat unflipped;
   cv::flip(pgm, unflipped, 0);
   EXPECT_EQ(cv::norm(unflipped, grid, cv::NORM_INF), 0.0);
-  EXPECT_EQ(ReadAll(dir_ / "slam_map.yaml"), FormatRosMapYaml("slam_map.pgm", {.resolution_m = 0.1}));
+  EXPECT_EQ(ReadAll(dir_ / "slam_map.yaml"),
+            FormatRosMapYaml("slam_map.pgm", {.resolution_m = 0.1}));
   EXPECT_EQ(Entries(), 2);
 }
 

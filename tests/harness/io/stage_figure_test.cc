@@ -35,7 +35,8 @@ TEST(StageFigure, TheCaptionIsOnTopThePictureUnchangedBelowItAndTheBarUnder) {
   cv::Mat body, expected;
   cv::cvtColor(f(cv::Rect(0, strip, pic.cols, pic.rows)), body, cv::COLOR_BGR2GRAY);
   EXPECT_EQ(cv::norm(body, pic, cv::NORM_INF), 0.0);  // the map itself is unchanged
-  EXPECT_GT(DarkPixels(f(cv::Rect(0, strip + pic.rows, f.cols, kBarStripPx))), 50);  // the bar and its labels
+  EXPECT_GT(DarkPixels(f(cv::Rect(0, strip + pic.rows, f.cols, kBarStripPx))),
+            50);  // the bar and its labels
 }
 
 TEST(StageFigure, ANarrowPictureGetsAFigureWideEnoughForItsCaption) {

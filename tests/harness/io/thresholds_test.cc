@@ -10,7 +10,9 @@ namespace salsa::harness {
 namespace {
 
 const std::map<std::string, double> kMetrics = {
-    {"ate_rmse_m", 0.12}, {"detection_recall", 0.5}, {"landmarks_mapped", 9},
+    {"ate_rmse_m", 0.12},
+    {"detection_recall", 0.5},
+    {"landmarks_mapped", 9},
     {"landmark_rmse_m", std::numeric_limits<double>::quiet_NaN()}};
 
 TEST(CheckThresholds, ReportsEachMissedBoundWithAMessage) {

@@ -16,7 +16,9 @@ cv::Mat Room(int dx = 0, int dy = 0) {
   return m;
 }
 
-cv::Mat Union(const cv::Mat& a, const cv::Mat& b) { return a | b; }
+cv::Mat Union(const cv::Mat& a, const cv::Mat& b) {
+  return a | b;
+}
 
 TEST(OccupiedMask, MarksTheZeroPixelsOfARosImage) {
   cv::Mat ros(2, 3, CV_8U, cv::Scalar(254));

@@ -10,9 +10,9 @@ namespace {
 TEST(MetricNames, AreUniqueAndCarryTheDesignNames) {
   const auto& names = KnownMetricNames();
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
-  for (const char* n : {"final_position_error_m", "ate_rmse_m", "landmark_rmse_m", "loop_closures",
-                        "detection_precision", "map_occupied_recall", "nees_pose_mean",
-                        "map_doubled_wall"}) {
+  for (const char* n :
+       {"final_position_error_m", "ate_rmse_m", "landmark_rmse_m", "loop_closures",
+        "detection_precision", "map_occupied_recall", "nees_pose_mean", "map_doubled_wall"}) {
     EXPECT_TRUE(IsKnownMetric(n)) << n;
   }
   EXPECT_FALSE(IsKnownMetric("ate_rmse"));

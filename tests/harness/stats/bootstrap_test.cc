@@ -30,7 +30,8 @@ TEST(BootstrapCi, MeanAndMedianTogetherEqualTheSeparateIntervals) {
   odd.push_back(2.0);  // 9 values, with a tie
   for (const auto& v : {kValues, odd, std::vector<double>{3.0}, std::vector<double>{1.0, 2.0}}) {
     const MeanMedianCi both = BootstrapMeanMedianCi(v, 0.9, 300, 7);
-    const Interval mean = BootstrapMeanCi(v, 0.9, 300, 7), median = BootstrapMedianCi(v, 0.9, 300, 7);
+    const Interval mean = BootstrapMeanCi(v, 0.9, 300, 7),
+                   median = BootstrapMedianCi(v, 0.9, 300, 7);
     EXPECT_NEAR(both.mean.lo, mean.lo, 1e-13 * std::abs(mean.lo));
     EXPECT_NEAR(both.mean.hi, mean.hi, 1e-13 * std::abs(mean.hi));
     EXPECT_EQ(both.median.lo, median.lo);

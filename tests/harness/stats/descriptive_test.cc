@@ -27,7 +27,9 @@ TEST(Quantile, EndsAreTheMinimumAndMaximum) {
   EXPECT_EQ(Quantile({7.5}, 0.3), 7.5);
 }
 
-TEST(Quantile, IsNanForAnEmptyInput) { EXPECT_TRUE(std::isnan(Quantile({}, 0.5))); }
+TEST(Quantile, IsNanForAnEmptyInput) {
+  EXPECT_TRUE(std::isnan(Quantile({}, 0.5)));
+}
 
 TEST(Quantile, RejectsAProbabilityOutsideZeroOne) {
   EXPECT_THROW(Quantile(kData, -0.01), std::invalid_argument);
@@ -84,7 +86,9 @@ TEST(Summarise, SdIsStableForALargeOffset) {
   EXPECT_DOUBLE_EQ(s.mean, 1e9 + 10);
 }
 
-TEST(Mean, IsNanForAnEmptyInput) { EXPECT_TRUE(std::isnan(Mean({}))); }
+TEST(Mean, IsNanForAnEmptyInput) {
+  EXPECT_TRUE(std::isnan(Mean({})));
+}
 
 }  // namespace
 }  // namespace salsa::harness::stats

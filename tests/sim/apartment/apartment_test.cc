@@ -27,14 +27,16 @@ TEST(ApartmentTest, SameSeedSameSceneAndPixels) {
   ASSERT_EQ(a.textures.size(), b.textures.size());
   for (std::size_t i = 0; i < a.textures.size(); ++i) {
     ASSERT_EQ(a.textures[i].image.size(), b.textures[i].image.size());
-    EXPECT_EQ(cv::norm(a.textures[i].image, b.textures[i].image, cv::NORM_INF), 0.0) << a.textures[i].name;
+    EXPECT_EQ(cv::norm(a.textures[i].image, b.textures[i].image, cv::NORM_INF), 0.0)
+        << a.textures[i].name;
   }
 }
 
 TEST(ApartmentTest, TwoSeedsDifferentLayouts) {
   const Apartment a = Generate(Seed(1)), b = Generate(Seed(2));
   EXPECT_NE(SceneXml(a), SceneXml(b));
-  const bool same_size = a.layout.width_m == b.layout.width_m && a.layout.height_m == b.layout.height_m;
+  const bool same_size =
+      a.layout.width_m == b.layout.width_m && a.layout.height_m == b.layout.height_m;
   const bool same_doors = a.layout.doors.size() == b.layout.doors.size() &&
                           a.layout.doors.front().centre == b.layout.doors.front().centre;
   EXPECT_FALSE(same_size && same_doors);
@@ -75,9 +77,11 @@ TEST(ApartmentTest, ObjectsDoNotIntersectAndStayInTheirRooms) {
       EXPECT_GE(o.bounds.lo[1], in.y0 - 1e-6) << o.name;
       EXPECT_LE(o.bounds.hi[1], in.y1 + 1e-6) << o.name;
       for (std::size_t j = i + 1; j < a.objects.size(); ++j) {
-        EXPECT_FALSE(o.bounds.Overlaps(a.objects[j].bounds)) << "seed " << s << ": " << o.name << " and " << a.objects[j].name;
+        EXPECT_FALSE(o.bounds.Overlaps(a.objects[j].bounds))
+            << "seed " << s << ": " << o.name << " and " << a.objects[j].name;
       }
-      for (const Box& k : DoorKeepOuts(a.layout)) EXPECT_FALSE(o.bounds.Overlaps(k)) << o.name << " blocks a doorway";
+      for (const Box& k : DoorKeepOuts(a.layout))
+        EXPECT_FALSE(o.bounds.Overlaps(k)) << o.name << " blocks a doorway";
     }
   }
 }
@@ -124,7 +128,8 @@ TEST(ApartmentTest, WhatAnApartmentHolds) {
     EXPECT_NEAR(std::hypot(last.x_m - a.start.x_m, last.y_m - a.start.y_m), 0.0, 1e-9);
     EXPECT_GE(a.cycle.size(), 3u);
   }
-  for (const char* k : {"sofa", "tv", "cabinet", "dining_table", "plant", "wallpaper_panel", "floor_tiles", "window", "panel"}) {
+  for (const char* k : {"sofa", "tv", "cabinet", "dining_table", "plant", "wallpaper_panel",
+                        "floor_tiles", "window", "panel"}) {
     EXPECT_TRUE(kinds.count(k)) << "no " << k << " in ten apartments";
   }
 }
@@ -149,7 +154,8 @@ TEST(ApartmentTest, AliasingPutsOneImageInTwoRooms) {
   int pairs = 0;
   for (const Object& p : a.objects)
     for (const Object& q : a.objects)
-      pairs += &p < &q && p.kind == "poster" && q.kind == "poster" && p.image == q.image && p.room != q.room;
+      pairs += &p < &q && p.kind == "poster" && q.kind == "poster" && p.image == q.image &&
+               p.room != q.room;
   EXPECT_EQ(pairs, 1);
   // Off by default: every poster image differs.
   const Apartment b = Generate(Seed(1003));
