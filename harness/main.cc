@@ -211,7 +211,9 @@ int main(int argc, char** argv) {
       "pair two sweeps' trials: median difference, Wilcoxon p, better / worse / no change");
   sweep_compare->add_option("BASE_DIR", cmp.base, "the baseline sweep folder")->required();
   sweep_compare->add_option("NEW_DIR", cmp.candidate, "the new sweep folder")->required();
-  sweep_compare->add_option("--metric", cmp.metrics, "a metric to compare (repeatable)");
+  sweep_compare->add_option(
+      "--metric", cmp.metrics,
+      "a metric to compare (repeatable); timing.real_time_factor compares the speed");
   sweep_compare->add_option("--tolerance", cmp.tolerances,
                             "METRIC=x: a change within x is no change (repeatable)");
   sweep_compare

@@ -75,18 +75,28 @@ CompareResult CompareSweeps(const fs::path& base_dir, const fs::path& new_dir,
       throw InputError("--tolerance " + m + ": not a compared metric");
     }
   }
-  for (const auto& name : metrics) {
-    if (!IsKnownMetric(name))
-      throw InputError("--metric " + name + ": unknown metric (see `salsa run --help`)");
+  for (const auto& requested : metrics) {
+    // A wall-clock value (timing.real_time_factor, or its bare old name) is
+    // read from the trials' timing, every other name from their metrics.
+    const bool timing = IsTimingMetric(requested);
+    if (!IsKnownMetric(requested) && !timing) {
+      throw InputError(
+          "--metric " + requested +
+          ": unknown metric (see `salsa run --help`; wall-clock values as timing.<key>)");
+    }
+    const std::string name = ThresholdMetricName(requested);
+    const std::string key = timing ? name.substr(kTimingMetricPrefix.size()) : name;
     MetricComparison mc;
     mc.metric = name;
     mc.higher_is_better = MetricHigherIsBetter(name);
-    if (auto it = options.tolerances.find(name); it != options.tolerances.end())
+    if (auto it = options.tolerances.find(requested); it != options.tolerances.end())
       mc.tolerance = it->second;
     std::vector<double> b, c;
     for (const auto& [rb, rc] : pairs) {
-      const auto ib = rb->metrics.find(name), ic = rc->metrics.find(name);
-      if (!Usable(*rb) || !Usable(*rc) || ib == rb->metrics.end() || ic == rc->metrics.end() ||
+      const auto& from_b = timing ? rb->timing : rb->metrics;
+      const auto& from_c = timing ? rc->timing : rc->metrics;
+      const auto ib = from_b.find(key), ic = from_c.find(key);
+      if (!Usable(*rb) || !Usable(*rc) || ib == from_b.end() || ic == from_c.end() ||
           !std::isfinite(ib->second) || !std::isfinite(ic->second)) {
         ++mc.unpaired;
         continue;

@@ -114,7 +114,8 @@ bool MetricHigherIsBetter(std::string_view name) {
                                                         "smoothed_map_occupied_recall",
                                                         "odometry_map_occupied_precision",
                                                         "odometry_map_occupied_recall",
-                                                        "nees_pose_in_bounds_frac"};
+                                                        "nees_pose_in_bounds_frac",
+                                                        "timing.real_time_factor"};
   return std::find(kHigher.begin(), kHigher.end(), name) != kHigher.end();
 }
 

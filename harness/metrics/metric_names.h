@@ -27,7 +27,8 @@ const std::vector<std::string>& KnownMetricNames();
 bool IsKnownMetric(std::string_view name);
 
 // True for a metric where more is better (precision, recall, fractions within
-// bounds, objects mapped, loop closures, correct associations); false where
+// bounds, objects mapped, loop closures, correct associations, and
+// timing.real_time_factor: faster); false where
 // less is better (errors, false or duplicate landmarks, doubled walls).
 // nees_pose_mean is best at 3 and counts as lower-is-better only for
 // comparisons of over-confident filters.

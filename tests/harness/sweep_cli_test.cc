@@ -123,6 +123,16 @@ TEST_F(SweepCli, OneTrialAtATimeGivesTheSameSummaryAsJobsInParallel) {
   EXPECT_NE(c.out.find("no detectable change"), std::string::npos) << c.out;
   EXPECT_TRUE(fs::exists(dir_ / "b" / "compare.json"));
   EXPECT_TRUE(fs::exists(dir_ / "b" / "compare.md"));
+
+  // The speed compares too, from the trials' timing (its verdict is the wall
+  // clock's: faster or slower, so only that it was compared over 3 pairs).
+  const auto t = RunSalsa("sweep compare a b --metric timing.real_time_factor", dir_.path());
+  EXPECT_TRUE(t.exit_code == 0 || t.exit_code == 1) << t.out;
+  const std::string compared = Read(dir_ / "b" / "compare.json");
+  EXPECT_NE(compared.find("\"metric\": \"timing.real_time_factor\""), std::string::npos)
+      << compared;
+  EXPECT_NE(compared.find("\"better\": \"higher\""), std::string::npos) << compared;
+  EXPECT_NE(compared.find("\"pairs\": 3"), std::string::npos) << compared;
 }
 
 TEST_F(SweepCli, MergeBeforeEveryShardRanNamesWhatIsMissing) {

@@ -44,6 +44,8 @@ TEST(MetricNames, TimingMetricsAreNotMetricsAndAnswerToTheirBareKeyToo) {
   EXPECT_FALSE(IsTimingMetric("timing.ate_rmse_m"));
   EXPECT_EQ(ThresholdMetricName("real_time_factor"), "timing.real_time_factor");
   EXPECT_EQ(ThresholdMetricName("ate_rmse_m"), "ate_rmse_m");
+  EXPECT_TRUE(MetricHigherIsBetter("timing.real_time_factor"));  // faster
+  EXPECT_FALSE(MetricHigherIsBetter("ate_rmse_m"));
 }
 
 }  // namespace
