@@ -79,6 +79,16 @@ class World {
   void SetRobotPose(const Pose2D& pose);
   Pose2D robot_pose() const;
 
+  // Faults (harness/fault_injector.h): the world changed mid-run.
+  // Every light of the scene, the headlight included, at `factor` times its
+  // loaded intensity (1 restores it). factor in [0, 2], else std::invalid_argument.
+  void SetLightScale(double factor);
+  // Moves feature body `body_name` by (dx_m, dy_m) in the world x-y plane: its
+  // geoms render, block and reflect the laser at the new place, and features()
+  // reports the new position. std::invalid_argument when no feature_ body has
+  // that name.
+  void MoveFeature(const std::string& body_name, double dx_m, double dy_m);
+
   // Renders left RGB + depth + segmentation and right RGB at the current pose.
   StereoFrame RenderStereo();
 

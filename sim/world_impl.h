@@ -52,6 +52,10 @@ struct World::Impl {
   std::vector<CrossSection>
       body_sections;  // at the heights the robot's body spans (clearance checks)
   std::vector<std::string> warnings;
+  // The lights as loaded (ambient, diffuse, specular rgb per light; then the
+  // headlight's), which SetLightScale scales; filled on the first call.
+  std::vector<float> light_base;
+  double light_scale = 1.0;
 
   Impl() = default;
   ~Impl();
