@@ -1,5 +1,6 @@
 include(GoogleTest)
 salsa_tests(test_core_geometry tests/core/geometry salsa_core_geometry)
+salsa_tests(test_core_features tests/core/features salsa_core_features)
 salsa_tests(test_core_saliency tests/core/saliency salsa_core_saliency)
 salsa_tests(test_core_stereo tests/core/stereo salsa_core_stereo)
 salsa_tests(test_core_slam tests/core/slam salsa_core_slam)
