@@ -16,6 +16,7 @@
 #include "harness/commands.h"
 #include "harness/detection_scoring.h"
 #include "harness/errors.h"
+#include "harness/fault_injector.h"
 #include "harness/interrupt.h"
 #include "harness/io/number_format.h"
 #include "harness/output_dir.h"
@@ -77,6 +78,7 @@ int RunDetectEval(const CommonArgs& args) {
   const Scenario sc = LoadScenario(args.scenario, args.overrides);
   sim::World world = LoadScoredWorld(sc);
   SensorLoop loop(sc);
+  FaultInjector faults(sc);  // image faults and moved objects act here as in `run`
   const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "detect-eval") : args.out_dir,
                       {{sc.file, sc.scene_path}, {"detection_report.json"}});
 
@@ -89,9 +91,12 @@ int RunDetectEval(const CommonArgs& args) {
   Tick t;
   while (loop.Next(&t)) {
     ThrowIfInterrupted();
-    if (!t.camera) continue;
     world.SetRobotPose(t.truth_pose);
-    const sim::StereoFrame frame = world.RenderStereo();
+    faults.BeforeSensing(world, t);
+    if (!t.camera) continue;
+    const auto handed_on = faults.Camera(t, [&] { return world.RenderStereo(); });
+    if (!handed_on) continue;  // camera_dropout
+    const sim::StereoFrame& frame = *handed_on;
     cv::Mat grey;
     cv::cvtColor(frame.left_bgr, grey, cv::COLOR_BGR2GRAY);
     const saliency::Candidates cands = saliency::ComputeCandidates(grey, sc.detector);

@@ -9,6 +9,7 @@
 #include "core/geometry/angles.h"
 #include "harness/commands.h"
 #include "harness/errors.h"
+#include "harness/fault_injector.h"
 #include "harness/interrupt.h"
 #include "harness/io/ros_map_writer.h"
 #include "harness/io/tum_writer.h"
@@ -73,6 +74,7 @@ int RunRecord(const CommonArgs& args) {
   const Scenario sc = LoadScenario(args.scenario, args.overrides);
   sim::World world = LoadScoredWorld(sc);
   SensorLoop loop(sc);
+  FaultInjector faults(sc);  // the recording holds what the faulty sensors handed on
   // left/, right/, depth/ and object_ids/ hold the frames (recorded in the manifest).
   const OutputDir out(
       args.out_dir.empty() ? DefaultOutDir(sc.file, "record") : args.out_dir,
@@ -97,26 +99,30 @@ int RunRecord(const CommonArgs& args) {
   while (loop.Next(&t)) {
     ThrowIfInterrupted();
     world.SetRobotPose(t.truth_pose);
+    faults.BeforeSensing(world, t);
     truth_track.push_back({t.t_s, {t.truth_pose.x_m, t.truth_pose.y_m, t.truth_pose.theta_rad}});
     if (t.index > 0) {
       odometry += OdometryRow(t, t.odometry);
       odometry_truth += OdometryRow(t, t.truth_increment);
     }
     if (t.laser) {
-      const sim::LaserScan scan = world.CastLaser(loop.laser_noise());
-      scans += RangesRow(n_scans, t, scan.ranges_m);
-      scans_truth += RangesRow(n_scans, t, scan.truth_ranges_m);
-      ++n_scans;
+      if (const auto scan = faults.Laser(t, world.CastLaser(loop.laser_noise()))) {
+        scans += RangesRow(n_scans, t, scan->ranges_m);
+        scans_truth += RangesRow(n_scans, t, scan->truth_ranges_m);
+        ++n_scans;
+      }
     }
     if (t.camera) {
-      const sim::StereoFrame f = world.RenderStereo();
+      const auto handed_on = faults.Camera(t, [&] { return world.RenderStereo(); });
+      progress.Update(t.camera_frame + 1, fmt::format("t {:.1f} s", t.t_s));
+      if (!handed_on) continue;  // camera_dropout: no frame at this tick
+      const sim::StereoFrame& f = *handed_on;
       WriteRecordFrame(out, t.camera_frame, f);
       const std::string id = fmt::format("{:06d}", t.camera_frame);
       frames +=
           fmt::format("{},{},{},left/{}.png,right/{}.png,depth/{}.png,object_ids/{}.png,{},{},{}\n",
                       t.camera_frame, t.index, Num(t.t_s), id, id, id, id, Num(t.truth_pose.x_m),
                       Num(t.truth_pose.y_m), Num(t.truth_pose.theta_rad));
-      progress.Update(t.camera_frame + 1, fmt::format("t {:.1f} s", t.t_s));
     }
   }
   progress.Finish();

@@ -87,6 +87,7 @@ int RunScenario(const CommonArgs& args) {
       t.render_ms / std::max(1, t.frames), t.detect_ms / std::max(1, t.frames),
       t.stereo_ms / std::max(1, t.frames), t.ekf_ms / std::max(1, t.frames),
       t.grid_ms / std::max(1, t.scans));
+  for (const auto& a : report.alarms) std::printf("alarm: %s\n", a.c_str());
   std::printf("%s: %s; wrote %s\n", sc.name.c_str(),
               report.passed ? "PASSED"
                             : fmt::format("FAILED {} threshold(s)", report.failures.size()).c_str(),

@@ -21,11 +21,24 @@ nlohmann::ordered_json SeedsJson(std::uint64_t scenario_seed, const StreamSeeds&
             {"laser.range", std::to_string(s.laser_range)}}}};
 }
 
+nlohmann::ordered_json FaultsJson(const std::vector<Fault>& faults) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < faults.size(); ++i) out.push_back(faults[i].Describe(i));
+  return out;
+}
+
 nlohmann::ordered_json ProvenanceJson(const Scenario& sc, const sim::RendererInfo& info) {
-  return {{"version", Version()},
-          {"renderer", RendererJson(info)},
-          {"seed", sc.seed},
-          {"seed_streams", SeedsJson(sc.seed, SeedsFor(sc.seed))["streams"]}};
+  const StreamSeeds seeds = SeedsFor(sc.seed);
+  nlohmann::ordered_json j = {{"version", Version()},
+                              {"renderer", RendererJson(info)},
+                              {"seed", sc.seed},
+                              {"seed_streams", SeedsJson(sc.seed, seeds)["streams"]}};
+  if (!sc.faults.empty()) {  // a fault-free run's provenance is as it always was
+    j["seed_streams"]["fault.image_noise"] = std::to_string(seeds.fault_image_noise);
+    j["seed_streams"]["fault.laser_spurious"] = std::to_string(seeds.fault_laser_spurious);
+    j["faults"] = FaultsJson(sc.faults);
+  }
+  return j;
 }
 
 }  // namespace salsa::harness

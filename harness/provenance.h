@@ -12,7 +12,10 @@ namespace salsa::harness {
 
 nlohmann::ordered_json RendererJson(const sim::RendererInfo& info);
 nlohmann::ordered_json SeedsJson(std::uint64_t scenario_seed, const StreamSeeds& seeds);
-// {version, renderer, seed, seed_streams}
+// The scenario's faults, one line each: "faults[0] (kidnap at 14 s)".
+nlohmann::ordered_json FaultsJson(const std::vector<Fault>& faults);
+// {version, renderer, seed, seed_streams}; with faults, their two streams'
+// seeds in seed_streams and `faults` (FaultsJson).
 nlohmann::ordered_json ProvenanceJson(const Scenario& scenario, const sim::RendererInfo& info);
 
 }  // namespace salsa::harness

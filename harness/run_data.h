@@ -16,6 +16,7 @@
 #include "core/slam/ekf_slam.h"
 #include "harness/io/csv_writer.h"
 #include "harness/metrics/detection_metrics.h"
+#include "harness/metrics/fault_metrics.h"
 #include "harness/metrics/landmark_metrics.h"
 #include "harness/metrics/stereo_metrics.h"
 #include "sim/truth_grid.h"
@@ -75,6 +76,12 @@ struct RunData {
 
   std::map<int, LandmarkView> first_views;  // landmark id -> the view that started it
   std::vector<LoopClosureEvidence> loop_closures;
+
+  // Faults: what the scenario's faults did, and what the front end caught.
+  FaultCounts faults;
+  std::vector<ObjectMove> moves;                          // object_moved faults that fired
+  std::vector<std::pair<double, double>> camera_outages;  // camera_dropout/frozen_frames [from, to)
+  int repeated_frames_skipped = 0;  // frames the front end found identical to the last
 
   StageTimes times;
   double wall_s = 0.0;

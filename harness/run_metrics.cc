@@ -4,6 +4,7 @@
 
 #include "harness/metrics/association_metrics.h"
 #include "harness/metrics/consistency.h"
+#include "harness/metrics/fault_metrics.h"
 #include "harness/metrics/map_metrics.h"
 #include "harness/metrics/metric_map.h"
 #include "harness/metrics/stereo_metrics.h"
@@ -60,6 +61,13 @@ RunScores ScoreRun(const sim::World& world, const slam::EkfSlam& ekf, const RunD
   AddMetrics(s.landmarks, &m);
   AddMetrics(ComputeAssociationMetrics(data.labelled, s.landmark_labels), &m);
   m["loop_closures"] = static_cast<double>(data.loop_closures.size());
+  int wrong_closures = 0;
+  for (const auto& lc : data.loop_closures) {
+    const auto it = s.landmark_labels.find(lc.event.landmark_id);
+    if (it == s.landmark_labels.end() || it->second != lc.truth_object) ++wrong_closures;
+  }
+  m["wrong_loop_closures"] = wrong_closures;
+  m["twin_confusions"] = TwinConfusions(data.labelled, s.landmark_labels);
   AddMetrics(data.detection.Result(), &m);
   AddMetrics(ComputeStereoMetrics(data.stereo_samples), &m);
 
@@ -79,10 +87,26 @@ RunScores ScoreRun(const sim::World& world, const slam::EkfSlam& ekf, const RunD
     const std::vector<geometry::Pose2> truth(data.truth.begin() + 1, data.truth.end());
     const std::vector<geometry::Pose2> est(data.estimate.begin() + 1, data.estimate.end());
     const std::vector<Eigen::Matrix3d> cov(data.estimate_cov.begin() + 1, data.estimate_cov.end());
-    AddMetrics(ComputeConsistency(truth, est, cov), &m);
+    const ConsistencyMetrics c = ComputeConsistency(truth, est, cov);
+    AddMetrics(c, &m);
+    m["nees_pose_first_spike_s"] = c.first_spike >= 0 ? data.t_s[c.first_spike + 1] : std::nan("");
   } else {
     m["nees_pose_mean"] = m["nees_pose_in_bounds_frac"] = std::nan("");
+    m["nees_pose_spikes"] = 0;
+    m["nees_pose_first_spike_s"] = std::nan("");
   }
+
+  // Faults: what they did, and how the run took them.
+  AddMetrics(data.faults, &m);
+  m["repeated_frames_skipped"] = data.repeated_frames_skipped;
+  m["outage_pose_sigma_growth_m"] =
+      OutageSigmaGrowth(data.t_s, data.estimate_cov, data.camera_outages);
+  std::map<int, int> first_frame;
+  for (const auto& [id, view] : data.first_views) first_frame[id] = view.frame;
+  std::vector<ObservationOfObject> seen;
+  for (const auto& o : data.observation_log)
+    seen.push_back({o.frame, o.truth_object, o.decision == "associated", o.landmark_id});
+  AddMetrics(ComputeMovedObjectMetrics(seen, first_frame, data.moves), &m);
   return s;
 }
 

@@ -8,12 +8,14 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/features/frame_repeat.h"
 #include "core/geometry/odometry_increment.h"
 #include "core/saliency/feature_detector.h"
 #include "core/stereo/right_features.h"
 #include "core/stereo/stereo_measurer.h"
 #include "harness/bounded_queue.h"
 #include "harness/detection_scoring.h"
+#include "harness/fault_injector.h"
 #include "harness/interrupt.h"
 #include "harness/io/detect_outputs.h"
 #include "harness/pose_convert.h"
@@ -49,6 +51,9 @@ struct TickEvent {
   Tick tick;
   std::optional<sim::StereoFrame> frame;  // on camera ticks
   std::optional<sim::LaserScan> scan;     // on laser ticks
+  // The feature objects where they now are, on a tick a fault moved one (the
+  // processing thread keeps its own copy: the world is the simulation thread's).
+  std::optional<std::vector<sim::FeatureObject>> features_moved;
 };
 
 // The processing side: everything but the simulator, one tick at a time, in
@@ -76,19 +81,21 @@ class TickProcessor {
   void Laser(sim::LaserScan& scan);
 
   const Scenario& sc_;
-  const std::vector<sim::FeatureObject>& features_;
+  std::vector<sim::FeatureObject> features_;  // as of the tick being processed
   slam::EkfSlam& ekf_;
   RunData& data_;
   const PipelineOptions& opt_;
   const saliency::FeatureDetector detector_;
   const stereo::StereoMeasurer measurer_;
   geometry::Pose2 dead_reckoning_;
+  features::RepeatedFrameCheck repeat_check_;
   Progress progress_;
   Clock::time_point start_ = Clock::now();
 };
 
 void TickProcessor::Process(TickEvent& ev) {
   const Tick& t = ev.tick;
+  if (ev.features_moved) features_ = std::move(*ev.features_moved);
   if (t.index > 0) Predict(t);
   if (ev.frame) Camera(t, *ev.frame);
   if (ev.scan) Laser(*ev.scan);
@@ -124,6 +131,11 @@ void TickProcessor::Laser(sim::LaserScan& scan) {
 }
 
 void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
+  // A frozen camera's repeated pair holds no new measurement: skip it.
+  if (repeat_check_.IsRepeat(frame.left_bgr, frame.right_bgr)) {
+    ++data_.repeated_frames_skipped;
+    return;
+  }
   const geometry::Pose2 truth = ToCore(t.truth_pose);
   // The left image through the whole detector, then SIFT on the part of the
   // right image where the selected features' matches can lie.
@@ -228,19 +240,27 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
 }
 
 // The simulator's part of one tick: the robot placed at its true pose, the
-// stereo pair rendered and the laser cast on the ticks that have them.
-TickEvent Simulate(sim::World& world, SensorLoop& loop, const Tick& t, StageTimes& times) {
-  TickEvent ev{t, std::nullopt, std::nullopt};
+// stereo pair rendered and the laser cast on the ticks that have them, through
+// the scenario's faults.
+TickEvent Simulate(sim::World& world, SensorLoop& loop, FaultInjector& faults, const Tick& t,
+                   StageTimes& times) {
+  TickEvent ev{t, std::nullopt, std::nullopt, std::nullopt};
   world.SetRobotPose(t.truth_pose);
+  const std::size_t moves = faults.moves().size();
+  faults.BeforeSensing(world, t);
+  if (faults.moves().size() != moves) ev.features_moved = world.features();
   const auto t0 = Clock::now();
-  if (t.camera) ev.frame = world.RenderStereo();
-  if (t.laser) ev.scan = world.CastLaser(loop.laser_noise());
+  if (t.camera) ev.frame = faults.Camera(t, [&] { return world.RenderStereo(); });
+  if (t.laser) ev.scan = faults.Laser(t, world.CastLaser(loop.laser_noise()));
   times.render_ms += MsSince(t0);
   return ev;
 }
 
-void Finish(TickProcessor& processor, RunData& data, Clock::time_point start) {
+void Finish(TickProcessor& processor, RunData& data, const SensorLoop& loop,
+            const FaultInjector& faults, Clock::time_point start) {
   processor.Finish();
+  data.faults = faults.counts(loop);
+  data.moves = faults.moves();
   data.camera_frames = data.times.frames;
   data.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -254,6 +274,10 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf,
     throw std::invalid_argument("RunPipeline: threads must be 1 or 2");
   RunData data;
   data.threads = opt.threads;
+  for (const auto& f : sc.faults) {
+    if (f.type == FaultType::kCameraDropout || f.type == FaultType::kFrozenFrames)
+      data.camera_outages.emplace_back(f.from_s, f.to_s);
+  }
   SensorLoop loop(sc);
   data.truth_grid = world.RasterizeTruthGrid(sc.grid.cell_m);
   data.grid_options = sc.grid;
@@ -271,14 +295,15 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf,
   // The simulation (which owns the GL context) stays on this thread and runs
   // ahead by up to a few ticks; a second thread processes the ticks in order.
   TickProcessor processor(sc, world, ekf, data, opt, loop.total_camera_frames());
+  FaultInjector faults(sc);
   if (opt.threads == 1) {
     Tick t;
     while (loop.Next(&t)) {
       ThrowIfInterrupted();
-      TickEvent ev = Simulate(world, loop, t, data.times);
+      TickEvent ev = Simulate(world, loop, faults, t, data.times);
       processor.Process(ev);
     }
-    Finish(processor, data, start);
+    Finish(processor, data, loop, faults, start);
     return data;
   }
   BoundedQueue<TickEvent> queue(
@@ -296,7 +321,7 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf,
     Tick t;
     while (loop.Next(&t)) {
       ThrowIfInterrupted();
-      if (!queue.Push(Simulate(world, loop, t, data.times))) break;  // the worker failed
+      if (!queue.Push(Simulate(world, loop, faults, t, data.times))) break;  // the worker failed
     }
   } catch (...) {
     queue.Close();
@@ -306,7 +331,7 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf,
   queue.Close();
   worker.join();
   if (failure) std::rethrow_exception(failure);
-  Finish(processor, data, start);
+  Finish(processor, data, loop, faults, start);
   return data;
 }
 

@@ -1,5 +1,7 @@
 #include "harness/run_report.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "harness/metrics/metric_names.h"
@@ -33,8 +35,23 @@ Report BuildReport(const Scenario& sc, const RunData& data, const RunScores& sco
                        {"grid", data.times.grid_ms}};
   r.failures = CheckThresholds(ThresholdValues(r), sc.thresholds);
   r.passed = r.failures.empty();
+  r.alarms = RunAlarms(r.metrics);
   r.provenance = ProvenanceJson(sc, renderer);
   return r;
+}
+
+std::vector<std::string> RunAlarms(const std::map<std::string, double>& metrics) {
+  std::vector<std::string> alarms;
+  const auto spikes = metrics.find("nees_pose_spikes");
+  if (spikes != metrics.end() && spikes->second > 0) {
+    const auto first = metrics.find("nees_pose_first_spike_s");
+    alarms.push_back(fmt::format(
+        "the pose estimate left its 99.9 % chi-square bound on {:g} steps from {:g} s on "
+        "(nees_pose_spikes): it, and the map built on it, disagree with the truth by far more "
+        "than the filter believes (a kidnap, or a fault the filter does not model)",
+        spikes->second, first != metrics.end() ? first->second : std::nan("")));
+  }
+  return alarms;
 }
 
 nlohmann::ordered_json RunReportJson(const Report& report) {

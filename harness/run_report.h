@@ -5,6 +5,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "harness/io/report_json.h"
 #include "harness/run_data.h"
@@ -24,6 +25,10 @@ std::map<std::string, double> ThresholdValues(const Report& report);
 // ProvenanceJson(scenario, renderer).
 Report BuildReport(const Scenario& scenario, const RunData& data, const RunScores& scores,
                    const sim::RendererInfo& renderer);
+
+// The alarms of a run from its metrics (Report::alarms): a NEES spike
+// (nees_pose_spikes > 0) raises one.
+std::vector<std::string> RunAlarms(const std::map<std::string, double>& metrics);
 
 // report.json's document: ReportToJson with the metrics in KnownMetricNames() order.
 nlohmann::ordered_json RunReportJson(const Report& report);

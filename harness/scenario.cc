@@ -127,6 +127,7 @@ Scenario Bind(const YAML::Node& root, const std::filesystem::path& file) {
     s.Field("known_association", &sc.oracle.known_association);
     s.Field("perfect_odometry", &sc.oracle.perfect_odometry);
   });
+  BindFaults(top, &sc.faults);
   BindThresholds(top, &sc.thresholds);
   top.Finish();
 

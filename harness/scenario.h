@@ -13,6 +13,7 @@
 #include "core/saliency/detector_options.h"
 #include "core/slam/slam_options.h"
 #include "core/stereo/stereo_options.h"
+#include "harness/fault_spec.h"
 #include "harness/io/thresholds.h"
 #include "harness/overrides.h"
 #include "sim/camera_options.h"
@@ -56,6 +57,7 @@ struct Scenario {
   mapping::GridOptions grid;
 
   OracleSpec oracle;
+  std::vector<Fault> faults;  // injected between the simulator and the processing, file order
 
   std::vector<Threshold> thresholds;  // in file order; metrics are known names
 };

@@ -1,8 +1,13 @@
 #include "harness/scenario_sections.h"
 
+#include <fmt/format.h>
+
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "core/options_message.h"
+#include "harness/errors.h"
 
 namespace salsa::harness {
 namespace {
@@ -206,6 +211,99 @@ void BindGrid(YamlSection& s, mapping::GridOptions* o) {
   s.Field("free_threshold", &o->free_threshold);
   s.Field("update_cell_once_per_scan", &o->update_cell_once_per_scan);
   s.Field("clear_on_no_return", &o->clear_on_no_return);
+}
+
+namespace {
+
+// A number bound from `key` of item `s`, required or optional, in `range`.
+void FaultNumber(YamlSection& s, const char* key, double* value, core::Range range, bool required) {
+  if (required && !s.Has(key)) s.Fail(s.Key(key), "is required for this fault type");
+  s.Field(key, value);
+  if (s.Has(key)) {
+    if (auto err = core::OutOfRange(s.Key(key), *value, range))
+      throw InputError(s.file().string() + ": " + *err);
+  }
+}
+
+void BindFault(YamlSection& s, Fault* f) {
+  if (!s.Has("type")) s.Fail(s.Key("type"), "is required (the kind of fault)");
+  std::vector<std::pair<const char*, FaultType>> names;
+  std::vector<std::string> spelled;  // keeps the names' storage alive
+  for (FaultType t : AllFaultTypes()) spelled.emplace_back(FaultTypeName(t));
+  for (std::size_t i = 0; i < spelled.size(); ++i)
+    names.push_back({spelled[i].c_str(), AllFaultTypes()[i]});
+  EnumField<FaultType>(s, "type", &f->type, names);
+  constexpr double kMaxTime_s = 1e6;  // beyond any run (kMaxTicks at 50 Hz is 6e4 s)
+  if (f->OneTick()) {
+    FaultNumber(s, "at_s", &f->from_s, core::Closed(0, kMaxTime_s), true);
+    f->to_s = f->from_s;
+  } else {
+    FaultNumber(s, "from_s", &f->from_s, core::Closed(0, kMaxTime_s), true);
+    FaultNumber(s, "to_s", &f->to_s, core::Closed(0, kMaxTime_s), false);
+    if (!(f->to_s > f->from_s))
+      s.Fail(s.Key("to_s"),
+             fmt::format("must be after from_s = {:g} (got {:g})", f->from_s, f->to_s));
+  }
+  switch (f->type) {
+    case FaultType::kCameraDropout:
+    case FaultType::kFrozenFrames:
+    case FaultType::kLaserDropout:
+      break;
+    case FaultType::kLaserSpurious:
+      FaultNumber(s, "fraction", &f->fraction, core::OpenLow(0, 1), true);
+      break;
+    case FaultType::kImageNoise:
+      FaultNumber(s, "sigma", &f->sigma, core::OpenLow(0, 128), true);
+      break;
+    case FaultType::kImageBlur:
+      FaultNumber(s, "sigma_px", &f->sigma, core::OpenLow(0, 20), true);
+      break;
+    case FaultType::kLightDim:
+      FaultNumber(s, "factor", &f->factor, core::Closed(0, 2), true);
+      break;
+    case FaultType::kWheelSlip:
+      FaultNumber(s, "factor", &f->factor, core::Closed(0, 10), true);
+      break;
+    case FaultType::kObjectMoved:
+      if (!s.Has("body")) s.Fail(s.Key("body"), "is required (a feature_ body of the scene)");
+      s.Field("body", &f->body);
+      if (f->body.rfind("feature_", 0) != 0)
+        s.Fail(s.Key("body"), "must name a feature_ body, got '" + f->body + "'");
+      FaultNumber(s, "dx_m", &f->dx_m, core::Closed(-5, 5), false);
+      FaultNumber(s, "dy_m", &f->dy_m, core::Closed(-5, 5), false);
+      if (f->dx_m == 0 && f->dy_m == 0)
+        s.Fail(s.Key("dx_m"), "dx_m and dy_m are both 0: the object would not move");
+      break;
+    case FaultType::kKidnap:
+      FaultNumber(s, "carried_s", &f->carried_s, core::OpenLow(0, 600), true);
+      break;
+    case FaultType::kOdometrySpike:
+      FaultNumber(s, "dtrans_m", &f->dtrans_m, core::Closed(0, 5), false);
+      FaultNumber(s, "drot_deg", &f->drot_deg, core::Closed(-180, 180), false);
+      if (f->dtrans_m == 0 && f->drot_deg == 0)
+        s.Fail(s.Key("dtrans_m"), "dtrans_m and drot_deg are both 0: the spike would add nothing");
+      break;
+  }
+  s.Finish();  // a key another fault type takes is an error here
+}
+
+}  // namespace
+
+void BindFaults(YamlSection& top, std::vector<Fault>* faults) {
+  top.Custom("faults", [&](const YAML::Node& n, const std::string& key) {
+    if (!n.IsSequence())
+      top.Fail(key, "must be a list of faults ({type: ..., ...}), got " + Describe(n));
+    if (n.size() > 64) top.Fail(key, fmt::format("lists {} faults; at most 64", n.size()));
+    faults->clear();
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string ik = fmt::format("{}[{}]", key, i);
+      if (!n[i].IsMap()) top.Fail(ik, "must be a mapping {type: ..., ...}, got " + Describe(n[i]));
+      YamlSection item(n[i], ik, top.file());
+      Fault f;
+      BindFault(item, &f);
+      faults->push_back(f);
+    }
+  });
 }
 
 }  // namespace salsa::harness

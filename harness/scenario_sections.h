@@ -6,6 +6,7 @@
 #include "core/saliency/detector_options.h"
 #include "core/slam/slam_options.h"
 #include "core/stereo/stereo_options.h"
+#include "harness/fault_spec.h"
 #include "harness/yaml_binder.h"
 #include "sim/camera_options.h"
 #include "sim/drive_options.h"
@@ -22,5 +23,8 @@ void BindDetector(YamlSection& s, saliency::DetectorOptions* o);
 void BindStereo(YamlSection& s, stereo::StereoOptions* o);
 void BindSlam(YamlSection& s, slam::SlamOptions* o);
 void BindGrid(YamlSection& s, mapping::GridOptions* o);
+// The top-level `faults:` list: each item a mapping with `type` and that type's
+// keys only (fault_spec.h), every value range-checked; items in file order.
+void BindFaults(YamlSection& top, std::vector<Fault>* faults);
 
 }  // namespace salsa::harness

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "harness/errors.h"
+#include "harness/fault_injector.h"
 #include "harness/path_check.h"
 #include "harness/sensor_loop.h"
 
@@ -34,8 +35,10 @@ sim::World Load(const Scenario& sc, bool check_path, bool scored) {
     for (const auto& w : world.warnings()) std::fprintf(stderr, "salsa: warning: %s\n", w.c_str());
     if (check_path) {
       ValidatePathInWorld(sc, world);
-      SensorLoop::CountTicks(
-          sc);  // a drive beyond the tick limit is refused before anything is written
+      // A drive beyond the tick limit, or a fault that cannot act, is refused
+      // before anything is written.
+      const std::int64_t ticks = SensorLoop::CountTicks(sc);
+      ValidateFaultsInWorld(sc, world, static_cast<double>(ticks - 1) / sc.drive.tick_hz);
     }
   }
   return world;

@@ -46,6 +46,7 @@ ordered_json ReportToJson(const Report& report, const ReportJsonOptions& o) {
     fj["bound"] = Number(f.bound, d);
     j["failures"].push_back(std::move(fj));
   }
+  j["alarms"] = report.alarms;
 
   ordered_json metrics = ordered_json::object();
   std::set<std::string> written;

@@ -40,7 +40,10 @@ struct Report {
   std::string scenario;
   std::uint64_t seed = 0;
   bool passed = false;
-  std::vector<Failure> failures;          // CheckThresholds
+  std::vector<Failure> failures;  // CheckThresholds
+  // What the run found wrong beyond its thresholds, one sentence each, e.g.
+  // the pose estimate far off its own bounds (a kidnap?). Pass or fail alike.
+  std::vector<std::string> alarms;
   std::map<std::string, double> metrics;  // name -> value; NaN for undefined
   ReportTiming timing;
   // What made the numbers, in the shape every command writes it

@@ -29,4 +29,20 @@ AssociationMetrics ComputeAssociationMetrics(const std::vector<LabelledObservati
   return m;
 }
 
+int TwinConfusions(const std::vector<LabelledObservation>& observations,
+                   const std::map<int, std::string>& landmark_labels) {
+  constexpr std::string_view kTwin = "_twin";
+  auto twins = [&](const std::string& a, const std::string& b) {
+    return (a.size() == b.size() + kTwin.size() && a.ends_with(kTwin) && a.starts_with(b)) ||
+           (b.size() == a.size() + kTwin.size() && b.ends_with(kTwin) && b.starts_with(a));
+  };
+  int n = 0;
+  for (const auto& o : observations) {
+    if (o.landmark_id < 0) continue;
+    const auto it = landmark_labels.find(o.landmark_id);
+    if (it != landmark_labels.end() && twins(o.truth_object, it->second)) ++n;
+  }
+  return n;
+}
+
 }  // namespace salsa::harness

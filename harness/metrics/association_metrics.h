@@ -30,4 +30,11 @@ struct AssociationMetrics {
 AssociationMetrics ComputeAssociationMetrics(const std::vector<LabelledObservation>& observations,
                                              const std::map<int, std::string>& labels);
 
+// Twins (DESIGN.md "Scene files"): feature_<x>_twin is an exact copy of
+// feature_<x>. The observations of one twin associated with a landmark
+// labelled with the other: what appearance alone cannot tell apart, taken for
+// the same object.
+int TwinConfusions(const std::vector<LabelledObservation>& observations,
+                   const std::map<int, std::string>& landmark_labels);
+
 }  // namespace salsa::harness

@@ -24,6 +24,9 @@ ConsistencyMetrics ComputeConsistency(const std::vector<geometry::Pose2>& truth,
     const double nees = slam::PoseNees(estimate[i], covariances[i], truth[i]);
     sum += nees;
     if (nees >= bounds.lower && nees <= bounds.upper) ++inside;
+    if (nees > bounds.spike) {
+      if (m.spikes++ == 0) m.first_spike = static_cast<int>(i);
+    }
   }
   m.nees_pose_mean = sum / m.samples;
   m.nees_pose_in_bounds_frac = static_cast<double>(inside) / m.samples;

@@ -14,13 +14,16 @@ namespace salsa::harness {
 struct NeesBounds {
   double lower = 0.216;  // chi^2_3 quantile 0.025
   double upper = 9.348;  // chi^2_3 quantile 0.975
+  double spike = 16.27;  // chi^2_3 quantile 0.999: a step above it is a spike
 };
 
 struct ConsistencyMetrics {
   double nees_pose_mean = 0.0;  // (1/N) * sum_i nees_i; 3 for a consistent filter
   double nees_pose_in_bounds_frac =
-      0.0;          // #{i : lower <= nees_i <= upper} / N; ~0.95 if consistent
-  int samples = 0;  // N
+      0.0;               // #{i : lower <= nees_i <= upper} / N; ~0.95 if consistent
+  int samples = 0;       // N
+  int spikes = 0;        // #{i : nees_i > spike}: the estimate far off its own bounds (a kidnap?)
+  int first_spike = -1;  // the first such i, -1 when none
 };
 
 // NEES over one run, each step's slam::PoseNees (core/slam/consistency.h:

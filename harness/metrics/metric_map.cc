@@ -21,6 +21,7 @@ void AddMetrics(const TrajectoryMetrics& m, std::string_view prefix, MetricMap* 
 void AddMetrics(const ConsistencyMetrics& m, MetricMap* out) {
   Put(out, "", "nees_pose_mean", m.nees_pose_mean);
   Put(out, "", "nees_pose_in_bounds_frac", m.nees_pose_in_bounds_frac);
+  Put(out, "", "nees_pose_spikes", m.spikes);
 }
 
 void AddMetrics(const LandmarkMetrics& m, MetricMap* out) {

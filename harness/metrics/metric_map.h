@@ -24,7 +24,7 @@ using MetricMap = std::map<std::string, double>;
 // final_position_error_m, final_heading_error_deg, max_position_error_m.
 void AddMetrics(const TrajectoryMetrics& m, std::string_view prefix, MetricMap* out);
 
-// nees_pose_mean, nees_pose_in_bounds_frac.
+// nees_pose_mean, nees_pose_in_bounds_frac, nees_pose_spikes.
 void AddMetrics(const ConsistencyMetrics& m, MetricMap* out);
 
 // landmarks_mapped, objects_mapped, duplicate_landmarks, false_landmarks, landmark_rmse_m.

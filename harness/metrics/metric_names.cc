@@ -49,6 +49,9 @@ const std::vector<MetricInfo>& KnownMetrics() {
       {"association_errors",
        "observations associated with a landmark that stands for another object"},
       {"unassociated_observations", "observations the filter did not use (gated out or ambiguous)"},
+      {"wrong_loop_closures",
+       "loop closures whose closing observation lies on another object than the landmark's"},
+      {"twin_confusions", "observations of feature_<x>_twin on feature_<x>'s landmark, or back"},
       // Detection (detection_metrics.h).
       {"detection_precision", "share of detected features lying on a true feature object"},
       {"detection_recall",
@@ -81,6 +84,27 @@ const std::vector<MetricInfo>& KnownMetrics() {
       {"nees_pose_mean", "mean pose NEES (normalised estimation error squared); 3 when consistent"},
       {"nees_pose_in_bounds_frac",
        "share of steps whose pose NEES is inside its 95 % chi-square bounds"},
+      {"nees_pose_spikes", "steps with pose NEES above chi-square's 99.9 % quantile (16.27)"},
+      {"nees_pose_first_spike_s", "time of the first NEES spike (nan when none)"},
+      // Faults (the scenario's faults: list) and how the run took them (fault_metrics.h).
+      {"fault_frames_dropped", "faults: camera frames camera_dropout withheld"},
+      {"fault_frames_frozen", "faults: camera frames frozen_frames replaced by the held frame"},
+      {"fault_scans_dropped", "faults: laser scans laser_dropout withheld"},
+      {"fault_spurious_returns", "faults: laser beams laser_spurious replaced by a short return"},
+      {"fault_noisy_frames", "faults: frames image_noise was added to"},
+      {"fault_blurred_frames", "faults: frames image_blur blurred"},
+      {"fault_dimmed_frames", "faults: frames rendered with the lights scaled by light_dim"},
+      {"fault_objects_moved", "faults: object_moved faults that fired"},
+      {"fault_kidnaps", "faults: kidnaps that carried the robot"},
+      {"fault_odometry_spikes", "faults: odometry readings a spike was added to"},
+      {"fault_slip_ticks", "faults: odometry readings wheel_slip scaled"},
+      {"repeated_frames_skipped",
+       "stereo pairs identical to the last one (a frozen camera), skipped"},
+      {"outage_pose_sigma_growth_m",
+       "growth of the position sigma over a camera outage (the largest; nan without one)"},
+      {"moved_object_observations", "observations of an object after object_moved moved it"},
+      {"moved_object_stale_associations",
+       "of those, associated with a landmark started before the move"},
   };
   return kMetrics;
 }

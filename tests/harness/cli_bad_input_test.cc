@@ -174,5 +174,22 @@ TEST(CliUsage, RunHelpExplainsEveryMetricAndShowsNoEmptyDefaults) {
   EXPECT_NE(r.out.find("timing.real_time_factor"), std::string::npos) << r.out;
 }
 
+// Faults are checked against the scene and the drive before anything runs.
+TEST_F(CliBadInput, AFaultOnABodyTheSceneLacksNamesTheScenesFeatureBodies) {
+  ExpectBadInput(testing::BoxRoomScenario(testing::kBoxRoomPath,
+                                          "faults:\n  - {type: object_moved, at_s: 1, body: "
+                                          "feature_sofa, dx_m: 1}\n"),
+                 "faults[0] (object_moved at 1 s): body: the scene has no body 'feature_sofa' "
+                 "(its feature_ bodies: feature_");
+}
+
+TEST_F(CliBadInput, AFaultAfterTheRunEndsIsRefused) {
+  ExpectBadInput(
+      testing::BoxRoomScenario(testing::kBoxRoomPath,
+                               "faults:\n  - {type: camera_dropout, from_s: 500, to_s: 600}\n"),
+      "faults[0] (camera_dropout from 500 s to 600 s): starts at 500 s, but the run "
+      "ends at");
+}
+
 }  // namespace
 }  // namespace salsa::harness

@@ -57,6 +57,36 @@ TEST(Reproducibility, TwoRunsWithOneSeedGiveTheSameReportOnTwoThreadsOrOne) {
   EXPECT_NE(Slurp(dir / "a/odometry.csv"), Slurp(dir / "c/odometry.csv"));
 }
 
+// Faults draw from their own seeded streams, on the simulation thread in tick
+// order: a run with every random fault (and a moved object, which the
+// processing thread sees through its own copy of the objects) repeats exactly.
+TEST(Reproducibility, FaultsRepeatExactlyOnTwoThreadsOrOne) {
+  TempDir dir;
+  const std::string scenario = SALSA_SOURCE_DIR "/scenes/three_rooms/quick.yaml";
+  const std::string faults =
+      " --set 'faults=[{type: image_noise, from_s: 0, sigma: 5}, {type: laser_spurious, "
+      "from_s: 1, fraction: 0.2}, {type: object_moved, at_s: 2, body: feature_abstract, dx_m: "
+      "-0.5}, {type: frozen_frames, from_s: 3, to_s: 4}, {type: light_dim, from_s: 5, factor: "
+      "0.6}]'";
+  const auto a = RunSalsa("run " + scenario + " --out a " + kSmall + faults, dir.path());
+  const auto b =
+      RunSalsa("run " + scenario + " --out b --threads 1 " + kSmall + faults, dir.path());
+  ASSERT_LE(a.exit_code, 1) << a.out;
+  ASSERT_LE(b.exit_code, 1) << b.out;
+  EXPECT_EQ(ReportWithoutTiming(dir / "a/report.json"), ReportWithoutTiming(dir / "b/report.json"));
+  for (const char* f : {"observations.csv", "map_online.pgm"}) {
+    EXPECT_EQ(Slurp(dir / "a" / f), Slurp(dir / "b" / f)) << f;
+  }
+  const auto j = nlohmann::json::parse(Slurp(dir / "a/report.json"));
+  EXPECT_GT(j["metrics"]["fault_noisy_frames"].get<double>(), 0);
+  EXPECT_GT(j["metrics"]["fault_spurious_returns"].get<double>(), 0);
+  EXPECT_EQ(j["metrics"]["fault_objects_moved"].get<double>(), 1);
+  EXPECT_GT(j["metrics"]["fault_frames_frozen"].get<double>(), 0);
+  EXPECT_EQ(j["metrics"]["repeated_frames_skipped"], j["metrics"]["fault_frames_frozen"]);
+  EXPECT_EQ(j["provenance"]["faults"].size(), 5u);
+  EXPECT_TRUE(j["provenance"]["seed_streams"].contains("fault.image_noise"));
+}
+
 TEST(Reproducibility, TwoRecordsWithOneSeedAreIdentical) {
   TempDir dir;
   const std::string scenario = SALSA_SOURCE_DIR "/scenes/three_rooms/quick.yaml";

@@ -77,9 +77,35 @@ TEST(BuildReport, FillsTheProvenanceEveryCommandWrites) {
   const auto j = RunReportJson(r);
   keys.clear();
   for (const auto& [k, v] : j.items()) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "seed", "passed", "failures", "metrics",
-                                            "timing", "provenance"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "seed", "passed", "failures", "alarms",
+                                            "metrics", "timing", "provenance"}));
   EXPECT_EQ(j["provenance"], r.provenance);
+}
+
+TEST(BuildReport, WithFaultsTheProvenanceListsThemAndTheirStreams) {
+  Scenario sc = WithThresholds({});
+  Fault f;
+  f.type = FaultType::kKidnap;
+  f.from_s = f.to_s = 14;
+  f.carried_s = 2;
+  sc.faults = {f};
+  const Report r = BuildReport(sc, Data(4.0), RunScores{}, kRenderer);
+  ASSERT_TRUE(r.provenance.contains("faults"));
+  EXPECT_EQ(r.provenance["faults"][0], "faults[0] (kidnap at 14 s)");
+  EXPECT_EQ(r.provenance["seed_streams"]["fault.image_noise"],
+            std::to_string(SeedsFor(3).fault_image_noise));
+  EXPECT_TRUE(r.provenance["seed_streams"].contains("fault.laser_spurious"));
+}
+
+TEST(RunAlarms, ANeesSpikeRaisesOneNamingWhenItBegan) {
+  EXPECT_TRUE(RunAlarms({{"nees_pose_spikes", 0}}).empty());
+  EXPECT_TRUE(RunAlarms({}).empty());
+  const auto a = RunAlarms({{"nees_pose_spikes", 577}, {"nees_pose_first_spike_s", 14}});
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_NE(a[0].find("on 577 steps from 14 s on"), std::string::npos) << a[0];
+  Report r;
+  r.alarms = a;
+  EXPECT_EQ(ReportToJson(r)["alarms"][0], a[0]);
 }
 
 TEST(ThresholdValues, AreTheMetricsAndEveryTimingMetric) {

@@ -32,8 +32,8 @@ TEST(ReportToJson, KeysComeInTheDesignOrder) {
   const auto j = ReportToJson(Sample());
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "seed", "passed", "failures", "metrics",
-                                            "timing", "provenance"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "seed", "passed", "failures", "alarms",
+                                            "metrics", "timing", "provenance"}));
   EXPECT_EQ(j["scenario"], "three_rooms/loop");
   EXPECT_EQ(j["seed"], 7);
   EXPECT_EQ(j["passed"], false);

@@ -41,6 +41,31 @@ TEST(Consistency, AnOverconfidentFilterFallsOutsideTheBounds) {
   EXPECT_DOUBLE_EQ(m.nees_pose_in_bounds_frac, 0.0);
 }
 
+TEST(Consistency, AKidnapIsFlaggedAsSpikesFromItsFirstStep) {
+  // Consistent to step 5, then 0.5 m off with a 5 cm sigma: NEES 100 > 16.27.
+  std::vector<Pose2> truth(10, Pose2{0, 0, 0}), est(10, Pose2{0, 0, 0});
+  for (int i = 5; i < 10; ++i) est[i] = Pose2{0.5, 0, 0};
+  std::vector<Eigen::Matrix3d> covs(10, Eigen::Matrix3d::Identity() * 0.0025);
+  const ConsistencyMetrics m = ComputeConsistency(truth, est, covs);
+  EXPECT_EQ(m.spikes, 5);
+  EXPECT_EQ(m.first_spike, 5);
+  est[7] = Pose2{0.15, 0, 0};  // NEES 9: inside the 95 % bound, no spike
+  EXPECT_EQ(ComputeConsistency(truth, est, covs).spikes, 4);
+}
+
+TEST(Consistency, AConsistentFilterRarelySpikes) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> n(0.0, 0.1);
+  std::vector<Pose2> truth, est;
+  for (int i = 0; i < 10000; ++i) {
+    truth.push_back({0, 0, 0});
+    est.push_back({n(rng), n(rng), n(rng)});
+  }
+  const std::vector<Eigen::Matrix3d> covs(10000, Eigen::Matrix3d::Identity() * 0.01);
+  const ConsistencyMetrics m = ComputeConsistency(truth, est, covs);
+  EXPECT_NEAR(m.spikes, 10, 8);  // 0.1 % of the steps
+}
+
 TEST(Consistency, EmptyRunIsNaN) {
   const ConsistencyMetrics m = ComputeConsistency({}, {}, {});
   EXPECT_EQ(m.samples, 0);

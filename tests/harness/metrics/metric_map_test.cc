@@ -1,5 +1,7 @@
 #include "harness/metrics/metric_map.h"
 
+#include "harness/metrics/fault_metrics.h"
+
 #include <gtest/gtest.h>
 
 #include "harness/metrics/metric_names.h"
@@ -21,13 +23,17 @@ TEST(MetricMap, EveryNameItWritesIsAKnownMetric) {
     AddMetrics(OccupancyMetrics{}, prefix, &m);
     AddMetrics(DoubledWallMetrics{}, prefix, &m);
   }
-  EXPECT_EQ(m.size(), 46u);
+  AddMetrics(FaultCounts{}, &m);
+  AddMetrics(MovedObjectMetrics{}, &m);
+  EXPECT_EQ(m.size(), 60u);
   for (const auto& [name, v] : m) EXPECT_TRUE(IsKnownMetric(name)) << name;
   // What is known but not written here comes from elsewhere in the runner.
   for (const auto& name : KnownMetricNames()) {
     if (!m.count(name)) {
       EXPECT_TRUE(name == "loop_closures" || name == "estimated_scale_error" ||
-                  name == "estimated_heading_drift_rad_per_m")
+                  name == "estimated_heading_drift_rad_per_m" || name == "wrong_loop_closures" ||
+                  name == "twin_confusions" || name == "nees_pose_first_spike_s" ||
+                  name == "repeated_frames_skipped" || name == "outage_pose_sigma_growth_m")
           << name;
     }
   }
