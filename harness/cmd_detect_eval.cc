@@ -10,8 +10,8 @@
 
 #include <cstdio>
 
+#include "core/pipeline/frame_step.h"
 #include "core/saliency/candidates.h"
-#include "core/saliency/saliency_map.h"
 #include "core/saliency/selection.h"
 #include "harness/commands.h"
 #include "harness/detection_scoring.h"
@@ -23,6 +23,7 @@
 #include "harness/progress.h"
 #include "harness/provenance.h"
 #include "harness/sensor_loop.h"
+#include "harness/stereo_rig_for.h"
 #include "harness/world_loader.h"
 
 namespace salsa::harness {
@@ -86,6 +87,7 @@ int RunDetectEval(const CommonArgs& args) {
   std::vector<DetectionAccumulator> acc(4);
   auto spectral = cv::saliency::StaticSaliencySpectralResidual::create();
   auto fine = cv::saliency::StaticSaliencyFineGrained::create();
+  const pipeline::FrameStep step(sc.detector, RigFor(world), sc.stereo);
   Progress progress("detect-eval: frame", loop.total_camera_frames());
   int frames = 0;
   Tick t;
@@ -97,12 +99,11 @@ int RunDetectEval(const CommonArgs& args) {
     const auto handed_on = faults.Camera(t, [&] { return world.RenderStereo(); });
     if (!handed_on) continue;  // camera_dropout
     const sim::StereoFrame& frame = *handed_on;
-    cv::Mat grey;
-    cv::cvtColor(frame.left_bgr, grey, cv::COLOR_BGR2GRAY);
-    const saliency::Candidates cands = saliency::ComputeCandidates(grey, sc.detector);
-    const cv::Mat ours_map =
-        saliency::ComputeSaliencyMap(frame.left_bgr, cands.feature_mask, sc.detector);
-    const saliency::DetectionResult ours = saliency::SelectCandidates(cands, ours_map, sc.detector);
+    // The run's own detector (the frame step's), then the same candidates
+    // selected with other saliency maps.
+    saliency::DetectionDebug debug;
+    const saliency::DetectionResult ours = step.Detect(frame.left_bgr, &debug);
+    const saliency::Candidates& cands = debug.candidates;
     ScoreDetection(acc[0], ours, frame);
     ScoreDetection(acc[1], KeepAll(ours), frame);
     ScoreDetection(

@@ -8,11 +8,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "core/features/frame_repeat.h"
 #include "core/geometry/odometry_increment.h"
-#include "core/saliency/feature_detector.h"
-#include "core/stereo/right_features.h"
-#include "core/stereo/stereo_measurer.h"
+#include "core/pipeline/frame_step.h"
 #include "harness/bounded_queue.h"
 #include "harness/detection_scoring.h"
 #include "harness/fault_injector.h"
@@ -67,8 +64,7 @@ class TickProcessor {
         ekf_(ekf),
         data_(data),
         opt_(opt),
-        detector_(sc.detector),
-        measurer_(RigFor(world), sc.stereo),
+        step_(sc.detector, RigFor(world), sc.stereo),
         dead_reckoning_(ToCore(sc.robot.start)),
         progress_("run: frame", total_frames) {}
 
@@ -85,10 +81,8 @@ class TickProcessor {
   slam::EkfSlam& ekf_;
   RunData& data_;
   const PipelineOptions& opt_;
-  const saliency::FeatureDetector detector_;
-  const stereo::StereoMeasurer measurer_;
+  pipeline::FrameStep step_;
   geometry::Pose2 dead_reckoning_;
-  features::RepeatedFrameCheck repeat_check_;
   Progress progress_;
   Clock::time_point start_ = Clock::now();
 };
@@ -131,51 +125,28 @@ void TickProcessor::Laser(sim::LaserScan& scan) {
 }
 
 void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
-  // A frozen camera's repeated pair holds no new measurement: skip it.
-  if (repeat_check_.IsRepeat(frame.left_bgr, frame.right_bgr)) {
-    ++data_.repeated_frames_skipped;
-    return;
-  }
-  const geometry::Pose2 truth = ToCore(t.truth_pose);
-  // The left image through the whole detector, then SIFT on the part of the
-  // right image where the selected features' matches can lie.
+  // The frame step (core/pipeline/frame_step.h) measures; the truth scoring,
+  // panels and logs below only read what it found.
   const bool panel = std::find(data_.panel_frames.begin(), data_.panel_frames.end(),
                                t.camera_frame) != data_.panel_frames.end();
   saliency::DetectionDebug debug;
-  const saliency::DetectionResult detection =
-      detector_.Detect(frame.left_bgr, panel ? &debug : nullptr);
+  const pipeline::FrameMeasurement measured =
+      step_.Measure(frame.left_bgr, frame.right_bgr, panel ? &debug : nullptr);
+  if (measured.repeated) {  // a frozen camera's pair: no new measurement
+    ++data_.repeated_frames_skipped;
+    return;
+  }
+  const saliency::DetectionResult& detection = measured.detection;
+  const std::vector<stereo::Observation>& observations = measured.observations;
+  const geometry::Pose2 truth = ToCore(t.truth_pose);
   data_.times.detect_ms += detection.timings.total_ms;  // the detector's own clock
-  auto t0 = Clock::now();
-  std::vector<cv::Rect> boxes;
-  for (const auto& f : detection.features) boxes.push_back(f.bbox);
-  const cv::Rect region =
-      stereo::RightSearchRegion(boxes, frame.right_bgr.size(), sc_.stereo.max_disparity_px);
-  cv::Mat right_grey;
-  cv::cvtColor(frame.right_bgr, right_grey, cv::COLOR_BGR2GRAY);
-  const stereo::RightFeatures right =
-      stereo::ComputeRightFeatures(right_grey, region, sc_.detector.sift);
-  data_.times.stereo_ms += MsSince(t0);
+  data_.times.stereo_ms += measured.stereo_ms;
   if (panel) {
-    WriteDetectOutputs(frame.left_bgr, detection, debug, detector_.options(),
+    WriteDetectOutputs(frame.left_bgr, detection, debug, step_.detector().options(),
                        opt_.panel_dir / fmt::format("frame_{:05d}", t.camera_frame),
                        opt_.before_panel_file);
   }
   ScoreDetection(data_.detection, detection, frame);
-
-  t0 = Clock::now();
-  std::vector<stereo::FeatureKeypoints> inputs;
-  for (std::size_t i = 0; i < detection.features.size(); ++i) {
-    const auto& f = detection.features[i];
-    inputs.push_back({.feature_index = static_cast<int>(i),
-                      .keypoints = f.keypoints,
-                      .descriptors = f.descriptors,
-                      .bbox = f.bbox,
-                      .mask = f.mask,
-                      .image_size = frame.left_bgr.size()});
-  }
-  const stereo::StereoResult measured = measurer_.Measure(inputs, right);
-  const std::vector<stereo::Observation> observations = measured.Observations();
-  data_.times.stereo_ms += MsSince(t0);
 
   // Ground truth behind each observation (the harness's eyes only).
   std::vector<int> truth_index;
@@ -186,16 +157,14 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
     truth_objects.push_back(obj >= 0 ? features_[obj].body_name : std::string(kNoObject));
   }
 
-  t0 = Clock::now();
-  slam::UpdateSummary summary;
+  const auto t0 = Clock::now();
+  std::vector<std::string> keys;  // oracle ablation: the truth handed in, under its name
   if (sc_.oracle.known_association) {
-    std::vector<std::string> keys;
     for (std::size_t i = 0; i < truth_objects.size(); ++i)
       keys.push_back(truth_index[i] >= 0 ? truth_objects[i] : "");
-    summary = ekf_.UpdateWithKnownAssociation(observations, keys);
-  } else {
-    summary = ekf_.Update(observations);
   }
+  const slam::UpdateSummary summary =
+      pipeline::FrameStep::Update(ekf_, measured, sc_.oracle.known_association ? &keys : nullptr);
   data_.times.ekf_ms += MsSince(t0);
 
   for (std::size_t i = 0; i < observations.size(); ++i) {
