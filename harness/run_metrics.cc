@@ -31,6 +31,8 @@ RunScores ScoreRun(const sim::World& world, const slam::EkfSlam& ekf, const RunD
   s.dead_reckoning = ComputeTrajectoryMetrics(data.truth, data.dead_reckoning);
   AddMetrics(s.slam, "", &m);
   AddMetrics(s.dead_reckoning, "odometry_", &m);
+  m["odometry_final_error_ratio"] =
+      s.dead_reckoning.final_position_error_m / s.slam.final_position_error_m;
 
   const slam::PoseTrack smoothed = ekf.Smooth();
   s.smoothed = smoothed.poses;

@@ -21,6 +21,8 @@ const std::vector<MetricInfo>& KnownMetrics() {
       {"odometry_final_position_error_m", "dead reckoning: position error at the end of the path"},
       {"odometry_final_heading_error_deg", "dead reckoning: heading error at the end of the path"},
       {"odometry_max_position_error_m", "dead reckoning: largest position error"},
+      {"odometry_final_error_ratio",
+       "dead reckoning's final position error over SLAM's (how many times better)"},
       // The RTS-smoothed trajectory (the one the smoothed map is built from).
       {"smoothed_ate_rmse_m", "RTS-smoothed track: RMS position error"},
       {"smoothed_ate_aligned_rmse_m", "smoothed track: ATE after rigid alignment"},
@@ -125,6 +127,7 @@ bool IsKnownMetric(std::string_view name) {
 
 bool MetricHigherIsBetter(std::string_view name) {
   static const std::vector<std::string_view> kHigher = {"objects_mapped",
+                                                        "odometry_final_error_ratio",
                                                         "loop_closures",
                                                         "correct_associations",
                                                         "detection_precision",

@@ -33,7 +33,8 @@ TEST(MetricMap, EveryNameItWritesIsAKnownMetric) {
       EXPECT_TRUE(name == "loop_closures" || name == "estimated_scale_error" ||
                   name == "estimated_heading_drift_rad_per_m" || name == "wrong_loop_closures" ||
                   name == "twin_confusions" || name == "nees_pose_first_spike_s" ||
-                  name == "repeated_frames_skipped" || name == "outage_pose_sigma_growth_m")
+                  name == "repeated_frames_skipped" || name == "outage_pose_sigma_growth_m" ||
+                  name == "odometry_final_error_ratio")
           << name;
     }
   }
