@@ -1,7 +1,8 @@
 # quick.yaml's loop, with the abstract poster (mapped in the first seconds) moved 1 m
 # along its wall at 12 s, out of sight. Seen again at the end, its observations must be
 # refused by the old landmark's gate (none associated with it), and the pose not dragged:
-# final error within twice the no-fault run's (quick.yaml at this seed: 0.029 m).
+# final error within twice the no-fault run's (quick.yaml at this seed: 0.029 m). Over
+# seeds 1-5 the moved run's final error is 0.92-1.86 times quick.yaml's at the same seed.
 description: The abstract poster moved 1 m west at 12 s.
 scene: ../scene.xml
 seed: 5

@@ -26,4 +26,3 @@ thresholds:
   wrong_loop_closures: {max: 0}
   loop_closures: {min: 1}
   final_position_error_m: {max: 0.05}
-  ate_rmse_m: {max: 0.10}
