@@ -19,10 +19,16 @@ using nlohmann::ordered_json;
 
 constexpr const char* kPlanFormat = "salsa-sweep-plan-1";
 
-std::vector<SweepVariant> Variants(const std::vector<SweepAxis>& grid) {
-  std::vector<SweepVariant> out = {{"default", {}}};
-  if (grid.empty()) return out;
-  out = {{"", {}}};
+// The named variants (or "default"), each crossed with the grid's values.
+std::vector<SweepVariant> Variants(const std::vector<NamedVariant>& named,
+                                   const std::vector<SweepAxis>& grid) {
+  std::vector<SweepVariant> out;
+  for (const auto& n : named) out.push_back({n.name, n.set});
+  if (grid.empty()) {
+    if (out.empty()) out = {{"default", {}}};
+    return out;
+  }
+  if (out.empty()) out = {{"", {}}};
   for (const auto& axis : grid) {
     std::vector<SweepVariant> next;
     for (const auto& v : out) {
@@ -76,7 +82,7 @@ std::string TrialId(const std::string& scenario_hash, const std::string& scenari
 SweepPlan MakePlan(const SweepSpec& spec) {
   SweepPlan plan;
   plan.spec_file = spec.file;
-  plan.variants = Variants(spec.grid);
+  plan.variants = Variants(spec.variants, spec.grid);
   plan.gates = spec.gates;
   std::vector<std::string> hashes;
   for (const auto& sc : spec.scenarios) {

@@ -2,9 +2,10 @@
 // the plan and its index — the scenario file (with its content hash), the
 // noise seed and the overrides — with a stable id, a hash of that content.
 //
-// Order: variants (grid combinations, the spec's last axis fastest), then
-// scenarios in the spec's order, then seeds in the spec's order. A trial's
-// overrides are the spec's `set`, then its variant's grid values, then
+// Order: variants (the spec's named variants in order, each crossed with the
+// grid's combinations, the last axis fastest), then scenarios in the spec's
+// order, then seeds in the spec's order. A trial's overrides are the spec's
+// `set`, then its named variant's set, then its grid values, then
 // `seed=<seed>`: exactly the `--set` arguments its `salsa run` gets.
 // plan.json (format "salsa-sweep-plan-1") is the contract between `sweep plan`
 // and every `sweep run` shard on any machine.
@@ -23,8 +24,11 @@
 namespace salsa::harness {
 
 struct SweepVariant {
-  std::string name;                 // "default" without a grid, else "key=value,key=value"
-  std::vector<Override> overrides;  // the grid values that make it
+  // "default" without named variants or a grid; else the named variant's
+  // name, then ",key=value" per grid axis ("paper,slam.x=1"; "key=value,..."
+  // with a grid alone).
+  std::string name;
+  std::vector<Override> overrides;  // the named variant's set, then the grid values
 };
 
 struct SweepTrial {

@@ -1,5 +1,7 @@
 #include "harness/sweep_spec.h"
 
+#include <cctype>
+
 #include "harness/apartment_folder.h"
 
 #include <fmt/format.h>
@@ -95,14 +97,47 @@ std::vector<SweepAxis> ReadGrid(const YAML::Node& n, const SpecReader& r) {
   return out;
 }
 
-std::vector<Override> ReadSet(const YAML::Node& n, const SpecReader& r) {
+std::vector<Override> ReadSet(const YAML::Node& n, const SpecReader& r,
+                              const std::string& where = "set") {
   std::vector<Override> out;
   if (!n.IsDefined()) return out;
-  if (!n.IsMap()) r.Fail("set", "must be a mapping of scenario keys to values");
+  if (!n.IsMap()) r.Fail(where, "must be a mapping of scenario keys to values");
   for (const auto& kv : n) {
     const std::string key = kv.first.Scalar();
-    if (key == "seed") r.Fail("set.seed", "the seed is the sweep's `seeds:`, not a set value");
+    if (key == "seed") r.Fail(where + ".seed", "the seed is the sweep's `seeds:`, not a set value");
     out.push_back({ParseOverride(key + "=0").dotted_key, Flow(kv.second)});
+  }
+  return out;
+}
+
+std::vector<NamedVariant> ReadVariants(const YAML::Node& n, const SpecReader& r) {
+  std::vector<NamedVariant> out;
+  if (!n.IsDefined()) return out;
+  if (!n.IsSequence() || n.size() == 0)
+    r.Fail("variants", "must be a non-empty list of {name: ..., set: {key: value}}");
+  if (n.size() > kMaxNamedVariants)
+    r.Fail("variants", fmt::format("lists {} variants; at most {}", n.size(), kMaxNamedVariants));
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string where = fmt::format("variants[{}]", i);
+    const YAML::Node v = n[i];
+    if (!v.IsMap()) r.Fail(where, "must be a mapping {name: ..., set: {key: value}}");
+    for (const auto& kv : v) {
+      if (!kv.first.IsScalar() || (kv.first.Scalar() != "name" && kv.first.Scalar() != "set"))
+        r.Fail(where + "." + (kv.first.IsScalar() ? kv.first.Scalar() : "<key>"),
+               "unknown key (name, set)");
+    }
+    if (!v["name"].IsDefined() || !v["name"].IsScalar() || v["name"].Scalar().empty())
+      r.Fail(where + ".name", "is required (a name for reports)");
+    NamedVariant nv;
+    nv.name = v["name"].Scalar();
+    for (char c : nv.name) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.')
+        r.Fail(where + ".name", "'" + nv.name + "': letters, digits, '_', '-' and '.' only");
+    }
+    if (!names.insert(nv.name).second) r.Fail(where + ".name", "'" + nv.name + "' is listed twice");
+    if (v["set"].IsDefined()) nv.set = ReadSet(v["set"], r, where + ".set");
+    out.push_back(std::move(nv));
   }
   return out;
 }
@@ -316,12 +351,12 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const fs::path& file) {
   CheckYamlKeys(root, file);
   if (!root.IsMap())
     throw InputError(file.string() + ": a sweep spec is a mapping (scenarios:, seeds:, ...)");
-  static const std::set<std::string> kKeys = {"scenarios", "seeds", "grid",
-                                              "set",       "gates", "generated"};
+  static const std::set<std::string> kKeys = {"scenarios", "seeds",     "grid",    "set",
+                                              "gates",     "generated", "variants"};
   for (const auto& kv : root) {
     if (!kv.first.IsScalar() || !kKeys.count(kv.first.Scalar())) {
       r.Fail(kv.first.IsScalar() ? kv.first.Scalar() : "<key>",
-             "unknown key (scenarios, seeds, grid, set, gates, generated)");
+             "unknown key (scenarios, seeds, variants, grid, set, gates, generated)");
     }
   }
   SweepSpec spec;
@@ -333,6 +368,7 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const fs::path& file) {
   const YAML::Node seeds = root["seeds"];
   if (!seeds.IsDefined()) r.Fail("seeds", "is required (e.g. seeds: 1-20)");
   spec.seeds = ParseSeedRange(Flow(seeds), file.string() + ": seeds");
+  spec.variants = ReadVariants(root["variants"], r);
   spec.grid = ReadGrid(root["grid"], r);
   spec.set = ReadSet(root["set"], r);
   spec.gates = ReadGates(root["gates"], r);
@@ -340,6 +376,7 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const fs::path& file) {
   std::uint64_t trials = spec.scenarios.size() * spec.seeds.size();
   if (spec.generated)
     trials += spec.generated->seeds.size() * spec.generated->scenarios.size() * spec.seeds.size();
+  if (!spec.variants.empty()) trials *= spec.variants.size();
   for (const auto& axis : spec.grid) {
     trials *= axis.values.size();
     if (trials > kMaxSweepTrials)
@@ -353,6 +390,15 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const fs::path& file) {
 void ValidateSpecScenario(const SweepSpec& spec, const fs::path& sc) {
   const fs::path& file = spec.file;
   std::vector<Override> o = spec.set;
+  for (const auto& v : spec.variants) {
+    std::vector<Override> with = o;
+    with.insert(with.end(), v.set.begin(), v.set.end());
+    try {
+      LoadScenario(sc, with);
+    } catch (const InputError& e) {
+      throw InputError(file.string() + ": variants: " + v.name + ": " + e.what());
+    }
+  }
   for (const auto& axis : spec.grid) {
     for (const auto& v : axis.values) {
       std::vector<Override> with = o;

@@ -6,7 +6,9 @@
 //   scenarios: [../three_rooms/loop.yaml]     # relative to the spec file
 //   seeds: 1-20                               # "a-b", a list [1, 5, 9], or one integer
 //   grid: {slam.min_descriptor_matches: [6, 8, 10]}   # every combination is a variant
-//   set: {camera.width_px: 640}               # applied to every trial (before the grid)
+//   variants:                                 # named variants, each a set (crossed with the grid)
+//     - {name: paper, set: {detector.preset: paper}}
+//   set: {camera.width_px: 640}               # applied to every trial (before the variants)
 //   gates:
 //     pass_rate: {min: 0.9}                   # share of trials meeting their own thresholds
 //     final_position_error_m: {median: {max: 0.05}, p90: {max: 0.10}}
@@ -37,6 +39,13 @@ struct SweepGate {
       const;  // "final_position_error_m.median", "pass_rate", "anees_pose.within_chi2_95"
 };
 
+// One entry of `variants:`: a name for reports and the overrides it applies
+// (after `set:`, before the grid's values).
+struct NamedVariant {
+  std::string name;           // [A-Za-z0-9_.-]+, unique in the spec
+  std::vector<Override> set;  // may be empty (the spec's trials as they are)
+};
+
 struct SweepAxis {
   std::string dotted_key;           // a scenario key, as for --set
   std::vector<std::string> values;  // YAML text of each value, in the spec's order
@@ -60,11 +69,14 @@ struct SweepSpec {
       scenario_names;  // per scenario: its file stem ("loop"), or "apartment_1000/loop"
   std::optional<SweepGenerated> generated;  // apartments to add at planning (AddGeneratedScenarios)
   std::vector<std::uint64_t> seeds;         // in the spec's order, no duplicates
+  std::vector<NamedVariant> variants;       // in the spec's order (empty: none named)
   std::vector<SweepAxis> grid;              // in the spec's order; the last varies fastest
   std::vector<Override> set;                // in the spec's order
   std::vector<SweepGate> gates;             // in the spec's order
 };
 
+// The most named variants a spec may list.
+inline constexpr std::size_t kMaxNamedVariants = 1000;
 // Limits that keep a typo from planning a billion trials.
 inline constexpr std::uint64_t kMaxSweepSeeds = 100000;
 inline constexpr std::uint64_t kMaxSweepTrials = 1000000;

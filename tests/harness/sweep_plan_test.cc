@@ -46,6 +46,36 @@ TEST_F(SweepPlanTest, OrdersVariantsThenScenariosThenSeeds) {
   EXPECT_EQ(ids.size(), p.trials.size()) << "trial ids collide";
 }
 
+TEST_F(SweepPlanTest, NamedVariantsComeInOrderCrossedWithTheGrid) {
+  const SweepPlan named =
+      MakePlan(Spec("scenarios: [a.yaml]\nseeds: [1, 2]\n"
+                    "variants:\n  - {name: real}\n"
+                    "  - {name: known, set: {oracle.known_association: true}}\n"
+                    "set: {camera.height_px: 240}\n"));
+  ASSERT_EQ(named.variants.size(), 2u);
+  EXPECT_EQ(named.variants[0].name, "real");
+  EXPECT_TRUE(named.variants[0].overrides.empty());
+  EXPECT_EQ(named.variants[1].name, "known");
+  ASSERT_EQ(named.trials.size(), 4u);
+  EXPECT_EQ(named.trials[2].variant, 1);
+  const auto& o = named.trials[2].overrides;  // set, the variant's set, the seed
+  ASSERT_EQ(o.size(), 3u);
+  EXPECT_EQ(o[0].dotted_key, "camera.height_px");
+  EXPECT_EQ(o[1].dotted_key + "=" + o[1].value, "oracle.known_association=true");
+  EXPECT_EQ(o[2].dotted_key + "=" + o[2].value, "seed=1");
+  EXPECT_NE(named.trials[0].id, named.trials[2].id);
+
+  const SweepPlan crossed = MakePlan(
+      Spec("scenarios: [a.yaml]\nseeds: 1\nvariants: [{name: a, set: {slam.loop_min_travel_m: 3}}, "
+           "{name: b}]\ngrid: {camera.width_px: [320, 640]}\n"));
+  ASSERT_EQ(crossed.variants.size(), 4u);
+  EXPECT_EQ(crossed.variants[0].name, "a,camera.width_px=320");
+  EXPECT_EQ(crossed.variants[1].name, "a,camera.width_px=640");
+  EXPECT_EQ(crossed.variants[2].name, "b,camera.width_px=320");
+  ASSERT_EQ(crossed.variants[1].overrides.size(), 2u);
+  EXPECT_EQ(crossed.variants[1].overrides[0].dotted_key, "slam.loop_min_travel_m");
+}
+
 TEST_F(SweepPlanTest, IdsAreStableAndFollowTheContent) {
   const SweepPlan a = MakePlan(Spec("scenarios: [a.yaml]\nseeds: 1-2\n"));
   const SweepPlan b = MakePlan(Spec("scenarios: [a.yaml]\nseeds: 1-2\n"));

@@ -78,6 +78,18 @@ TEST(SweepSpec, BadSpecsNameTheKey) {
   ExpectInputError("scenarios: [a.yaml, a.yaml]\nseeds: 1\n", "twice");
   ExpectInputError("scenarios: [a.yaml]\nseeds: 1\ngrid: {x: 3}\n", "grid.x");
   ExpectInputError("scenarios: [a.yaml]\nseeds: 1\nset: {seed: 3}\n", "set.seed");
+  ExpectInputError("scenarios: [a.yaml]\nseeds: 1\nvariants: []\n",
+                   "variants: must be a non-empty");
+  ExpectInputError("scenarios: [a.yaml]\nseeds: 1\nvariants: [{set: {x: 1}}]\n",
+                   "variants[0].name: is required");
+  ExpectInputError("scenarios: [a.yaml]\nseeds: 1\nvariants: [{name: a b}]\n",
+                   "variants[0].name: 'a b': letters, digits");
+  ExpectInputError("scenarios: [a.yaml]\nseeds: 1\nvariants: [{name: a}, {name: a}]\n",
+                   "variants[1].name: 'a' is listed twice");
+  ExpectInputError("scenarios: [a.yaml]\nseeds: 1\nvariants: [{name: a, grid: {x: [1]}}]\n",
+                   "variants[0].grid: unknown key (name, set)");
+  ExpectInputError("scenarios: [a.yaml]\nseeds: 1\nvariants: [{name: a, set: {seed: 2}}]\n",
+                   "variants[0].set.seed");
   ExpectInputError("scenarios: [a.yaml]\nseeds: 1\ngates: {ate_rmse: {mean: {max: 1}}}\n",
                    "gates.ate_rmse");
   ExpectInputError("scenarios: [a.yaml]\nseeds: 1\ngates: {ate_rmse_m: {mode: {max: 1}}}\n",
