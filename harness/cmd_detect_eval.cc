@@ -6,12 +6,12 @@
 //   fine_grained       OpenCV contrib's StaticSaliencyFineGrained map
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/saliency.hpp>
 
 #include <cstdio>
 
 #include "core/pipeline/frame_step.h"
 #include "core/saliency/candidates.h"
+#include "core/saliency/saliency_map.h"
 #include "core/saliency/selection.h"
 #include "harness/commands.h"
 #include "harness/detection_scoring.h"
@@ -28,22 +28,6 @@
 
 namespace salsa::harness {
 namespace {
-
-cv::Mat Normalised01(const cv::Mat& m) {
-  cv::Mat f;
-  m.convertTo(f, CV_32F);
-  double lo, hi;
-  cv::minMaxLoc(f, &lo, &hi);
-  if (hi - lo < 1e-12) return cv::Mat::zeros(m.size(), CV_32F);
-  return (f - lo) / (hi - lo);
-}
-
-cv::Mat OpenCvSaliency(cv::saliency::StaticSaliency& method, const cv::Mat& bgr) {
-  cv::Mat map;
-  if (!method.computeSaliency(bgr, map)) return cv::Mat::zeros(bgr.size(), CV_32F);
-  if (map.size() != bgr.size()) cv::resize(map, map, bgr.size());
-  return Normalised01(map);
-}
 
 saliency::DetectionResult KeepAll(const saliency::DetectionResult& r) {
   saliency::DetectionResult all = r;
@@ -85,8 +69,6 @@ int RunDetectEval(const CommonArgs& args) {
 
   const char* names[] = {"salsa", "all_candidates", "spectral_residual", "fine_grained"};
   std::vector<DetectionAccumulator> acc(4);
-  auto spectral = cv::saliency::StaticSaliencySpectralResidual::create();
-  auto fine = cv::saliency::StaticSaliencyFineGrained::create();
   const pipeline::FrameStep step(sc.detector, RigFor(world), sc.stereo);
   Progress progress("detect-eval: frame", loop.total_camera_frames());
   int frames = 0;
@@ -108,11 +90,17 @@ int RunDetectEval(const CommonArgs& args) {
     ScoreDetection(acc[1], KeepAll(ours), frame);
     ScoreDetection(
         acc[2],
-        saliency::SelectCandidates(cands, OpenCvSaliency(*spectral, frame.left_bgr), sc.detector),
+        saliency::SelectCandidates(cands,
+                                   saliency::OpenCvSaliencyMap(
+                                       frame.left_bgr, saliency::SaliencySource::kSpectralResidual),
+                                   sc.detector),
         frame);
     ScoreDetection(
         acc[3],
-        saliency::SelectCandidates(cands, OpenCvSaliency(*fine, frame.left_bgr), sc.detector),
+        saliency::SelectCandidates(
+            cands,
+            saliency::OpenCvSaliencyMap(frame.left_bgr, saliency::SaliencySource::kFineGrained),
+            sc.detector),
         frame);
     ++frames;
     progress.Update(frames);

@@ -114,6 +114,13 @@ void BindDetector(YamlSection& s, saliency::DetectorOptions* o) {
       s, "entropy_mode", &o->entropy_mode,
       {{"weighted", saliency::EntropyMode::kWeighted},
        {"normalised_shannon", saliency::EntropyMode::kNormalisedShannon}});
+  EnumField<saliency::SaliencySource>(
+      s, "saliency_source", &o->saliency_source,
+      {{"paper", saliency::SaliencySource::kPaper},
+       {"uniformity", saliency::SaliencySource::kUniformity},
+       {"entropy", saliency::SaliencySource::kEntropy},
+       {"spectral_residual", saliency::SaliencySource::kSpectralResidual},
+       {"fine_grained", saliency::SaliencySource::kFineGrained}});
   s.Field("ring_px", &o->ring_px);
   s.Field("min_contrast_ratio", &o->min_contrast_ratio);
   s.Field("min_saliency", &o->min_saliency);

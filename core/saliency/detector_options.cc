@@ -45,6 +45,10 @@ std::optional<std::string> DetectorOptions::Validate() const {
     return WithValue("candidate_form must be a CandidateForm", static_cast<int>(o.candidate_form));
   if (o.entropy_mode != EntropyMode::kWeighted && o.entropy_mode != EntropyMode::kNormalisedShannon)
     return WithValue("entropy_mode must be an EntropyMode", static_cast<int>(o.entropy_mode));
+  if (static_cast<int>(o.saliency_source) < static_cast<int>(SaliencySource::kPaper) ||
+      static_cast<int>(o.saliency_source) > static_cast<int>(SaliencySource::kFineGrained))
+    return WithValue("saliency_source must be a SaliencySource",
+                     static_cast<int>(o.saliency_source));
   return std::nullopt;
 }
 

@@ -17,6 +17,17 @@ enum class EntropyMode {
                        // q_j ln q_j
 };
 
+// The map the candidates are selected on (§4.1). kPaper is the paper's
+// S = U ⊙ E; the others are ablations: one of the paper's two maps alone, or
+// an OpenCV saliency method in place of both (opencv_contrib's saliency).
+enum class SaliencySource {
+  kPaper,             // U_combined ⊙ E_combined, divided by its maximum
+  kUniformity,        // U_combined alone, divided by its maximum
+  kEntropy,           // E_combined alone, divided by its maximum
+  kSpectralResidual,  // cv::saliency::StaticSaliencySpectralResidual, scaled to [0, 1]
+  kFineGrained,       // cv::saliency::StaticSaliencyFineGrained, scaled to [0, 1]
+};
+
 // Which Canny outlines are contour candidates (§2.1).
 enum class ContourLevels {
   kOuter,  // outer contours only (RETR_EXTERNAL; the paper's reading)
@@ -85,6 +96,9 @@ struct DetectorOptions {
   EntropyMode entropy_mode = EntropyMode::kWeighted;  // form of E_i
   bool scale_large_region_entropy = true;  // a choice beyond the paper: a region larger than
                                            // π(3σ_e)² px is painted with E_i × that / its area
+
+  // An ablation switch: the map the selection below reads (§4.1).
+  SaliencySource saliency_source = SaliencySource::kPaper;
 
   // --- Selection (§4.2). ---
   int ring_px = 10;  // px; the surround is dilate(R, ring_px) \ R (elliptic kernel)

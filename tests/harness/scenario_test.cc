@@ -318,5 +318,17 @@ TEST(Scenario, MissingFileIsNamed) {
   }
 }
 
+TEST(Scenario, TheSaliencySourceIsAnAblationSwitchSpelledInSnakeCase) {
+  const Scenario s =
+      ParseScenario(kMinimal, "dir/s.yaml", {{"detector.saliency_source", "entropy"}});
+  EXPECT_EQ(s.detector.saliency_source, saliency::SaliencySource::kEntropy);
+  EXPECT_EQ(ParseScenario(kMinimal, "dir/s.yaml").detector.saliency_source,
+            saliency::SaliencySource::kPaper);
+  EXPECT_NE(ErrorOf(kMinimal, {{"detector.saliency_source", "itti"}})
+                .find("detector.saliency_source: must be one of paper, uniformity, entropy, "
+                      "spectral_residual, fine_grained, got 'itti'"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace salsa::harness
