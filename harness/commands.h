@@ -55,6 +55,16 @@ int RunSweepMerge(const std::filesystem::path& dir);
 // form, so it runs every trial (or --index/--shard) whatever engine variables are set.
 int RunSweepAll(const SweepRunArgs& args, const std::filesystem::path& out_dir);
 
+struct AblateArgs {
+  std::filesystem::path scenario;
+  std::string seeds = "1-5";  // --seeds, as a sweep spec's seeds:
+  std::filesystem::path out_dir;
+  int jobs = 1;                     // -j J
+  std::vector<Override> overrides;  // --set, for every rung
+};
+// `salsa ablate` (ablation.h): the ladder as a sweep into out_dir, then its table.
+int RunAblate(const AblateArgs& args);
+
 struct SweepCompareArgs {
   std::filesystem::path base, candidate, out_dir;
   std::vector<std::string> metrics;

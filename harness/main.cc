@@ -58,7 +58,7 @@ int UsageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** a
   for (const CLI::App* sub : app.get_subcommands()) command = sub->get_name();
   if (command.empty() && argc > 1 && argv[1][0] != '-') {
     what = std::string("unknown command '") + argv[1] +
-           "' (commands: run, record, render, detect, detect-eval, sweep, generate)";
+           "' (commands: run, record, render, detect, detect-eval, sweep, ablate, generate)";
   }
   const std::string help = command.empty() ? "salsa --help" : "salsa " + command + " --help";
   std::fprintf(stderr, "salsa: %s; see '%s'\n", what.c_str(), help.c_str());
@@ -244,6 +244,28 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE");
   generate->footer(h::GenerateOptionsHelp());
 
+  h::AblateArgs ablate_args;
+  std::vector<std::string> ablate_sets;
+  CLI::App* ablate = app.add_subcommand("ablate",
+                                        "the ablation ladder of a scenario (filter oracles, "
+                                        "detector variants) over seeds: one table");
+  ablate->add_option("SCENARIO", ablate_args.scenario, "scenario file (YAML)")->required();
+  ablate->add_option("--seeds", ablate_args.seeds,
+                     "noise seeds: a-b, [1, 5, 9] or one (default 1-5)");
+  ablate
+      ->add_option("--out", ablate_args.out_dir, "output folder (default runs/<scenario>-ablation)")
+      ->check(kNonEmptyOut);
+  ablate->add_option("-j,--jobs", ablate_args.jobs, "trial processes at once (default 1)");
+  ablate
+      ->add_option("--set", ablate_sets,
+                   "override a scenario key for every rung, repeatable: --set camera.width_px=320")
+      ->type_name("KEY=VALUE");
+  ablate->footer(
+      "Rungs: real, known_association, perfect_odometry, both_oracles, paper_detector,\n"
+      "all_candidates, uniformity_only, entropy_only, spectral_residual, fine_grained.\n"
+      "Writes ablation.md, ablation.json, ablation.png and the sweep's files (summary.json, ...).\n"
+      "Exit codes: 0 every trial completed, 1 a trial failed (its thresholds do not count).");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -287,6 +309,10 @@ int main(int argc, char** argv) {
         throw h::InputError("sweep: give a spec or a sweep folder (see salsa sweep --help)");
       sweep_all.keep_all = sweep_keep == "all";
       return h::RunSweepAll(sweep_all, sweep_all_out);
+    }
+    if (*ablate) {
+      ablate_args.overrides = ParseSets(ablate_sets);
+      return h::RunAblate(ablate_args);
     }
     if (*generate) {
       gen_args.sets = ParseSets(gen_sets);
