@@ -1,6 +1,7 @@
 #include "harness/sweep_spec.h"
 
 #include <cctype>
+#include <unordered_set>
 
 #include "harness/apartment_folder.h"
 
@@ -303,8 +304,9 @@ std::vector<std::uint64_t> ParseSeedRange(const std::string& text, const std::st
     throw InputError(where + ": '" + text + "' is not a seed list (" + e.msg + ")");
   }
   std::vector<std::uint64_t> out;
+  std::unordered_set<std::uint64_t> seen;  // a linear search made 1-100000 quadratic (fuzzing)
   auto add = [&](std::uint64_t s) {
-    if (std::find(out.begin(), out.end(), s) != out.end()) {
+    if (!seen.insert(s).second) {
       throw InputError(fmt::format("{}: seed {} is listed twice", where, s));
     }
     out.push_back(s);

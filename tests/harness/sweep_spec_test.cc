@@ -32,6 +32,16 @@ void ExpectInputError(const std::string& yaml, const std::string& needle) {
   }
 }
 
+// Found by fuzz_sweep_spec (tests/fuzz/corpus/sweep_spec/seeds_100000.yaml): the
+// duplicate check was a linear search, so the largest range took minutes.
+TEST(SweepSpec, TheLargestSeedRangeIsReadWhole) {
+  const auto seeds = ParseSeedRange("1-100000", "s");
+  ASSERT_EQ(seeds.size(), 100000u);
+  EXPECT_EQ(seeds.back(), 100000u);
+  EXPECT_THROW(ParseSeedRange("1-100001", "s"), InputError);
+  EXPECT_THROW(ParseSeedRange("[1-100000, 5]", "s"), InputError);  // 5 twice
+}
+
 TEST(SweepSpec, SeedRangesListsAndSingleSeeds) {
   EXPECT_EQ(ParseSeedRange("1-4", "s"), (std::vector<std::uint64_t>{1, 2, 3, 4}));
   EXPECT_EQ(ParseSeedRange("7", "s"), (std::vector<std::uint64_t>{7}));
