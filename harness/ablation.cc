@@ -160,27 +160,19 @@ cv::Mat DrawAblationFigure(const SweepPlan& plan, const std::vector<TrialResult>
   std::vector<std::string> names;
   for (const auto& v : plan.variants) names.push_back(v.name);
   std::vector<cv::Mat> panels;
+  bool any = false;
   for (const auto& m : AblationMetrics()) {
     BoxPlotInput in;
     in.title = m;
     in.y_label = m;
     in.names = names;
-    in.values.assign(names.size(), {});
-    for (const auto& r : results) {
-      if (!r.has_report || !r.trial || r.trial->variant < 0 ||
-          r.trial->variant >= static_cast<int>(names.size()))
-        continue;
-      const auto it = r.metrics.find(m);
-      if (it != r.metrics.end() && std::isfinite(it->second))
-        in.values[r.trial->variant].push_back(it->second);
-    }
+    in.values = TrialValuesByVariant(plan, results, m);
     in.size_px = {900, 560};
     cv::Mat p = DrawBoxPlot(in);
+    any = any || !p.empty();
     if (p.empty()) p = cv::Mat(in.size_px, CV_8UC3, cv::Scalar::all(255));
     panels.push_back(p);
   }
-  bool any = false;
-  for (const auto& p : panels) any = any || cv::countNonZero(p.reshape(1) != 255) > 0;
   if (!any) return {};
   const int cols = 3, rows = static_cast<int>((panels.size() + cols - 1) / cols);
   cv::Mat out(rows * 560, cols * 900, CV_8UC3, cv::Scalar::all(255));

@@ -638,6 +638,20 @@ std::optional<std::vector<double>> SingleNumericGridAxis(const SweepPlan& plan, 
   return values;
 }
 
+std::vector<std::vector<double>> TrialValuesByVariant(const SweepPlan& plan,
+                                                      const std::vector<TrialResult>& results,
+                                                      const std::string& metric) {
+  std::vector<std::vector<double>> values(plan.variants.size());
+  for (const auto& r : results) {
+    if (!r.has_report || !r.trial || r.trial->variant < 0 ||
+        r.trial->variant >= static_cast<int>(values.size()))
+      continue;
+    const auto it = r.metrics.find(metric);
+    if (it != r.metrics.end() && Finite(it->second)) values[r.trial->variant].push_back(it->second);
+  }
+  return values;
+}
+
 std::vector<std::string> WriteSweepFigures(const OutputDir& out, const SweepPlan& plan,
                                            const std::vector<TrialResult>& results,
                                            const std::vector<VariantSummary>& variants) {
@@ -656,15 +670,7 @@ std::vector<std::string> WriteSweepFigures(const OutputDir& out, const SweepPlan
     BoxPlotInput in;
     in.y_label = m;
     in.names = names;
-    in.values.assign(names.size(), {});
-    for (const auto& r : results) {
-      if (!r.has_report || !r.trial || r.trial->variant < 0 ||
-          r.trial->variant >= static_cast<int>(names.size()))
-        continue;
-      const auto it = r.metrics.find(m);
-      if (it != r.metrics.end() && Finite(it->second))
-        in.values[r.trial->variant].push_back(it->second);
-    }
+    in.values = TrialValuesByVariant(plan, results, m);
     for (const auto& g : plan.gates) {
       if (g.metric != m) continue;
       if (g.min) in.bounds.push_back({*g.min, BoundText(g.statistic, ">=", *g.min)});

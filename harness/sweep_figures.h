@@ -82,6 +82,12 @@ struct BoxPlotInput {
 // An empty Mat when no box has a finite value.
 cv::Mat DrawBoxPlot(const BoxPlotInput& in, PlotArea* area = nullptr);
 
+// A box plot's values: per plan variant, the finite values of `metric` in the
+// reports of its trials.
+std::vector<std::vector<double>> TrialValuesByVariant(const SweepPlan& plan,
+                                                      const std::vector<TrialResult>& results,
+                                                      const std::string& metric);
+
 struct AneesFigureInput {
   std::string title;
   std::vector<double> anees;  // per tick; non-finite values break the line
