@@ -125,9 +125,9 @@ mjModel* LoadWithRobot(const std::filesystem::path& scene, const WorldOptions& o
 }  // namespace
 
 World::Impl::~Impl() {
-  if (context_made || scene_made) {
+  if ((context_made || scene_made) && egl) {
     try {
-      egl.MakeCurrent();
+      egl->MakeCurrent();
     } catch (...) {
     }
   }
@@ -153,7 +153,8 @@ World World::Load(const std::filesystem::path& scene_xml, const WorldOptions& op
   // The model first, so bad input fails before EGL is touched.
   std::unique_ptr<mjModel, void (*)(mjModel*)> model(LoadWithRobot(scene, options, &warnings),
                                                      mj_deleteModel);
-  auto impl = std::make_unique<Impl>();  // creates the EGL context (may throw EnvironmentError)
+  auto impl = std::make_unique<Impl>();
+  if (options.render) impl->egl.emplace();  // the EGL context (may throw EnvironmentError)
   mjModel* m = impl->m = model.release();
   impl->warnings = std::move(warnings);
   impl->options = options;
@@ -196,18 +197,18 @@ World World::Load(const std::filesystem::path& scene_xml, const WorldOptions& op
   impl->opt.flags[mjVIS_RANGEFINDER] = 0;
   mjv_defaultScene(&impl->scn);
   mjr_defaultContext(&impl->con);
-  try {
-    ScopedMujocoErrorHandler guard;
-    mjv_makeScene(m, &impl->scn, std::max(1000, 2 * m->ngeom + 100));
-    impl->scene_made = true;
-    mjr_makeContext(m, &impl->con, mjFONTSCALE_100);
-    impl->context_made = true;
-    mjr_setBuffer(mjFB_OFFSCREEN, &impl->con);
-  } catch (const MujocoFatal& e) {
-    throw EnvironmentError(std::string("MuJoCo rendering context: ") + e.what());
-  }
-  if (impl->con.offWidth != options.camera.width_px ||
-      impl->con.offHeight != options.camera.height_px) {
+  if (options.render) try {
+      ScopedMujocoErrorHandler guard;
+      mjv_makeScene(m, &impl->scn, std::max(1000, 2 * m->ngeom + 100));
+      impl->scene_made = true;
+      mjr_makeContext(m, &impl->con, mjFONTSCALE_100);
+      impl->context_made = true;
+      mjr_setBuffer(mjFB_OFFSCREEN, &impl->con);
+    } catch (const MujocoFatal& e) {
+      throw EnvironmentError(std::string("MuJoCo rendering context: ") + e.what());
+    }
+  if (options.render && (impl->con.offWidth != options.camera.width_px ||
+                         impl->con.offHeight != options.camera.height_px)) {
     throw EnvironmentError("off-screen buffer is " + std::to_string(impl->con.offWidth) + "x" +
                            std::to_string(impl->con.offHeight) + ", wanted " +
                            std::to_string(options.camera.width_px) + "x" +
@@ -315,7 +316,8 @@ const WorldOptions& World::options() const {
   return impl_->options;
 }
 const RendererInfo& World::renderer() const {
-  return impl_->egl.info();
+  static const RendererInfo kNone{"none", "", "", "", "", "", ""};
+  return impl_->egl ? impl_->egl->info() : kNone;
 }
 const std::vector<std::string>& World::warnings() const {
   return impl_->warnings;

@@ -21,9 +21,18 @@
 
 namespace salsa::sim {
 
+// The range noise of World::CastLaser: one draw of N(0, sigma_m) per beam, in
+// beam order, for every beam; ranges_m = max(0, truth + draw) where the beam
+// has a return, NaN where not. ranges_m and truth_ranges_m must be one size.
+void AddRangeNoise(LaserScan* scan, double sigma_m, GaussianStream& noise);
+
 struct WorldOptions {
   StereoCameraOptions camera;  // the stereo camera on the robot
   LaserOptions laser;          // the laser on the robot
+  // False: no EGL context and no GL resources (the laser, the geometry and the
+  // truth work; RenderStereo throws std::logic_error). A front-end cache hit
+  // needs no images.
+  bool render = true;
 
   // nullopt when valid, else the first broken field ("camera.width_px ...").
   std::optional<std::string> Validate() const;
@@ -90,12 +99,14 @@ class World {
   void MoveFeature(const std::string& body_name, double dx_m, double dy_m);
 
   // Renders left RGB + depth + segmentation and right RGB at the current pose.
+  // std::logic_error when loaded without rendering (WorldOptions::render).
   StereoFrame RenderStereo();
 
   // One scan at the current pose; range noise drawn from `noise` (exactly one
   // sample per beam, hit or not, so the stream advances the same either way).
   LaserScan CastLaser(GaussianStream& noise) const;
-  // The exact ranges only (no noise drawn): ranges_m == truth_ranges_m.
+  // The exact ranges only (no noise drawn): ranges_m == truth_ranges_m; then
+  // AddRangeNoise gives what CastLaser would have.
   LaserScan CastLaserNoiseFree() const;
 
   // Every body named feature_<name>, in body-id order; object_ids index this.
@@ -131,6 +142,7 @@ class World {
   // robot: StereoMountOf(options().camera), the mount the MJCF was written from.
   StereoMount camera_mount() const;
   const WorldOptions& options() const;
+  // The EGL and GL strings; egl_platform "none" when loaded without rendering.
   const RendererInfo& renderer() const;
   // Non-fatal problems found while loading, e.g. "scene has no feature_ body".
   const std::vector<std::string>& warnings() const;

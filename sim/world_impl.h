@@ -4,6 +4,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,7 @@ struct LocalBox {
 
 struct World::Impl {
   // Declared first so it is destroyed last: GL resources need the context.
-  EglContext egl;
+  std::optional<EglContext> egl;  // none: loaded without rendering
   mjModel* m = nullptr;
   mjData* d = nullptr;
   mjvScene scn;

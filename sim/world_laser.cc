@@ -27,20 +27,27 @@ LaserScan Cast(const World::Impl& w, GaussianStream* noise) {
     int geom = -1;
     // All geom groups, static geoms included, the robot's body excluded.
     const double r = mj_ray(w.m, w.d, origin, dir, nullptr, 1, w.robot_body, &geom);
-    const double sample = noise ? noise->Normal(0.0, o.range_noise_m) : 0.0;
     if (r < 0.0 || r > o.max_range_m || geom < 0) {
       scan.truth_ranges_m[i] = scan.ranges_m[i] = kNaN;
       scan.hit_geom_ids[i] = -1;
       continue;
     }
-    scan.truth_ranges_m[i] = r;
-    scan.ranges_m[i] = std::max(0.0, r + sample);
+    scan.truth_ranges_m[i] = scan.ranges_m[i] = r;
     scan.hit_geom_ids[i] = geom;
   }
+  if (noise) AddRangeNoise(&scan, o.range_noise_m, *noise);
   return scan;
 }
 
 }  // namespace
+
+void AddRangeNoise(LaserScan* scan, double sigma_m, GaussianStream& noise) {
+  for (std::size_t i = 0; i < scan->truth_ranges_m.size(); ++i) {
+    const double sample = noise.Normal(0.0, sigma_m);
+    const double r = scan->truth_ranges_m[i];
+    scan->ranges_m[i] = std::isnan(r) ? r : std::max(0.0, r + sample);
+  }
+}
 
 LaserScan World::CastLaser(GaussianStream& noise) const {
   return Cast(*impl_, &noise);

@@ -1,6 +1,7 @@
 // World: stereo rendering, depth, segmentation and per-frame ground truth.
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "sim/world.h"
 #include "sim/world_impl.h"
@@ -57,7 +58,8 @@ void World::Impl::Render(int cam_id, bool segment) {
 
 StereoFrame World::RenderStereo() {
   Impl& w = *impl_;
-  w.egl.MakeCurrent();
+  if (!w.egl) throw std::logic_error("World::RenderStereo: the world was loaded without rendering");
+  w.egl->MakeCurrent();
   const int W = w.options.camera.width_px, H = w.options.camera.height_px;
   const mjrRect viewport{0, 0, W, H};
   const std::size_t n = static_cast<std::size_t>(W) * H;
