@@ -49,6 +49,7 @@ int RunAblate(const AblateArgs& args) {
   SweepRunArgs run;
   run.dir = spec_file;
   run.jobs = args.jobs;
+  run.frontend_cache = args.frontend_cache;
   RunSweepAll(run, dir);
   ThrowIfInterrupted();
 

@@ -5,9 +5,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <opencv2/core/utility.hpp>
+#include <optional>
 
 #include "harness/commands.h"
 #include "harness/errors.h"
+#include "harness/frontend_cache.h"
+#include "harness/frontend_cache_key.h"
 #include "harness/interrupt.h"
 #include "harness/io/junit_writer.h"
 #include "harness/io/report_json.h"
@@ -21,9 +24,50 @@
 #include "harness/run_outputs.h"
 #include "harness/run_pipeline.h"
 #include "harness/run_report.h"
+#include "harness/sensor_loop.h"
 #include "harness/world_loader.h"
 
 namespace salsa::harness {
+namespace {
+
+// `run --frontend-cache DIR`: the entry for the scenario, loaded when there is
+// one (a damaged one is rebuilt, with a warning). Returns what report.json's
+// provenance.frontend_cache says: the folder, the entry, and whether the run
+// used it (hit), built it (built) or could not use it (off, and why).
+nlohmann::ordered_json OpenFrontEndCache(const Scenario& sc, const std::filesystem::path& dir,
+                                         std::optional<FrontEndCache>* cache) {
+  if (dir.empty()) return nullptr;
+  nlohmann::ordered_json j = {{"dir", std::filesystem::absolute(dir).string()}};
+  if (const auto why = FrontEndCacheUnsupported(sc)) {
+    std::printf("front-end cache: off (%s)\n", why->c_str());
+    j["status"] = "off";
+    j["reason"] = *why;
+    return j;
+  }
+  FrontEndKey key = [&] {
+    try {
+      return FrontEndKeyFor(sc);
+    } catch (const std::runtime_error& e) {
+      throw InputError(e.what());
+    }
+  }();
+  cache->emplace(dir, std::move(key));
+  SensorLoop loop(sc);  // the frames and scans the run takes
+  std::size_t scans = 0;
+  for (Tick t; loop.Next(&t);) scans += t.laser ? 1 : 0;
+  std::string problem;
+  const bool hit = (*cache)->Load(loop.total_camera_frames(), scans, &problem);
+  if (!problem.empty()) {
+    std::fprintf(stderr, "salsa: warning: front-end cache entry %s was damaged (%s): built again\n",
+                 (*cache)->entry_path().c_str(), problem.c_str());
+  }
+  std::printf("front-end cache: %s %s\n", hit ? "hit" : "building", (*cache)->entry_path().c_str());
+  j["entry"] = (*cache)->key().hash;
+  j["status"] = hit ? "hit" : "built";
+  return j;
+}
+
+}  // namespace
 
 int RunScenario(const CommonArgs& args) {
   const Scenario sc = LoadScenario(args.scenario, args.overrides);
@@ -41,10 +85,12 @@ int RunScenario(const CommonArgs& args) {
   for (const auto& name : owned.names) {
     for (const auto& input : owned.inputs) RefuseOverwritingInput(out_dir, name, input);
   }
+  std::optional<FrontEndCache> cache;
+  const nlohmann::ordered_json cache_json = OpenFrontEndCache(sc, args.frontend_cache, &cache);
   // No EGL display: the previous run's report must not stand for this one.
   sim::World world = [&] {
     try {
-      return LoadScoredWorld(sc);
+      return LoadScoredWorld(sc, /*render=*/!(cache && cache->hit()));
     } catch (const EnvironmentError&) {
       RemovePreviousOutputs(out_dir, owned.names, owned.inputs);
       throw;
@@ -52,29 +98,47 @@ int RunScenario(const CommonArgs& args) {
   }();
   const OutputDir out(out_dir, owned);
 
+  // The detection panels go to the run's folder; with `--outputs report`
+  // nowhere, but a cache entry being built keeps them all the same.
+  const bool all = !args.report_only;
+  const std::filesystem::path panel_dir =
+      all ? out.path() / "detection"
+          : (cache && !cache->hit() ? cache->staging_panels_path() : std::filesystem::path());
   slam::EkfSlam ekf(sc.slam, ToCore(sc.robot.start));
   const RunData data = RunPipeline(sc, world, ekf,
                                    {.detection_panels = 3,
-                                    .panel_dir = out.path() / "detection",
+                                    .panel_dir = panel_dir,
                                     .threads = args.threads,
-                                    .before_panel_file = [&out](const std::filesystem::path& p) {
-                                      ThrowIfInterrupted();
-                                      out.Claim(p);
-                                    }});
+                                    .before_panel_file =
+                                        [&out, all](const std::filesystem::path& p) {
+                                          ThrowIfInterrupted();
+                                          if (all) out.Claim(p);
+                                        },
+                                    .frontend_cache = cache ? &*cache : nullptr});
   ThrowIfInterrupted();
   const RunScores scores = ScoreRun(world, ekf, data);
-  const Report report = BuildReport(sc, data, scores, world.renderer());
+  Report report = BuildReport(sc, data, scores, world.renderer());
+  if (!cache_json.is_null()) report.provenance["frontend_cache"] = cache_json;
+  // A hit's images were rendered by the run that built the entry.
+  if (cache && cache->hit())
+    report.provenance["renderer"] = nlohmann::ordered_json::parse(cache->renderer_json());
 
   // report.json (and index.html, read from it) last: a folder with a
   // report.json holds the whole run. A signal after that is too late to stop it.
-  WriteRunOutputs(out, sc, world, data, scores);
+  if (all) {
+    WriteRunOutputs(out, sc, world, data, scores);
+  } else {
+    WriteNeesCsv(out, data);
+  }
   ThrowIfInterrupted();
   out.WriteText("junit.xml",
                 FormatJunitXml(sc.name, report.metrics, sc.thresholds, report.failures));
   ThrowIfInterrupted();
   out.WriteJson("report.json", RunReportJson(report));
-  out.Claim(out.path() / "index.html");
-  WriteRunIndexHtml(out.path(), sc.thresholds);
+  if (all) {
+    out.Claim(out.path() / "index.html");
+    WriteRunIndexHtml(out.path(), sc.thresholds);
+  }
 
   std::printf(
       "%s", FormatSummaryTable(ThresholdValues(report), sc.thresholds, KnownMetricNames()).c_str());

@@ -48,6 +48,7 @@ int Run(const fs::path& dir, const SweepPlan& plan, const SweepRunArgs& args, bo
   options.jobs = args.jobs;
   options.keep_all = args.keep_all;
   options.trial_threads = args.trial_threads;
+  options.frontend_cache = args.frontend_cache;
   std::printf("sweep run: %zu of %zu trials selected (%s), -j %d, %d thread(s) per trial\n",
               sel.indices.size(), plan.trials.size(), sel.source.c_str(), args.jobs,
               TrialThreads(options));

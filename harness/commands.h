@@ -13,10 +13,12 @@
 namespace salsa::harness {
 
 struct CommonArgs {
-  std::filesystem::path scenario;   // the scenario file
-  std::filesystem::path out_dir;    // where outputs go (created; reused if it exists)
-  std::vector<Override> overrides;  // --set key=value, in order
-  int threads = 2;                  // run --threads: 1 simulates and processes on one thread
+  std::filesystem::path scenario;        // the scenario file
+  std::filesystem::path out_dir;         // where outputs go (created; reused if it exists)
+  std::vector<Override> overrides;       // --set key=value, in order
+  int threads = 2;                       // run --threads: 1 simulates and processes on one thread
+  std::filesystem::path frontend_cache;  // run --frontend-cache DIR (empty: none)
+  bool report_only = false;  // run --outputs report: report.json, junit.xml, nees_pose.csv only
 };
 
 struct RenderArgs {
@@ -47,6 +49,7 @@ struct SweepRunArgs {
   int jobs = 1;                      // -j J
   int trial_threads = 0;             // --trial-threads T (0: 1 with -j > 1, else 2)
   bool keep_all = false;             // --keep all
+  std::filesystem::path frontend_cache;  // --frontend-cache DIR, passed to every trial
 };
 int RunSweepPlan(const std::filesystem::path& spec, const std::filesystem::path& out_dir);
 int RunSweepRun(const SweepRunArgs& args);
@@ -59,8 +62,9 @@ struct AblateArgs {
   std::filesystem::path scenario;
   std::string seeds = "1-5";  // --seeds, as a sweep spec's seeds:
   std::filesystem::path out_dir;
-  int jobs = 1;                     // -j J
-  std::vector<Override> overrides;  // --set, for every rung
+  int jobs = 1;                          // -j J
+  std::vector<Override> overrides;       // --set, for every rung
+  std::filesystem::path frontend_cache;  // --frontend-cache DIR, for every trial
 };
 // `salsa ablate` (ablation.h): the ladder as a sweep into out_dir, then its table.
 int RunAblate(const AblateArgs& args);

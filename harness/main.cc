@@ -126,6 +126,17 @@ int main(int argc, char** argv) {
          "--threads", run_args.threads,
          "2 (default): the simulation renders ahead on its own thread; 1: one thread, same results")
       ->check(CLI::Range(1, 2));
+  run->add_option("--frontend-cache", run_args.frontend_cache,
+                  "reuse the front end's per-frame output kept in DIR for this scenario's images "
+                  "and\ndetector and stereo options (a hit renders and detects nothing), or "
+                  "build it there")
+      ->type_name("DIR")
+      ->check(kNonEmptyOut);
+  std::string run_outputs = "all";
+  run->add_option("--outputs", run_outputs,
+                  "all (default): every output; report: report.json, junit.xml and nees_pose.csv "
+                  "only\n(a sweep's trials keep no more unless --keep all)")
+      ->check(CLI::IsMember({"all", "report"}));
   run->footer(MetricList());
 
   CLI::App* record = app.add_subcommand(
@@ -170,6 +181,13 @@ int main(int argc, char** argv) {
          "--trial-threads", a->trial_threads,
          "threads per trial, 1 or 2 (default: 1 with -j above 1, else 2); results do not change")
         ->check(CLI::Range(1, 2));
+    c->add_option(
+         "--frontend-cache", a->frontend_cache,
+         "each trial reuses (or builds) the front-end cache entries in DIR: trials that "
+         "differ\nonly in noise seeds, odometry, laser noise, slam, grid or oracle keys share "
+         "one")
+        ->type_name("DIR")
+        ->check(kNonEmptyOut);
     c->add_option("--keep", *keep,
                   "report (default: report.json, nees_pose.csv, log.txt) or all (every output)")
         ->check(CLI::IsMember({"report", "all"}));
@@ -257,6 +275,12 @@ int main(int argc, char** argv) {
       ->check(kNonEmptyOut);
   ablate->add_option("-j,--jobs", ablate_args.jobs, "trial processes at once (default 1)");
   ablate
+      ->add_option("--frontend-cache", ablate_args.frontend_cache,
+                   "every trial reuses (or builds) front-end cache entries in DIR: the filter "
+                   "rungs share\ntheir images and features over every seed")
+      ->type_name("DIR")
+      ->check(kNonEmptyOut);
+  ablate
       ->add_option("--set", ablate_sets,
                    "override a scenario key for every rung, repeatable: --set camera.width_px=320")
       ->type_name("KEY=VALUE");
@@ -283,6 +307,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) {
       run_args.overrides = ParseSets(run_sets);
+      run_args.report_only = run_outputs == "report";
       return h::RunScenario(run_args);
     }
     if (*record) {

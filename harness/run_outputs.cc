@@ -106,6 +106,15 @@ const std::vector<std::string>& RunOutputNames() {
   return names;
 }
 
+void WriteNeesCsv(const OutputDir& out, const RunData& data) {
+  std::vector<NeesRow> nees;
+  for (std::size_t i = 0; i < data.truth.size(); ++i) {
+    nees.push_back(
+        {data.t_s[i], slam::PoseNees(data.estimate[i], data.estimate_cov[i], data.truth[i])});
+  }
+  out.WriteText("nees_pose.csv", FormatNeesCsv(nees));
+}
+
 void WriteRunOutputs(const OutputDir& out, const Scenario& sc, const sim::World& world,
                      const RunData& data, const RunScores& s) {
   ThrowIfInterrupted();
@@ -132,12 +141,7 @@ void WriteRunOutputs(const OutputDir& out, const Scenario& sc, const sim::World&
                     l.truth_object, err});
   }
   out.WriteText("landmarks.csv", FormatLandmarksCsv(rows));
-  std::vector<NeesRow> nees;
-  for (std::size_t i = 0; i < data.truth.size(); ++i) {
-    nees.push_back(
-        {data.t_s[i], slam::PoseNees(data.estimate[i], data.estimate_cov[i], data.truth[i])});
-  }
-  out.WriteText("nees_pose.csv", FormatNeesCsv(nees));
+  WriteNeesCsv(out, data);
   WriteLoopClosures(out, data);
   ThrowIfInterrupted();
   WriteRunFigures(out, sc, world, data, s);

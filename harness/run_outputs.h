@@ -17,6 +17,9 @@ namespace salsa::harness {
 void WriteRunOutputs(const OutputDir& out, const Scenario& scenario, const sim::World& world,
                      const RunData& data, const RunScores& scores);
 
+// nees_pose.csv alone (`run --outputs report`; WriteRunOutputs writes it too).
+void WriteNeesCsv(const OutputDir& out, const RunData& data);
+
 // The names a run writes at the top of its folder (loop_closures/ and
 // detection/ hold the rest), report.json, junit.xml and index.html included:
 // checked against the scenario and scene files before the run, removed with

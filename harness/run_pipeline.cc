@@ -12,11 +12,14 @@
 #include "core/pipeline/frame_step.h"
 #include "harness/bounded_queue.h"
 #include "harness/detection_scoring.h"
+#include "harness/errors.h"
 #include "harness/fault_injector.h"
+#include "harness/frontend_cache.h"
 #include "harness/interrupt.h"
 #include "harness/io/detect_outputs.h"
 #include "harness/pose_convert.h"
 #include "harness/progress.h"
+#include "harness/provenance.h"
 #include "harness/sensor_loop.h"
 #include "harness/stereo_rig_for.h"
 
@@ -46,7 +49,7 @@ std::vector<int> PanelFrames(int total_frames, int panels) {
 // What the simulation thread hands to the processing thread for one tick.
 struct TickEvent {
   Tick tick;
-  std::optional<sim::StereoFrame> frame;  // on camera ticks
+  std::optional<sim::StereoFrame> frame;  // on camera ticks (not rendered on a cache hit)
   std::optional<sim::LaserScan> scan;     // on laser ticks
   // The feature objects where they now are, on a tick a fault moved one (the
   // processing thread keeps its own copy: the world is the simulation thread's).
@@ -74,6 +77,12 @@ class TickProcessor {
  private:
   void Predict(const Tick& t);
   void Camera(const Tick& t, const sim::StereoFrame& frame);
+  void CameraFromCache(const Tick& t);
+  // What follows the measurement, the same for a computed and a cached frame:
+  // the filter's update, the logs, the landmark views and the loop closures.
+  // `left` gives the frame's left image, for the views only.
+  void Consume(const Tick& t, const pipeline::FrameMeasurement& measured,
+               const std::vector<int>& truth_index, const std::function<cv::Mat()>& left);
   void Laser(sim::LaserScan& scan);
 
   const Scenario& sc_;
@@ -91,7 +100,11 @@ void TickProcessor::Process(TickEvent& ev) {
   const Tick& t = ev.tick;
   if (ev.features_moved) features_ = std::move(*ev.features_moved);
   if (t.index > 0) Predict(t);
-  if (ev.frame) Camera(t, *ev.frame);
+  if (t.camera && opt_.frontend_cache && opt_.frontend_cache->hit()) {
+    CameraFromCache(t);
+  } else if (ev.frame) {
+    Camera(t, *ev.frame);
+  }
   if (ev.scan) Laser(*ev.scan);
   data_.t_s.push_back(t.t_s);
   data_.distance_m.push_back(t.distance_m);
@@ -132,13 +145,13 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
   saliency::DetectionDebug debug;
   const pipeline::FrameMeasurement measured =
       step_.Measure(frame.left_bgr, frame.right_bgr, panel ? &debug : nullptr);
+  FrontEndCache* cache = opt_.frontend_cache;
   if (measured.repeated) {  // a frozen camera's pair: no new measurement
     ++data_.repeated_frames_skipped;
+    if (cache) cache->Add({t.camera_frame, ForCache(measured), {}, {}}, frame.left_bgr);
     return;
   }
   const saliency::DetectionResult& detection = measured.detection;
-  const std::vector<stereo::Observation>& observations = measured.observations;
-  const geometry::Pose2 truth = ToCore(t.truth_pose);
   data_.times.detect_ms += detection.timings.total_ms;  // the detector's own clock
   data_.times.stereo_ms += measured.stereo_ms;
   if (panel) {
@@ -146,16 +159,45 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
                        opt_.panel_dir / fmt::format("frame_{:05d}", t.camera_frame),
                        opt_.before_panel_file);
   }
-  ScoreDetection(data_.detection, detection, frame);
+  // The frame scored on its own, then added: what the cache keeps of it.
+  DetectionAccumulator scored(data_.detection.options());
+  ScoreDetection(scored, detection, frame);
+  data_.detection.Add(scored.Result());
 
   // Ground truth behind each observation (the harness's eyes only).
   std::vector<int> truth_index;
-  std::vector<std::string> truth_objects;
-  for (const auto& o : observations) {
-    const int obj = TruthObjectOf(detection.features[o.feature_index], frame.object_ids);
-    truth_index.push_back(obj);
-    truth_objects.push_back(obj >= 0 ? features_[obj].body_name : std::string(kNoObject));
+  for (const auto& o : measured.observations)
+    truth_index.push_back(TruthObjectOf(detection.features[o.feature_index], frame.object_ids));
+  if (cache)
+    cache->Add({t.camera_frame, ForCache(measured), truth_index, scored.Result()}, frame.left_bgr);
+  Consume(t, measured, truth_index, [&] { return frame.left_bgr; });
+}
+
+void TickProcessor::CameraFromCache(const Tick& t) {
+  const CachedFrame* cached = opt_.frontend_cache->Frame(t.camera_frame);
+  if (!cached)  // Load checked every frame is there
+    throw std::logic_error(fmt::format("front-end cache: no frame {}", t.camera_frame));
+  if (cached->measured.repeated) {
+    ++data_.repeated_frames_skipped;
+    return;
   }
+  data_.detection.Add(cached->detection);
+  cv::Mat left;  // read once, when a view needs it
+  Consume(t, cached->measured, cached->truth_index, [&] {
+    if (left.empty()) left = opt_.frontend_cache->LeftImage(t.camera_frame);
+    return left;
+  });
+}
+
+void TickProcessor::Consume(const Tick& t, const pipeline::FrameMeasurement& measured,
+                            const std::vector<int>& truth_index,
+                            const std::function<cv::Mat()>& left) {
+  const saliency::DetectionResult& detection = measured.detection;
+  const std::vector<stereo::Observation>& observations = measured.observations;
+  const geometry::Pose2 truth = ToCore(t.truth_pose);
+  std::vector<std::string> truth_objects;
+  for (const int obj : truth_index)
+    truth_objects.push_back(obj >= 0 ? features_[obj].body_name : std::string(kNoObject));
 
   const auto t0 = Clock::now();
   std::vector<std::string> keys;  // oracle ablation: the truth handed in, under its name
@@ -178,7 +220,7 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
     data_.labelled.push_back({outcome.landmark_id, truth_objects[i]});
     const auto& f = detection.features[o.feature_index];
     if (outcome.decision == slam::AssociationDecision::kNewLandmark) {
-      data_.first_views[outcome.landmark_id] = {t.camera_frame, t.t_s, frame.left_bgr, f.keypoints,
+      data_.first_views[outcome.landmark_id] = {t.camera_frame, t.t_s, left(), f.keypoints,
                                                 f.descriptors};
     }
     if (truth_index[i] >= 0) {
@@ -197,7 +239,7 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
       ev.first_view = it->second;
     }
     const auto& f = detection.features[observations[lc.observation_index].feature_index];
-    ev.closing_view = {t.camera_frame, t.t_s, frame.left_bgr, f.keypoints, f.descriptors};
+    ev.closing_view = {t.camera_frame, t.t_s, left(), f.keypoints, f.descriptors};
     data_.loop_closures.push_back(std::move(ev));
   }
   ++data_.times.frames;
@@ -211,23 +253,71 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
 // The simulator's part of one tick: the robot placed at its true pose, the
 // stereo pair rendered and the laser cast on the ticks that have them, through
 // the scenario's faults.
+// The laser at a tick: cast in the world, or on a cache hit the entry's exact
+// scan with this run's range noise drawn on it (the same draws CastLaser makes).
+sim::LaserScan CastOrCached(const sim::World& world, SensorLoop& loop, const Tick& t,
+                            FrontEndCache* cache) {
+  if (cache && cache->hit()) {
+    const CachedScan* c = cache->Scan(t.index);
+    if (!c) throw std::logic_error(fmt::format("front-end cache: no scan at tick {}", t.index));
+    const sim::LaserOptions& o = world.options().laser;
+    sim::LaserScan s;
+    s.angle_min_rad = o.AngleMinRad();
+    s.angle_increment_rad = o.AngleIncrementRad();
+    s.max_range_m = o.max_range_m;
+    s.height_m = o.height_m;
+    s.robot_pose = t.truth_pose;
+    s.truth_ranges_m = s.ranges_m = c->truth_ranges_m;
+    s.hit_geom_ids.assign(c->hit_geoms.begin(), c->hit_geoms.end());
+    sim::AddRangeNoise(&s, o.range_noise_m, loop.laser_noise());
+    return s;
+  }
+  sim::LaserScan s = world.CastLaser(loop.laser_noise());
+  if (cache) cache->AddScan(t.index, s.truth_ranges_m, s.hit_geom_ids);
+  return s;
+}
+
 TickEvent Simulate(sim::World& world, SensorLoop& loop, FaultInjector& faults, const Tick& t,
-                   StageTimes& times) {
+                   FrontEndCache* cache, StageTimes& times) {
+  const bool cache_hit = cache && cache->hit();
   TickEvent ev{t, std::nullopt, std::nullopt, std::nullopt};
   world.SetRobotPose(t.truth_pose);
   const std::size_t moves = faults.moves().size();
   faults.BeforeSensing(world, t);
   if (faults.moves().size() != moves) ev.features_moved = world.features();
   const auto t0 = Clock::now();
-  if (t.camera) ev.frame = faults.Camera(t, [&] { return world.RenderStereo(); });
-  if (t.laser) ev.scan = faults.Laser(t, world.CastLaser(loop.laser_noise()));
+  // A cache hit renders nothing (the cache serves only scenarios whose faults
+  // leave the images alone: FrontEndCacheUnsupported).
+  if (t.camera && !cache_hit) ev.frame = faults.Camera(t, [&] { return world.RenderStereo(); });
+  if (t.laser) ev.scan = faults.Laser(t, CastOrCached(world, loop, t, cache));
   times.render_ms += MsSince(t0);
   return ev;
 }
 
+// The cache's side of the end of a run: a hit copies the panels the entry
+// keeps into the run's folder; a miss commits the entry it built.
+void FinishCache(const PipelineOptions& opt, const sim::RendererInfo& renderer) {
+  FrontEndCache* cache = opt.frontend_cache;
+  if (!cache) return;
+  if (!cache->hit()) return cache->Commit(opt.panel_dir, RendererJson(renderer).dump(2));
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (opt.panel_dir.empty() || !fs::is_directory(cache->panels_path(), ec)) return;
+  for (const auto& e : fs::recursive_directory_iterator(cache->panels_path())) {
+    const fs::path to = opt.panel_dir / fs::relative(e.path(), cache->panels_path());
+    if (e.is_directory()) continue;
+    if (opt.before_panel_file) opt.before_panel_file(to);
+    fs::create_directories(to.parent_path(), ec);
+    fs::copy_file(e.path(), to, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw EnvironmentError(to.string() + ": cannot copy the cached panel: " + ec.message());
+  }
+}
+
 void Finish(TickProcessor& processor, RunData& data, const SensorLoop& loop,
-            const FaultInjector& faults, Clock::time_point start) {
+            const FaultInjector& faults, const PipelineOptions& opt,
+            const sim::RendererInfo& renderer, Clock::time_point start) {
   processor.Finish();
+  FinishCache(opt, renderer);
   data.faults = faults.counts(loop);
   data.moves = faults.moves();
   data.camera_frames = data.times.frames;
@@ -269,10 +359,10 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf,
     Tick t;
     while (loop.Next(&t)) {
       ThrowIfInterrupted();
-      TickEvent ev = Simulate(world, loop, faults, t, data.times);
+      TickEvent ev = Simulate(world, loop, faults, t, opt.frontend_cache, data.times);
       processor.Process(ev);
     }
-    Finish(processor, data, loop, faults, start);
+    Finish(processor, data, loop, faults, opt, world.renderer(), start);
     return data;
   }
   BoundedQueue<TickEvent> queue(
@@ -290,7 +380,8 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf,
     Tick t;
     while (loop.Next(&t)) {
       ThrowIfInterrupted();
-      if (!queue.Push(Simulate(world, loop, faults, t, data.times))) break;  // the worker failed
+      if (!queue.Push(Simulate(world, loop, faults, t, opt.frontend_cache, data.times)))
+        break;  // the worker failed
     }
   } catch (...) {
     queue.Close();
@@ -300,7 +391,7 @@ RunData RunPipeline(const Scenario& sc, sim::World& world, slam::EkfSlam& ekf,
   queue.Close();
   worker.join();
   if (failure) std::rethrow_exception(failure);
-  Finish(processor, data, loop, faults, start);
+  Finish(processor, data, loop, faults, opt, world.renderer(), start);
   return data;
 }
 

@@ -23,6 +23,8 @@
 
 namespace salsa::harness {
 
+class FrontEndCache;
+
 struct PipelineOptions {
   int detection_panels = 3;         // frames whose detector stages are written
   std::filesystem::path panel_dir;  // where (empty: none written)
@@ -30,6 +32,11 @@ struct PipelineOptions {
   // Called (on the processing thread) with each panel file's path before it is
   // written: `salsa run` records it and polls Ctrl-C there. May throw.
   std::function<void(const std::filesystem::path&)> before_panel_file;
+  // The front-end cache (README "Front-end cache"), or null. After a hit
+  // (Load true) no frame is rendered, detected or matched: each camera tick
+  // takes its frame's entry and the panels are copied from it; otherwise the
+  // run adds every frame and commits the entry at the end.
+  FrontEndCache* frontend_cache = nullptr;
 };
 
 // Runs the scenario; `ekf` receives every prediction and update and is left

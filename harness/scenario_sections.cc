@@ -27,6 +27,10 @@ void EnumField(YamlSection& s, const char* key, E* value,
     }
     s.Fail(dotted, "must be one of " + allowed + ", got " + Describe(n));
   });
+  if (s.recording()) {
+    for (const auto& [name, v] : names)
+      if (v == *value) s.Record(key, name);
+  }
 }
 
 }  // namespace

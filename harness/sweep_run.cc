@@ -12,14 +12,17 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <thread>
 
 #include "harness/errors.h"
+#include "harness/frontend_cache_key.h"
 #include "harness/interrupt.h"
 #include "harness/io/atomic_file.h"
 #include "harness/io/content_hash.h"
 #include "harness/progress.h"
+#include "harness/scenario.h"
 #include "harness/version.h"
 
 extern char** environ;
@@ -89,7 +92,7 @@ std::vector<char*> CStrings(std::vector<std::string>& v) {
 }
 
 pid_t Spawn(const fs::path& exe, const SweepTrial& t, const fs::path& staging, int trial_threads,
-            std::vector<std::string> env) {
+            const SweepRunOptions& options, std::vector<std::string> env) {
   std::vector<std::string> args = {exe.string(),
                                    "run",
                                    t.scenario.string(),
@@ -97,6 +100,15 @@ pid_t Spawn(const fs::path& exe, const SweepTrial& t, const fs::path& staging, i
                                    (staging / "run").string(),
                                    "--threads",
                                    std::to_string(trial_threads)};
+  // A trial keeps report.json and nees_pose.csv unless --keep all: it writes no more.
+  if (!options.keep_all) {
+    args.push_back("--outputs");
+    args.push_back("report");
+  }
+  if (!options.frontend_cache.empty()) {
+    args.push_back("--frontend-cache");
+    args.push_back(fs::absolute(options.frontend_cache).string());
+  }
   for (const auto& o : t.overrides) {
     args.push_back("--set");
     args.push_back(o.dotted_key + "=" + o.value);
@@ -213,6 +225,27 @@ bool TrialDone(const fs::path& sweep_dir, const std::string& id) {
   return fs::is_regular_file(d / "trial.json", ec) && fs::is_regular_file(d / "report.json", ec);
 }
 
+namespace {
+
+// Each pending trial's front-end cache entry (its key's hash), or "" where
+// none applies (no cache, the scenario's faults turn it off, or it does not
+// load: the trial itself then reports why).
+std::vector<std::string> FrontEndKeys(const std::vector<const SweepTrial*>& pending,
+                                      const fs::path& cache) {
+  std::vector<std::string> keys(pending.size());
+  if (cache.empty()) return keys;
+  for (std::size_t i = 0; i < pending.size(); ++i) {
+    try {
+      const Scenario sc = LoadScenario(pending[i]->scenario, pending[i]->overrides);
+      if (!FrontEndCacheUnsupported(sc)) keys[i] = FrontEndKeyFor(sc).hash;
+    } catch (const std::exception&) {
+    }
+  }
+  return keys;
+}
+
+}  // namespace
+
 int TrialThreads(const SweepRunOptions& o) {
   if (o.trial_threads != 0) return o.trial_threads;
   return o.jobs > 1 ? 1 : 2;
@@ -250,22 +283,46 @@ SweepRunResult RunTrials(const fs::path& sweep_dir, const SweepPlan& plan,
   }
   Progress progress("sweep: trial", static_cast<int>(pending.size()));
   std::map<pid_t, Running> running;
-  std::size_t next = 0;
+  // With a front-end cache, a trial whose entry another running trial is
+  // building waits for it (and hits it) while trials of other entries go first.
+  const std::vector<std::string> keys = FrontEndKeys(pending, options.frontend_cache);
+  std::vector<bool> started(pending.size(), false);
+  std::map<pid_t, std::string> building;  // running trial -> the entry it builds
+  const auto entry_built = [&](const std::string& key) {
+    return fs::exists(options.frontend_cache / key / "frames.bin", ec);
+  };
+  const auto next_trial = [&]() -> std::optional<std::size_t> {
+    for (std::size_t i = 0; i < pending.size(); ++i) {
+      if (started[i]) continue;
+      const std::string& k = keys[i];
+      bool waits = false;
+      for (const auto& [pid, b] : building) waits = waits || (!k.empty() && b == k);
+      if (!waits) return i;
+    }
+    return std::nullopt;
+  };
+  std::size_t launched = 0;
   int done = 0;
-  while (next < pending.size() || !running.empty()) {
+  while (launched < pending.size() || !running.empty()) {
     if (Interrupted()) {
       StopAll(running);
       throw InterruptedError();
     }
-    while (next < pending.size() && static_cast<int>(running.size()) < options.jobs) {
-      const SweepTrial& t = *pending[next++];
+    while (static_cast<int>(running.size()) < options.jobs) {
+      const auto i = next_trial();
+      if (!i) break;
+      started[*i] = true;
+      ++launched;
+      const SweepTrial& t = *pending[*i];
       Running r{&t,
                 sweep_dir / "trials" / fmt::format(".partial-{}-{}-{}", t.id, HostName(), getpid()),
                 Clock::now()};
       fs::remove_all(r.staging, ec);
       fs::create_directories(r.staging, ec);
       if (ec) throw EnvironmentError("cannot create " + r.staging.string() + ": " + ec.message());
-      running[Spawn(exe, t, r.staging, trial_threads, env)] = r;
+      const pid_t pid = Spawn(exe, t, r.staging, trial_threads, options, env);
+      running[pid] = r;
+      if (!keys[*i].empty() && !entry_built(keys[*i])) building[pid] = keys[*i];
     }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, WNOHANG);
@@ -277,6 +334,7 @@ SweepRunResult RunTrials(const fs::path& sweep_dir, const SweepPlan& plan,
     if (it == running.end()) continue;
     const Running r = it->second;
     running.erase(it);
+    building.erase(pid);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     if (Interrupted() || IsInterruptExit(code)) {
       fs::remove_all(r.staging, ec);

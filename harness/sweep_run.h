@@ -41,6 +41,7 @@ struct SweepRunOptions {
   bool keep_all = false;                   // keep every output of each run, not only the report
   int trial_threads = 0;                   // threads per trial, 1 or 2; 0: 1 when jobs > 1, else 2
   std::filesystem::path salsa_executable;  // the `salsa` to run trials with; empty: this process's
+  std::filesystem::path frontend_cache;    // each trial's `run --frontend-cache` (empty: none)
 };
 
 struct SweepRunResult {

@@ -11,7 +11,7 @@ namespace salsa::harness {
 
 namespace {
 
-sim::World Load(const Scenario& sc, bool check_path, bool scored) {
+sim::World Load(const Scenario& sc, bool check_path, bool scored, bool render) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(sc.scene_path, ec)) {
     // The path as tried, absolute: a scenario copied elsewhere keeps its
@@ -24,7 +24,7 @@ sim::World Load(const Scenario& sc, bool check_path, bool scored) {
   }
   sim::World world = [&] {
     try {
-      return sim::World::Load(sc.scene_path, {sc.camera, sc.laser});
+      return sim::World::Load(sc.scene_path, {sc.camera, sc.laser, render});
     } catch (const InputError& e) {  // the scene's errors, prefixed with the scenario naming it
       throw InputError(sc.file.string() + ": " + e.what());
     }
@@ -47,11 +47,11 @@ sim::World Load(const Scenario& sc, bool check_path, bool scored) {
 }  // namespace
 
 sim::World LoadWorld(const Scenario& sc, bool check_path) {
-  return Load(sc, check_path, false);
+  return Load(sc, check_path, false, true);
 }
 
-sim::World LoadScoredWorld(const Scenario& sc) {
-  return Load(sc, true, true);
+sim::World LoadScoredWorld(const Scenario& sc, bool render) {
+  return Load(sc, true, true, render);
 }
 
 }  // namespace salsa::harness

@@ -12,7 +12,8 @@ sim::World LoadWorld(const Scenario& scenario, bool check_path = true);
 
 // LoadWorld for the commands that score against truth (run, record,
 // detect-eval): the scene must also pass ValidateSceneForRun (a floor, feature_
-// bodies, all inside the walls).
-sim::World LoadScoredWorld(const Scenario& scenario);
+// bodies, all inside the walls). `render` false: no EGL context (a run served
+// by the front-end cache renders nothing; sim::WorldOptions::render).
+sim::World LoadScoredWorld(const Scenario& scenario, bool render = true);
 
 }  // namespace salsa::harness

@@ -1,5 +1,7 @@
 #include "harness/yaml_binder.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -69,55 +71,81 @@ bool Convert(const YAML::Node& n, T* out) {
 
 void YamlSection::Field(const char* key, double* value) {
   YAML::Node n = Get(key);
-  if (!n.IsDefined()) return;
+  if (!n.IsDefined()) return Note(key, *value);
   double v;
   if (!Convert(n, &v)) Fail(Key(key), "must be a number, got " + Describe(n));
   if (!std::isfinite(v)) Fail(Key(key), "must be a finite number, got " + Describe(n));
   *value = v;
+  Note(key, *value);
 }
 
 void YamlSection::Field(const char* key, int* value) {
   YAML::Node n = Get(key);
-  if (!n.IsDefined()) return;
+  if (!n.IsDefined()) return Note(key, *value);
   long long v;
   if (!Convert(n, &v)) Fail(Key(key), "must be an integer, got " + Describe(n));
   if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
     Fail(Key(key), "is out of range, got " + Describe(n));
   }
   *value = static_cast<int>(v);
+  Note(key, *value);
 }
 
 void YamlSection::Field(const char* key, std::uint64_t* value) {
   YAML::Node n = Get(key);
-  if (!n.IsDefined()) return;
+  if (!n.IsDefined()) return Note(key, *value);
   if (n.IsScalar() && !n.Scalar().empty() && n.Scalar()[0] == '-') {
     Fail(Key(key), "must be a non-negative integer, got " + Describe(n));
   }
   std::uint64_t v;
   if (!Convert(n, &v)) Fail(Key(key), "must be a non-negative integer, got " + Describe(n));
   *value = v;
+  Note(key, *value);
 }
 
 void YamlSection::Field(const char* key, bool* value) {
   YAML::Node n = Get(key);
-  if (!n.IsDefined()) return;
+  if (!n.IsDefined()) return Note(key, *value);
   bool v;
   if (!Convert(n, &v)) Fail(Key(key), "must be true or false, got " + Describe(n));
   *value = v;
+  Note(key, *value);
 }
 
 void YamlSection::Field(const char* key, std::string* value) {
   YAML::Node n = Get(key);
-  if (!n.IsDefined()) return;
+  if (!n.IsDefined()) return Note(key, *value);
   if (!n.IsScalar()) Fail(Key(key), "must be a string, got " + Describe(n));
   *value = n.Scalar();
+  Note(key, *value);
 }
 
 void YamlSection::Section(const char* key, const std::function<void(YamlSection&)>& bind) {
   YAML::Node n = Get(key);
   YamlSection sub(n, Key(key), file_);
+  sub.record_ = record_;
   bind(sub);
   sub.Finish();
+}
+
+void YamlSection::Record(const char* key, std::string text) {
+  if (record_) record_->emplace_back(Key(key), std::move(text));
+}
+
+void YamlSection::Note(const char* key, double v) {
+  if (record_) Record(key, fmt::format("{:.17g}", v));
+}
+void YamlSection::Note(const char* key, long long v) {
+  if (record_) Record(key, std::to_string(v));
+}
+void YamlSection::Note(const char* key, std::uint64_t v) {
+  if (record_) Record(key, std::to_string(v));
+}
+void YamlSection::Note(const char* key, bool v) {
+  if (record_) Record(key, v ? "true" : "false");
+}
+void YamlSection::Note(const char* key, const std::string& v) {
+  if (record_) Record(key, v);
 }
 
 void YamlSection::Custom(

@@ -10,6 +10,7 @@
 #include <functional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace salsa::harness {
@@ -31,6 +32,16 @@ class YamlSection {
               const std::function<void(const YAML::Node&, const std::string& dotted_key)>& parse);
   bool Has(const char* key) const;
 
+  // Record mode: every Field bound from now on (in nested sections too)
+  // appends ("dotted.key", its value after binding as text, doubles to 17
+  // digits) to `record`, present in the YAML or not. Bound over an empty node,
+  // a section's binder then lists exactly what its options hold (the front-end
+  // cache's key, frontend_cache_key.h). Custom fields call Record themselves.
+  using FieldRecord = std::vector<std::pair<std::string, std::string>>;
+  void RecordInto(FieldRecord* record) { record_ = record; }
+  bool recording() const { return record_ != nullptr; }
+  void Record(const char* key, std::string text);
+
   // Call after binding every field: an unbound key is an error.
   void Finish() const;
 
@@ -41,11 +52,19 @@ class YamlSection {
 
  private:
   YAML::Node Get(const char* key);
+  // Record mode's entry for a bound field (nothing when not recording).
+  void Note(const char* key, double v);
+  void Note(const char* key, int v) { Note(key, static_cast<long long>(v)); }
+  void Note(const char* key, long long v);
+  void Note(const char* key, std::uint64_t v);
+  void Note(const char* key, bool v);
+  void Note(const char* key, const std::string& v);
 
   YAML::Node node_;
   std::string path_;
   std::filesystem::path file_;
   std::set<std::string> bound_;
+  FieldRecord* record_ = nullptr;
 };
 
 // The text of a scalar node, for messages ("<mapping>" / "<sequence>" otherwise).

@@ -131,6 +131,24 @@ void DetectionAccumulator::AddCandidates(const std::vector<cv::Mat>& candidate_m
   }
 }
 
+void DetectionAccumulator::Add(const DetectionMetrics& d) {
+  sums_.frames += d.frames;
+  sums_.features += d.features;
+  sums_.true_positive_features += d.true_positive_features;
+  sums_.objects_eligible += d.objects_eligible;
+  sums_.objects_detected += d.objects_detected;
+  for (const auto& [object, o] : d.per_object) {
+    ObjectRecall& mine = sums_.per_object[object];
+    mine.frames_eligible += o.frames_eligible;
+    mine.frames_detected += o.frames_detected;
+  }
+  sums_.candidates += d.candidates;
+  sums_.candidates_kept += d.candidates_kept;
+  sums_.candidates_rejected += d.candidates_rejected;
+  sums_.rejected_true_features += d.rejected_true_features;
+  sums_.kept_true_features += d.kept_true_features;
+}
+
 DetectionMetrics DetectionAccumulator::Result() const {
   DetectionMetrics m = sums_;
   m.detection_precision = Ratio(m.true_positive_features, m.features);

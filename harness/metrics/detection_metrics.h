@@ -97,7 +97,12 @@ class DetectionAccumulator {
   void AddCandidates(const std::vector<cv::Mat>& candidate_masks, const std::vector<bool>& selected,
                      const cv::Mat& object_ids);
 
+  // Adds another accumulator's sums (its Result(); the ratios are ignored):
+  // one frame scored on its own, or a frame's sums kept in the front-end cache.
+  void Add(const DetectionMetrics& sums);
+
   DetectionMetrics Result() const;
+  const DetectionOptions& options() const { return options_; }
 
  private:
   DetectionOptions options_;

@@ -98,6 +98,37 @@ TEST(DetectionAccumulator, CountsTheCandidateFunnel) {
   EXPECT_EQ(m.rejected_true_features, 1);
 }
 
+// Frames scored one by one and added (what a run and its front-end cache do)
+// give the same sums as frames scored into one accumulator.
+TEST(DetectionAccumulator, AddingPerFrameSumsEqualsScoringTogether) {
+  const cv::Mat ids = ObjectIds();
+  const std::map<int, double> inside = {{0, 1.0}, {1, 1.0}};
+  const std::vector<std::vector<cv::Mat>> frames = {
+      {Mask({110, 110, 50, 50}), Mask({10, 410, 50, 50})}, {}, {Mask({120, 120, 60, 60})}};
+  DetectionAccumulator together, added;
+  for (const auto& f : frames) {
+    together.AddFrame(f, ids, inside);
+    together.AddCandidates(f, std::vector<bool>(f.size(), true), ids);
+    DetectionAccumulator one;
+    one.AddFrame(f, ids, inside);
+    one.AddCandidates(f, std::vector<bool>(f.size(), true), ids);
+    added.Add(one.Result());
+  }
+  const DetectionMetrics a = together.Result(), b = added.Result();
+  EXPECT_EQ(a.frames, b.frames);
+  EXPECT_EQ(a.features, b.features);
+  EXPECT_EQ(a.true_positive_features, b.true_positive_features);
+  EXPECT_EQ(a.objects_eligible, b.objects_eligible);
+  EXPECT_EQ(a.objects_detected, b.objects_detected);
+  EXPECT_EQ(a.candidates_kept, b.candidates_kept);
+  EXPECT_EQ(a.kept_true_features, b.kept_true_features);
+  EXPECT_EQ(a.detection_precision, b.detection_precision);
+  EXPECT_EQ(a.detection_recall, b.detection_recall);
+  ASSERT_EQ(a.per_object.size(), b.per_object.size());
+  EXPECT_EQ(a.per_object.at(0).frames_detected, b.per_object.at(0).frames_detected);
+  EXPECT_EQ(a.frames, 3);
+}
+
 TEST(DetectionOptions, DefaultsAreValidAndBrokenFieldsAreNamed) {
   EXPECT_FALSE(DetectionOptions{}.Validate());
   const auto err = DetectionOptions{.min_overlap_frac = 0.0}.Validate();
