@@ -37,6 +37,9 @@ namespace {
 nlohmann::ordered_json OpenFrontEndCache(const Scenario& sc, const std::filesystem::path& dir,
                                          std::optional<FrontEndCache>* cache) {
   if (dir.empty()) return nullptr;
+  // A scene that is not there is the world loader's to report (exit 2, with the path tried).
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(sc.scene_path, ec)) return nullptr;
   nlohmann::ordered_json j = {{"dir", std::filesystem::absolute(dir).string()}};
   if (const auto why = FrontEndCacheUnsupported(sc)) {
     std::printf("front-end cache: off (%s)\n", why->c_str());

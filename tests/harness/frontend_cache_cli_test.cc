@@ -138,6 +138,11 @@ TEST(FrontEndCacheCli, ImageFaultsRunWithoutTheCacheAndBadFoldersAreRefused) {
   EXPECT_EQ(Report(dir / "a/report.json")["provenance"]["frontend_cache"]["status"], "off");
   EXPECT_EQ(
       RunSalsa("run " + kQuick + " --out b --frontend-cache ''" + kSmall, dir.path()).exit_code, 2);
+  // A missing scene is reported as without the cache.
+  dir.Write("s.yaml", testing::BoxRoomScenario());  // no room.xml beside it
+  const auto m = RunSalsa("run s.yaml --out d --frontend-cache cache 2>&1", dir.path());
+  EXPECT_EQ(m.exit_code, 2) << m.out;
+  EXPECT_NE(m.out.find("no such scene file"), std::string::npos) << m.out;
   dir.Write("afile", "x");
   const auto f =
       RunSalsa("run " + kQuick + " --out c --frontend-cache afile" + kSmall + " 2>&1", dir.path());
