@@ -14,6 +14,7 @@
 #include "harness/errors.h"
 #include "harness/io/atomic_file.h"
 #include "harness/io/binary_io.h"
+#include "harness/io/read_file.h"
 
 namespace salsa::harness {
 namespace {
@@ -22,26 +23,6 @@ namespace fs = std::filesystem;
 
 std::string LeftName(int frame) {
   return fmt::format("left/{:06d}.jpg", frame);
-}
-
-// The whole file into a buffer left uninitialised before the read (a 40 MB
-// entry is not zeroed first).
-bool ReadBytes(const fs::path& p, std::unique_ptr<char[]>* buffer, std::size_t* size) {
-  std::ifstream in(p, std::ios::binary);
-  std::error_code ec;
-  *size = fs::file_size(p, ec);
-  if (!in || ec) return false;
-  buffer->reset(new char[*size]);
-  return static_cast<bool>(in.read(buffer->get(), static_cast<std::streamsize>(*size)));
-}
-
-bool ReadFile(const fs::path& p, std::string* out) {
-  std::ifstream in(p, std::ios::binary);
-  std::error_code ec;
-  const auto size = fs::file_size(p, ec);
-  if (!in || ec) return false;
-  out->resize(size);
-  return static_cast<bool>(in.read(out->data(), static_cast<std::streamsize>(size)));
 }
 
 void MakeDirs(const fs::path& p) {
@@ -95,12 +76,10 @@ bool FrontEndCache::Load(int expected_frames, std::size_t expected_scans, std::s
     }
     return false;
   }
-  std::unique_ptr<char[]> buffer;
-  std::size_t size = 0;
   try {
-    if (!ReadBytes(entry_ / "frames.bin", &buffer, &size))
-      throw BinaryFormatError("frames.bin cannot be read");
-    const std::string_view bytes(buffer.get(), size);
+    const std::optional<std::string> file = ReadFileBytes(entry_ / "frames.bin");
+    if (!file) throw BinaryFormatError("frames.bin cannot be read");
+    const std::string_view bytes(*file);
     FrontEndData data = [&] {
       try {
         return ParseFrontEndFrames(bytes, key_.text);
@@ -114,8 +93,9 @@ bool FrontEndCache::Load(int expected_frames, std::size_t expected_scans, std::s
     if (data.scans.size() != expected_scans)
       throw BinaryFormatError(
           fmt::format("holds {} scans, the run takes {}", data.scans.size(), expected_scans));
-    if (!ReadFile(entry_ / "renderer.json", &renderer_json_) ||
-        !nlohmann::json::accept(renderer_json_))
+    std::optional<std::string> renderer = ReadFileBytes(entry_ / "renderer.json");
+    if (renderer) renderer_json_ = std::move(*renderer);
+    if (!renderer || !nlohmann::json::accept(renderer_json_))
       throw BinaryFormatError("renderer.json is missing or not JSON");
     for (auto& s : data.scans) {
       const std::int64_t tick = s.tick;

@@ -4,14 +4,13 @@
 
 #include <opencv2/core/utility.hpp>
 
-#include <fstream>
 #include <regex>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include "harness/build_id.h"
 #include "harness/io/content_hash.h"
+#include "harness/io/read_file.h"
 #include "harness/scenario_sections.h"
 #include "harness/version.h"
 #include "harness/yaml_binder.h"
@@ -26,11 +25,9 @@ std::string Num(double v) {
 }
 
 std::string ReadAll(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot read (front-end cache key)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::optional<std::string> bytes = ReadFileBytes(file);
+  if (!bytes) throw std::runtime_error(file.string() + ": cannot read (front-end cache key)");
+  return std::move(*bytes);
 }
 
 // The scene file's own bytes and then each referenced file's, depth first;

@@ -1,8 +1,8 @@
 #include "harness/io/content_hash.h"
 
+#include "harness/io/read_file.h"
+
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace salsa::harness {
@@ -23,11 +23,9 @@ std::string ContentHash(std::string_view bytes) {
 }
 
 std::string FileContentHash(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (!in) throw std::runtime_error(file.string() + ": cannot read it to hash it");
-  return ContentHash(ss.str());
+  const std::optional<std::string> bytes = ReadFileBytes(file);
+  if (!bytes) throw std::runtime_error(file.string() + ": cannot read it to hash it");
+  return ContentHash(*bytes);
 }
 
 }  // namespace salsa::harness
