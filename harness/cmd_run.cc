@@ -12,18 +12,12 @@
 #include "harness/frontend_cache.h"
 #include "harness/frontend_cache_key.h"
 #include "harness/interrupt.h"
-#include "harness/io/junit_writer.h"
-#include "harness/io/report_json.h"
-#include "harness/io/summary_table.h"
-#include "harness/metrics/metric_names.h"
 #include "harness/output_dir.h"
 #include "harness/output_manifest.h"
 #include "harness/pose_convert.h"
-#include "harness/run_html.h"
-#include "harness/run_metrics.h"
+#include "harness/run_conclusion.h"
 #include "harness/run_outputs.h"
 #include "harness/run_pipeline.h"
-#include "harness/run_report.h"
 #include "harness/sensor_loop.h"
 #include "harness/world_loader.h"
 
@@ -118,48 +112,17 @@ int RunScenario(const CommonArgs& args) {
                                           if (all) out.Claim(p);
                                         },
                                     .frontend_cache = cache ? &*cache : nullptr});
-  ThrowIfInterrupted();
-  const RunScores scores = ScoreRun(world, ekf, data);
-  Report report = BuildReport(sc, data, scores, world.renderer());
-  if (!cache_json.is_null()) report.provenance["frontend_cache"] = cache_json;
-  // A hit's images were rendered by the run that built the entry.
-  if (cache && cache->hit())
-    report.provenance["renderer"] = nlohmann::ordered_json::parse(cache->renderer_json());
-
-  // report.json (and index.html, read from it) last: a folder with a
-  // report.json holds the whole run. A signal after that is too late to stop it.
-  if (all) {
-    WriteRunOutputs(out, sc, world, data, scores);
-  } else {
-    WriteNeesCsv(out, data);
-  }
-  ThrowIfInterrupted();
-  out.WriteText("junit.xml",
-                FormatJunitXml(sc.name, report.metrics, sc.thresholds, report.failures));
-  ThrowIfInterrupted();
-  out.WriteJson("report.json", RunReportJson(report));
-  if (all) {
-    out.Claim(out.path() / "index.html");
-    WriteRunIndexHtml(out.path(), sc.thresholds);
-  }
-
-  std::printf(
-      "%s", FormatSummaryTable(ThresholdValues(report), sc.thresholds, KnownMetricNames()).c_str());
-  const auto& t = data.times;
-  std::printf("\n%d frames, %d scans, %.1f s simulated in %.1f s (real-time factor %.2f)\n",
-              t.frames, t.scans, report.timing.simulated_s, data.wall_s,
-              report.timing.real_time_factor);
-  std::printf(
-      "stage ms per frame: render %.1f  detect %.1f  stereo %.1f  ekf %.1f  grid %.1f (per scan)\n",
-      t.render_ms / std::max(1, t.frames), t.detect_ms / std::max(1, t.frames),
-      t.stereo_ms / std::max(1, t.frames), t.ekf_ms / std::max(1, t.frames),
-      t.grid_ms / std::max(1, t.scans));
-  for (const auto& a : report.alarms) std::printf("alarm: %s\n", a.c_str());
-  std::printf("%s: %s; wrote %s\n", sc.name.c_str(),
-              report.passed ? "PASSED"
-                            : fmt::format("FAILED {} threshold(s)", report.failures.size()).c_str(),
-              out.path().c_str());
-  return report.passed ? kExitPassed : kExitThresholdMissed;
+  return ConcludeRun(out, sc, ekf, data,
+                     {.objects = world.features(),
+                      .renderer = world.renderer(),
+                      .all_outputs = all,
+                      .amend = [&](Report& report) {
+                        if (!cache_json.is_null()) report.provenance["frontend_cache"] = cache_json;
+                        // A hit's images were rendered by the run that built the entry.
+                        if (cache && cache->hit())
+                          report.provenance["renderer"] =
+                              nlohmann::ordered_json::parse(cache->renderer_json());
+                      }});
 }
 
 }  // namespace salsa::harness

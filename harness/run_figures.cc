@@ -23,8 +23,9 @@ std::vector<geometry::Pose2> Thin(const std::vector<geometry::Pose2>& track,
   return out;
 }
 
-cv::Mat MapFigure(const Scenario& sc, const sim::World& world, const RunData& data,
-                  const RunScores& s, const cv::Mat& grid, const std::string& which) {
+cv::Mat MapFigure(const Scenario& sc, const std::vector<sim::FeatureObject>& feature_objects,
+                  const RunData& data, const RunScores& s, const cv::Mat& grid,
+                  const std::string& which) {
   MapFigureInput in;
   const sim::TruthGrid& g = data.truth_grid;
   in.built_grid = grid;
@@ -37,7 +38,7 @@ cv::Mat MapFigure(const Scenario& sc, const sim::World& world, const RunData& da
   in.smoothed_path = Thin(s.smoothed);
   in.dead_reckoning_path = Thin(data.dead_reckoning);
   std::map<std::string, Eigen::Vector2d> objects;
-  for (const auto& f : world.features()) {
+  for (const auto& f : feature_objects) {
     objects[f.body_name] = f.position_world.head<2>();
     in.truth_objects.push_back(f.position_world.head<2>());
   }
@@ -89,16 +90,19 @@ cv::Mat DrawLoopClosureEvidence(const LoopClosureEvidence& ev) {
                        ev.closing_view.keypoints, matches, caption);
 }
 
-void WriteRunFigures(const OutputDir& out, const Scenario& sc, const sim::World& world,
-                     const RunData& data, const RunScores& s) {
+void WriteRunFigures(const OutputDir& out, const Scenario& sc,
+                     const std::vector<sim::FeatureObject>& feature_objects, const RunData& data,
+                     const RunScores& s) {
   // Ctrl-C is polled before each figure (each takes a while to draw).
   ThrowIfInterrupted();
-  out.WriteImage("map.png", MapFigure(sc, world, data, s, s.smoothed_map, "smoothed SLAM"));
+  out.WriteImage("map.png",
+                 MapFigure(sc, feature_objects, data, s, s.smoothed_map, "smoothed SLAM"));
   ThrowIfInterrupted();
-  out.WriteImage("map_online.png", MapFigure(sc, world, data, s, s.online_map, "online SLAM"));
+  out.WriteImage("map_online.png",
+                 MapFigure(sc, feature_objects, data, s, s.online_map, "online SLAM"));
   ThrowIfInterrupted();
   out.WriteImage("map_dead_reckoning.png",
-                 MapFigure(sc, world, data, s, s.dead_reckoning_map, "dead-reckoning"));
+                 MapFigure(sc, feature_objects, data, s, s.dead_reckoning_map, "dead-reckoning"));
   ThrowIfInterrupted();
   out.WriteImage("errors.png", ErrorFigure(sc, data, s));
 }

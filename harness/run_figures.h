@@ -11,12 +11,13 @@
 #include "harness/run_data.h"
 #include "harness/run_metrics.h"
 #include "harness/scenario.h"
-#include "sim/world.h"
+#include "sim/frame.h"
 
 namespace salsa::harness {
 
-void WriteRunFigures(const OutputDir& out, const Scenario& scenario, const sim::World& world,
-                     const RunData& data, const RunScores& scores);
+void WriteRunFigures(const OutputDir& out, const Scenario& scenario,
+                     const std::vector<sim::FeatureObject>& feature_objects, const RunData& data,
+                     const RunScores& scores);
 
 // The landmark's first view beside the closing view, matched keypoints joined.
 cv::Mat DrawLoopClosureEvidence(const LoopClosureEvidence& evidence);

@@ -23,7 +23,8 @@ void PutMap(MetricMap& m, const std::string& prefix, const cv::Mat& built,
 
 }  // namespace
 
-RunScores ScoreRun(const sim::World& world, const slam::EkfSlam& ekf, const RunData& data) {
+RunScores ScoreRun(const std::vector<sim::FeatureObject>& feature_objects, const slam::EkfSlam& ekf,
+                   const RunData& data) {
   RunScores s;
   auto& m = s.metrics;
 
@@ -51,7 +52,7 @@ RunScores ScoreRun(const sim::World& world, const slam::EkfSlam& ekf, const RunD
   // Landmarks, labelled by the majority of their observations' truth objects.
   s.landmark_labels = MajorityLabels(data.labelled);
   std::map<std::string, Eigen::Vector2d> objects;
-  for (const auto& f : world.features()) objects[f.body_name] = f.position_world.head<2>();
+  for (const auto& f : feature_objects) objects[f.body_name] = f.position_world.head<2>();
   for (const auto& l : ekf.landmarks()) {
     EstimatedLandmark e{l.id, l.position_m.x(), l.position_m.y(), l.covariance,
                         std::string(kNoObject)};

@@ -11,7 +11,7 @@
 #include "harness/metrics/landmark_metrics.h"
 #include "harness/metrics/trajectory_metrics.h"
 #include "harness/run_data.h"
-#include "sim/world.h"
+#include "sim/frame.h"
 
 namespace salsa::harness {
 
@@ -27,6 +27,7 @@ struct RunScores {
       dead_reckoning_map;  // map_server values, grid layout
 };
 
-RunScores ScoreRun(const sim::World& world, const slam::EkfSlam& ekf, const RunData& data);
+RunScores ScoreRun(const std::vector<sim::FeatureObject>& feature_objects, const slam::EkfSlam& ekf,
+                   const RunData& data);
 
 }  // namespace salsa::harness

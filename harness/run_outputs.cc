@@ -115,8 +115,9 @@ void WriteNeesCsv(const OutputDir& out, const RunData& data) {
   out.WriteText("nees_pose.csv", FormatNeesCsv(nees));
 }
 
-void WriteRunOutputs(const OutputDir& out, const Scenario& sc, const sim::World& world,
-                     const RunData& data, const RunScores& s) {
+void WriteRunOutputs(const OutputDir& out, const Scenario& sc,
+                     const std::vector<sim::FeatureObject>& feature_objects, const RunData& data,
+                     const RunScores& s) {
   ThrowIfInterrupted();
   out.WriteText("truth.tum", FormatTumTrajectory(Timed(data, data.truth)));
   out.WriteText("estimate.tum", FormatTumTrajectory(Timed(data, data.estimate)));
@@ -144,7 +145,7 @@ void WriteRunOutputs(const OutputDir& out, const Scenario& sc, const sim::World&
   WriteNeesCsv(out, data);
   WriteLoopClosures(out, data);
   ThrowIfInterrupted();
-  WriteRunFigures(out, sc, world, data, s);
+  WriteRunFigures(out, sc, feature_objects, data, s);
 }
 
 }  // namespace salsa::harness

@@ -8,14 +8,15 @@
 #include "harness/run_data.h"
 #include "harness/run_metrics.h"
 #include "harness/scenario.h"
-#include "sim/world.h"
+#include "sim/frame.h"
 
 namespace salsa::harness {
 
 // Polls Ctrl-C (interrupt.h) before each file: a signal while the outputs are
 // written stops the run (InterruptedError) with the files so far complete.
-void WriteRunOutputs(const OutputDir& out, const Scenario& scenario, const sim::World& world,
-                     const RunData& data, const RunScores& scores);
+void WriteRunOutputs(const OutputDir& out, const Scenario& scenario,
+                     const std::vector<sim::FeatureObject>& feature_objects, const RunData& data,
+                     const RunScores& scores);
 
 // nees_pose.csv alone (`run --outputs report`; WriteRunOutputs writes it too).
 void WriteNeesCsv(const OutputDir& out, const RunData& data);

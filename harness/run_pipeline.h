@@ -1,8 +1,7 @@
-// RunPipeline: the whole loop of `salsa run` (DESIGN.md "Data flow"). Per tick:
-// predict with odometry (and dead-reckon with the same increment); on camera
-// ticks render, detect (left), SIFT on the right image's search region,
-// measure with stereo, update; on laser ticks integrate the grids at the
-// estimated and the dead-reckoned pose.
+// RunPipeline: the whole loop of `salsa run` (DESIGN.md "Data flow"): the
+// simulator drives the path, renders the stereo pair and casts the laser
+// through the scenario's faults, and a TickProcessor (tick_processor.h)
+// processes each tick: predict, frame step and update, grids.
 //
 // Threads (PipelineOptions::threads): with 2 (the default) the simulation,
 // which owns the GL context, stays on the calling thread and renders up to a
