@@ -1,7 +1,7 @@
 # salsa_harness: scenario loading, runner, metrics, reports; and the `salsa` CLI.
 # harness/metrics: metric formulas (pure, testable); harness/io: file writers.
 salsa_module(salsa_harness_metrics harness/metrics salsa_core ${OpenCV_LIBS} Eigen3::Eigen)
-salsa_module(salsa_harness_io harness/io salsa_core ${OpenCV_LIBS} Eigen3::Eigen nlohmann_json::nlohmann_json)
+salsa_module(salsa_harness_io harness/io salsa_core ${OpenCV_LIBS} Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
 # harness/stats: the statistics of a sweep over trials (pure; Boost.Math for distributions).
 salsa_module(salsa_harness_stats harness/stats Boost::headers)
 # harness/figures: the PNG figures of a run (map, errors, loop-closure evidence).

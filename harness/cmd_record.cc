@@ -8,9 +8,12 @@
 
 #include "core/geometry/angles.h"
 #include "harness/commands.h"
+#include "harness/dataset_format.h"
 #include "harness/errors.h"
 #include "harness/fault_injector.h"
 #include "harness/interrupt.h"
+#include "harness/io/number_format.h"
+#include "harness/io/read_file.h"
 #include "harness/io/ros_map_writer.h"
 #include "harness/io/tum_writer.h"
 #include "harness/output_dir.h"
@@ -25,8 +28,9 @@
 namespace salsa::harness {
 namespace {
 
+// Every number in its shortest exact form: a replay reads back what was handed on.
 std::string Num(double v) {
-  return std::isfinite(v) ? fmt::format("{:.9g}", v) : "nan";
+  return std::isfinite(v) ? FormatNumberExact(v) : "nan";
 }
 
 std::string RangesRow(int scan, const Tick& t, const std::vector<double>& ranges) {
@@ -52,6 +56,18 @@ std::string DescribeMount(const sim::StereoMount& m) {
       "both with optical axis {}, image x {}, image y {}; rectified",
       Vec(m.left.position_robot_m), Vec(m.right.position_robot_m), Vec(R.col(2)), Vec(R.col(0)),
       Vec(R.col(1)));
+}
+
+std::vector<std::string> OverrideStrings(const std::vector<Override>& overrides) {
+  std::vector<std::string> out;
+  for (const auto& o : overrides) out.push_back(o.dotted_key + "=" + o.value);
+  return out;
+}
+
+std::string ReadScenarioText(const std::filesystem::path& file) {
+  std::optional<std::string> text = ReadFileBytes(file);
+  if (!text) throw EnvironmentError(file.string() + ": cannot read the scenario file");
+  return std::move(*text);
 }
 
 }  // namespace
@@ -80,7 +96,9 @@ int RunRecord(const CommonArgs& args) {
       args.out_dir.empty() ? DefaultOutDir(sc.file, "record") : args.out_dir,
       {{sc.file, sc.scene_path},
        {"frames.csv", "scans.csv", "scans_truth.csv", "odometry.csv", "odometry_truth.csv",
-        "truth_poses.tum", "truth_grid.pgm", "truth_grid.yaml", "objects.csv", "index.json"}});
+        "truth_poses.tum", "truth_grid.pgm", "truth_grid.yaml", "objects.csv", "ticks.csv",
+        "visible.csv", "objects_moved.csv", "scenario.yaml", "index.json"}});
+  const std::vector<sim::FeatureObject> objects_at_start = world.features();
 
   std::string frames = "frame,tick,t_s,left,right,depth,object_ids,x_m,y_m,theta_rad\n";
   const std::string beams_header = [&] {
@@ -92,6 +110,9 @@ int RunRecord(const CommonArgs& args) {
   std::string odometry = "t_s,drot1_rad,dtrans_m,drot2_rad\n";
   std::string odometry_truth = odometry;
   std::vector<TimedPose> truth_track;
+  std::string ticks = std::string(kTicksHeader) + "\n";
+  std::string visible = std::string(kVisibleHeader) + "\n";
+  std::string moved = std::string(kObjectsMovedHeader) + "\n";
 
   Progress progress("record: frame", loop.total_camera_frames());
   int n_scans = 0;
@@ -99,7 +120,17 @@ int RunRecord(const CommonArgs& args) {
   while (loop.Next(&t)) {
     ThrowIfInterrupted();
     world.SetRobotPose(t.truth_pose);
+    const std::size_t moves = faults.moves().size();
     faults.BeforeSensing(world, t);
+    for (std::size_t m = moves; m < faults.moves().size(); ++m) {
+      for (std::size_t i = 0; i < world.features().size(); ++i) {
+        const auto& f = world.features()[i];
+        if (f.body_name != faults.moves()[m].body_name) continue;
+        moved += fmt::format("{},{},{},{},{}\n", t.index, i, Num(f.position_world.x()),
+                             Num(f.position_world.y()), Num(f.position_world.z()));
+      }
+    }
+    ticks += TicksRow(t);
     truth_track.push_back({t.t_s, {t.truth_pose.x_m, t.truth_pose.y_m, t.truth_pose.theta_rad}});
     if (t.index > 0) {
       odometry += OdometryRow(t, t.odometry);
@@ -118,6 +149,7 @@ int RunRecord(const CommonArgs& args) {
       if (!handed_on) continue;  // camera_dropout: no frame at this tick
       const sim::StereoFrame& f = *handed_on;
       WriteRecordFrame(out, t.camera_frame, f);
+      visible += VisibleRows(t.camera_frame, f.visible);
       const std::string id = fmt::format("{:06d}", t.camera_frame);
       frames +=
           fmt::format("{},{},{},left/{}.png,right/{}.png,depth/{}.png,object_ids/{}.png,{},{},{}\n",
@@ -138,9 +170,13 @@ int RunRecord(const CommonArgs& args) {
   out.WriteText("truth_grid.pgm", FormatRosPgm(TruthGridImage(grid)));
   out.WriteText("truth_grid.yaml", FormatRosMapYaml("truth_grid.pgm", {grid.cell_m, grid.origin_x_m,
                                                                        grid.origin_y_m}));
+  out.WriteText("ticks.csv", ticks);
+  out.WriteText("visible.csv", visible);
+  out.WriteText("objects_moved.csv", moved);
+  out.WriteText("scenario.yaml", ReadScenarioText(sc.file));
   std::string objects = "index,name,x_m,y_m,z_m\n";
-  for (std::size_t i = 0; i < world.features().size(); ++i) {
-    const auto& f = world.features()[i];
+  for (std::size_t i = 0; i < objects_at_start.size(); ++i) {
+    const auto& f = objects_at_start[i];
     objects += fmt::format("{},{},{},{},{}\n", i, f.body_name, Num(f.position_world.x()),
                            Num(f.position_world.y()), Num(f.position_world.z()));
   }
@@ -148,8 +184,10 @@ int RunRecord(const CommonArgs& args) {
 
   const auto K = world.intrinsics();
   nlohmann::ordered_json index = {
-      {"format", "salsa-record-1"},
+      {"format", kDatasetFormat},
       {"scenario", sc.name},
+      {"scenario_file", sc.file.string()},
+      {"overrides", OverrideStrings(args.overrides)},
       {"scene", sc.scene_path.filename().string()},
       {"seed", sc.seed},
       {"tick_hz", sc.drive.tick_hz},
@@ -177,6 +215,18 @@ int RunRecord(const CommonArgs& args) {
         {"range_noise_m", sc.laser.range_noise_m},
         {"height_m", sc.laser.height_m},
         {"rate_hz", sc.laser.rate_hz}}},
+      {"truth_grid",
+       {{"cell_m", grid.cell_m},
+        {"origin_x_m", grid.origin_x_m},
+        {"origin_y_m", grid.origin_y_m},
+        {"width", grid.width},
+        {"height", grid.height},
+        {"min_x_m", grid.min_x_m},
+        {"min_y_m", grid.min_y_m},
+        {"max_x_m", grid.max_x_m},
+        {"max_y_m", grid.max_y_m}}},
+      {"faults", FaultCountsJson(faults.counts(loop))},
+      {"moves", MovesJson(faults.moves())},
       {"files",
        {{"frames.csv", "one row per stereo frame: image paths and the exact robot pose"},
         {"left/, right/", "rectified stereo pair, 8-bit BGR PNG"},
@@ -190,7 +240,15 @@ int RunRecord(const CommonArgs& args) {
         {"odometry_truth.csv", "the exact increments"},
         {"truth_poses.tum", "exact robot pose per tick, TUM format (t x y z qx qy qz qw)"},
         {"truth_grid.pgm, truth_grid.yaml", "truth occupancy grid at laser height, ROS map_server"},
-        {"objects.csv", "the scene's feature_ bodies and their world positions"}}},
+        {"objects.csv", "the scene's feature_ bodies and their world positions at the start"},
+        {"objects_moved.csv", "an object_moved fault's new position, from the tick it acts at"},
+        {"ticks.csv",
+         "one row per drive tick: exact pose and increment, odometry reading, which sensors "
+         "fire, the camera frame, kidnap"},
+        {"visible.csv",
+         "per frame the feature objects in the left image: pixel area, bounding box, fraction "
+         "inside the image, depth"},
+        {"scenario.yaml", "the scenario file as given (index.json overrides were applied to it)"}}},
       {"provenance", ProvenanceJson(sc, world.renderer())}};
   ThrowIfInterrupted();  // index.json last: a folder without it is incomplete
   out.WriteJson("index.json", index);

@@ -29,6 +29,9 @@ int RunRender(const RenderArgs& args);
 
 int RunRecord(const CommonArgs& args);
 
+// `salsa replay DATASET`: args.scenario is the dataset folder (cmd_replay.cc).
+int RunReplay(const CommonArgs& args);
+
 struct DetectArgs {
   std::filesystem::path image;
   std::filesystem::path out_dir;

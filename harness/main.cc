@@ -57,8 +57,9 @@ int UsageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** a
   std::string command;
   for (const CLI::App* sub : app.get_subcommands()) command = sub->get_name();
   if (command.empty() && argc > 1 && argv[1][0] != '-') {
-    what = std::string("unknown command '") + argv[1] +
-           "' (commands: run, record, render, detect, detect-eval, sweep, ablate, generate)";
+    what =
+        std::string("unknown command '") + argv[1] +
+        "' (commands: run, record, replay, render, detect, detect-eval, sweep, ablate, generate)";
   }
   const std::string help = command.empty() ? "salsa --help" : "salsa " + command + " --help";
   std::fprintf(stderr, "salsa: %s; see '%s'\n", what.c_str(), help.c_str());
@@ -143,6 +144,36 @@ int main(int argc, char** argv) {
       "record",
       "drive the scenario's path and write its sensor stream and truth as a dataset folder");
   AddCommon(record, &record_args, &record_sets, "record");
+
+  h::CommonArgs replay_args;
+  std::vector<std::string> replay_sets;
+  std::string replay_outputs = "all";
+  CLI::App* replay = app.add_subcommand(
+      "replay",
+      "run the core on a dataset written by `salsa record` (no simulator, no EGL) and score it\n"
+      "against the dataset's truth: the same outputs and numbers as `salsa run`");
+  replay->add_option("DATASET", replay_args.scenario, "dataset folder (salsa record --out)")
+      ->required();
+  replay->add_option("--out", replay_args.out_dir, "output folder (default runs/<scenario>-replay)")
+      ->check(kNonEmptyOut);
+  replay
+      ->add_option("--set", replay_sets,
+                   "override a key the recording does not fix, repeatable: detector.*, stereo.*,\n"
+                   "slam.*, oracle.*, grid.* but grid.cell_m, thresholds, description")
+      ->type_name("KEY=VALUE");
+  replay
+      ->add_option("--threads", replay_args.threads,
+                   "2 (default): frames are decoded ahead on their own thread; 1: one thread, "
+                   "same results")
+      ->check(CLI::Range(1, 2));
+  replay
+      ->add_option("--outputs", replay_outputs,
+                   "all (default): every output; report: report.json, junit.xml and nees_pose.csv "
+                   "only")
+      ->check(CLI::IsMember({"all", "report"}));
+  replay->footer(
+      "Exit codes as `salsa run`: 0 every threshold met, 1 one missed, 2 a missing, truncated or\n"
+      "corrupted dataset (or a --set the recording fixes), 3 the environment failed.");
 
   CLI::App* render = app.add_subcommand(
       "render", "render one stereo frame, laser scan and the truth grid at a pose");
@@ -313,6 +344,11 @@ int main(int argc, char** argv) {
     if (*record) {
       record_args.overrides = ParseSets(record_sets);
       return h::RunRecord(record_args);
+    }
+    if (*replay) {
+      replay_args.overrides = ParseSets(replay_sets);
+      replay_args.report_only = replay_outputs == "report";
+      return h::RunReplay(replay_args);
     }
     if (*render) {
       render_args.common.overrides = ParseSets(render_sets);

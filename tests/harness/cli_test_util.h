@@ -21,6 +21,10 @@ CommandResult RunSalsa(const std::string& args, const std::filesystem::path& cwd
 CommandResult RunSalsaWithPrefix(const std::string& prefix, const std::string& args,
                                  const std::filesystem::path& cwd);
 
+// A file's bytes ("" when it cannot be read), and writing them (replacing it).
+std::string Slurp(const std::filesystem::path& file);
+void Spit(const std::filesystem::path& file, const std::string& bytes);
+
 // A fresh empty folder under the system temp dir, removed by the destructor.
 class TempDir {
  public:

@@ -16,6 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::RunSalsa;
+using testing::Slurp;
 using testing::TempDir;
 
 nlohmann::ordered_json Report(const fs::path& p) {
@@ -31,13 +32,6 @@ std::string Numbers(const fs::path& report) {
   j.erase("timing");
   j["provenance"].erase("frontend_cache");
   return j.dump(2);
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 const std::string kQuick = SALSA_SOURCE_DIR "/scenes/three_rooms/quick.yaml";

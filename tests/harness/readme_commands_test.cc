@@ -145,14 +145,17 @@ TEST(Readme, RunningByHandCommandsExitAsDocumented) {
     const bool long_run = command.find(" record ") != std::string::npos ||
                           command.find(" detect-eval ") != std::string::npos;
     if (long_run) command += " --set 'path=[[2.5,1.4]]'";
+    // The replay reads that shortened recording, which the loop's thresholds
+    // are not for (a full recording replays with the full run's numbers: exit 0).
+    if (command.find(" replay ") != std::string::npos) command += " --set 'thresholds={}'";
     SCOPED_TRACE(command);
     const auto r = Shell(command, dir.path());
     EXPECT_EQ(r.exit_code, c.expected_exit) << r.out;
   }
   // What the by-hand block says it writes.
-  for (const char* f :
-       {"runs/loop/report.json", "runs/render/left.png", "runs/detect/features.json",
-        "runs/loop-dataset/index.json", "runs/detect-eval/detection_report.json"}) {
+  for (const char* f : {"runs/loop/report.json", "runs/render/left.png",
+                        "runs/detect/features.json", "runs/loop-dataset/index.json",
+                        "runs/loop-replay/report.json", "runs/detect-eval/detection_report.json"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
 }

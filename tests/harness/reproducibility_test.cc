@@ -12,14 +12,8 @@ namespace salsa::harness {
 namespace {
 
 using testing::RunSalsa;
+using testing::Slurp;
 using testing::TempDir;
-
-std::string Slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // report.json without the part that comes from the wall clock: `timing`
 // (metrics are a pure function of scenario and seed, compared whole).
