@@ -52,7 +52,7 @@ sanitize: sanitize-build
 # fails the target and leaves the input in $(FUZZ_BUILD)/fuzz/.
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS = fuzz_scenario fuzz_sweep_spec fuzz_report fuzz_detector fuzz_frontend_cache
+FUZZ_TARGETS = fuzz_scenario fuzz_sweep_spec fuzz_report fuzz_detector fuzz_frontend_cache fuzz_dataset
 fuzz: deps
 	@test -f $(FUZZ_BUILD)/CMakeCache.txt || cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=Release \
 	  -DCMAKE_CXX_COMPILER=clang++ -DSALSA_SANITIZE=ON -DSALSA_FUZZ=ON -DSALSA_BUILD_TESTS=OFF -DSALSA_BUILD_BENCH=OFF
