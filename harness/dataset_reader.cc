@@ -44,14 +44,20 @@ CsvTable ReadTable(const fs::path& file, const std::string& header, std::string*
   }
 }
 
-// index.json's field at a dotted path, of the type asked for.
+// index.json's field at a dotted path ("moves.0.t_s": a number indexes a list).
 const Json& Field(const Json& j, const fs::path& file, const std::string& dotted) {
   const Json* at = &j;
   for (std::size_t start = 0; start <= dotted.size();) {
     const std::size_t dot = dotted.find('.', start);
     const std::string part = dotted.substr(start, dot - start);
-    if (!at->is_object() || !at->contains(part)) Fail(file, dotted + " is missing");
-    at = &(*at)[part];
+    if (at->is_array() && !part.empty() &&
+        part.find_first_not_of("0123456789") == std::string::npos && part.size() < 10 &&
+        std::stoul(part) < at->size()) {
+      at = &(*at)[std::stoul(part)];
+    } else {
+      if (!at->is_object() || !at->contains(part)) Fail(file, dotted + " is missing");
+      at = &(*at)[part];
+    }
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
@@ -329,13 +335,12 @@ DatasetIndex ReadDatasetIndex(const fs::path& dir) {
   const Json& moves = Field(j, file, "moves");
   if (!moves.is_array()) Fail(file, "moves is not a list");
   for (std::size_t i = 0; i < moves.size(); ++i) {
-    const std::string key = fmt::format("moves.{}", i);
-    const Json wrapped = {{"m", moves[i]}};
+    const std::string key = fmt::format("moves.{}.", i);
     ObjectMove m;
-    m.body_name = StringField(wrapped, file, "m.body_name");
-    m.t_s = DoubleField(wrapped, file, "m.t_s");
+    m.body_name = StringField(j, file, key + "body_name");
+    m.t_s = DoubleField(j, file, key + "t_s");
     m.first_camera_frame =
-        static_cast<int>(IntField(wrapped, file, "m.first_camera_frame", -1, idx.frames));
+        static_cast<int>(IntField(j, file, key + "first_camera_frame", -1, idx.frames));
     idx.moves.push_back(std::move(m));
   }
   const Json& renderer = Field(j, file, "provenance.renderer");

@@ -93,6 +93,23 @@ TEST(DatasetReader, EachDamageIsAnInputErrorNamingTheFile) {
   }
 }
 
+TEST(DatasetReader, AMalformedMoveNamesItsKeyInIndexJson) {
+  TempDir dir;
+  auto files = testing::TinyDatasetFiles();
+  const auto at = files[0].bytes.find("\"moves\": []");
+  ASSERT_NE(at, std::string::npos);
+  files[0].bytes.replace(at, 11, R"("moves": [{"t_s": 1, "first_camera_frame": 0}])");
+  testing::WriteTinyDataset(dir.path(), files);
+  try {
+    (void)ReadDatasetIndex(dir.path());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("index.json: moves.0.body_name is missing"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 // The fuzz target's seed inputs (and every regression input saved there):
 // the first byte picks the file, the rest is its bytes.
 TEST(DatasetReader, TheFuzzCorpusReadsWithoutAnythingButInputErrors) {
