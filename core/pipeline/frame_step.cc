@@ -20,13 +20,9 @@ FrameStep::FrameStep(const saliency::DetectorOptions& detector, const stereo::St
                      const stereo::StereoOptions& stereo)
     : detector_(detector), measurer_(rig, stereo), stereo_options_(stereo) {}
 
-FrameMeasurement FrameStep::Measure(const cv::Mat& left_bgr, const cv::Mat& right_bgr,
-                                    saliency::DetectionDebug* debug) {
+FrameMeasurement FrameStep::MeasureNew(const cv::Mat& left_bgr, const cv::Mat& right_bgr,
+                                       saliency::DetectionDebug* debug) const {
   FrameMeasurement m;
-  if (repeat_check_.IsRepeat(left_bgr, right_bgr)) {
-    m.repeated = true;
-    return m;
-  }
   m.detection = Detect(left_bgr, debug);
 
   // SIFT on the part of the right image where the selected features' matches can lie.

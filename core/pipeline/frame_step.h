@@ -5,9 +5,12 @@
 // with them (Update). `run` and `detect-eval` call it; truth scoring, panels,
 // logs and loop-closure evidence consume its result beside it, never inside.
 //
-// Threads: a FrameStep is used by one thread at a time (it keeps the last pair
-// to recognise a frozen camera); frames are given in order. The detector may
-// use OpenCV's thread pool inside Detect (DetectorOptions::parallel).
+// Threads: IsRepeat (and so Measure) keeps the last pair to recognise a frozen
+// camera: one thread at a time, frames in order. MeasureNew and Detect are
+// const and keep nothing: any number of threads may measure different pairs at
+// once (`run` measures two frames at a time on two cores), with the numbers
+// each pair gives on its own. The detector may use OpenCV's thread pool inside
+// Detect (DetectorOptions::parallel).
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -52,9 +55,24 @@ class FrameStep {
   }
 
   // Detection (with `debug` filled when non-null), right-image SIFT and
-  // stereo matching of one pair: BGR images of one size.
+  // stereo matching of one pair: BGR images of one size. A pair that repeats
+  // the one before (IsRepeat) gives `repeated` and nothing else.
   FrameMeasurement Measure(const cv::Mat& left_bgr, const cv::Mat& right_bgr,
-                           saliency::DetectionDebug* debug = nullptr);
+                           saliency::DetectionDebug* debug = nullptr) {
+    if (!IsRepeat(left_bgr, right_bgr)) return MeasureNew(left_bgr, right_bgr, debug);
+    FrameMeasurement repeated;
+    repeated.repeated = true;
+    return repeated;
+  }
+
+  // Measure in two parts, for callers that measure several frames at once:
+  // IsRepeat in frame order, then MeasureNew of each pair that is not, on any
+  // thread. True when the pair equals, pixel for pixel, the one given last.
+  bool IsRepeat(const cv::Mat& left_bgr, const cv::Mat& right_bgr) {
+    return repeat_check_.IsRepeat(left_bgr, right_bgr);
+  }
+  FrameMeasurement MeasureNew(const cv::Mat& left_bgr, const cv::Mat& right_bgr,
+                              saliency::DetectionDebug* debug = nullptr) const;
 
   // The filter's update with m.observations. `known_keys` (oracle ablations
   // only): one key per observation naming its object ("" for none), used in

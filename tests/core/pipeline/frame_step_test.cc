@@ -7,6 +7,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <thread>
+
 #include "tests/core/saliency/synthetic_scene.h"
 
 namespace salsa::pipeline {
@@ -69,6 +71,39 @@ TEST(FrameStep, UpdatesTheFilterAndSkipsARepeatedPair) {
   // A different pair is measured again.
   cv::Mat brighter = p.left + cv::Scalar::all(1);
   EXPECT_FALSE(step.Measure(brighter, p.right).repeated);
+}
+
+// What `run` does on two cores: frames k and k+1 measured at once on two
+// threads give, each, what the pair gives measured alone.
+TEST(FrameStep, TwoPairsMeasuredAtOnceGiveWhatEachGivesAlone) {
+  FrameStep step(saliency::DetectorOptions{}, Rig(), stereo::StereoOptions{});
+  const Pair p = SyntheticPair();
+  Pair q;
+  cv::flip(p.left, q.left, 1);  // another pair: the room mirrored, the same disparity
+  const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, -kDisparityPx, 0, 1, 0);
+  cv::warpAffine(q.left, q.right, shift, q.left.size(), cv::INTER_NEAREST, cv::BORDER_REPLICATE);
+  const FrameMeasurement p_alone = step.MeasureNew(p.left, p.right);
+  const FrameMeasurement q_alone = step.MeasureNew(q.left, q.right);
+  for (int round = 0; round < 3; ++round) {
+    FrameMeasurement p_at_once, q_at_once;
+    std::thread other([&] { q_at_once = step.MeasureNew(q.left, q.right); });
+    p_at_once = step.MeasureNew(p.left, p.right);
+    other.join();
+    for (const auto* pair : {&p_alone, &q_alone}) {
+      const FrameMeasurement& at_once = pair == &p_alone ? p_at_once : q_at_once;
+      ASSERT_EQ(at_once.observations.size(), pair->observations.size());
+      ASSERT_FALSE(pair->observations.empty());
+      for (std::size_t i = 0; i < pair->observations.size(); ++i) {
+        EXPECT_EQ(at_once.observations[i].feature_index, pair->observations[i].feature_index);
+        EXPECT_EQ(at_once.observations[i].range_m, pair->observations[i].range_m);
+        EXPECT_EQ(at_once.observations[i].bearing_rad, pair->observations[i].bearing_rad);
+      }
+    }
+  }
+  // MeasureNew keeps nothing: the repeat check still sees p for the first time.
+  EXPECT_FALSE(step.IsRepeat(p.left, p.right));
+  EXPECT_TRUE(step.IsRepeat(p.left.clone(), p.right.clone()));
+  EXPECT_FALSE(step.IsRepeat(q.left, q.right));
 }
 
 TEST(FrameStep, KnownKeysUpdateWithoutDataAssociation) {
