@@ -1,6 +1,6 @@
-// BoundedQueue: a blocking single-producer single-consumer queue with a
-// capacity, and a way for either side to give up (Close) so the other one
-// stops waiting.
+// BoundedQueue: a blocking first-in first-out queue with a capacity, for any
+// number of producers and consumers, and a way for either side to give up
+// (Close) so the other one stops waiting.
 #pragma once
 
 #include <condition_variable>

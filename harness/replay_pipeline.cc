@@ -30,7 +30,7 @@ RunData RunRecordedPipeline(const Scenario& sc, const DatasetIndex& index,
         if (next_tick == streams.ticks.size()) return std::nullopt;
         ThrowIfInterrupted();
         const Tick& t = streams.ticks[next_tick++];
-        TickEvent ev{t, std::nullopt, std::nullopt, std::nullopt};
+        TickEvent ev{t, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
         if (const auto it = streams.moved.find(t.index); it != streams.moved.end()) {
           for (const auto& [object, position] : it->second)
             features[object].position_world = position;

@@ -52,7 +52,7 @@ sim::LaserScan CastOrCached(const sim::World& world, SensorLoop& loop, const Tic
 TickEvent Simulate(sim::World& world, SensorLoop& loop, FaultInjector& faults, const Tick& t,
                    FrontEndCache* cache, StageTimes& times) {
   const bool cache_hit = cache && cache->hit();
-  TickEvent ev{t, std::nullopt, std::nullopt, std::nullopt};
+  TickEvent ev{t, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
   world.SetRobotPose(t.truth_pose);
   const std::size_t moves = faults.moves().size();
   faults.BeforeSensing(world, t);

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <exception>
+#include <future>
+#include <memory>
 #include <stdexcept>
 #include <thread>
 
@@ -69,9 +71,35 @@ TickProcessor::TickProcessor(const Scenario& sc, std::vector<sim::FeatureObject>
       ekf_(ekf),
       data_(data),
       opt_(opt),
+      panel_frames_(data.panel_frames),
+      detection_options_(data.detection.options()),
       step_(sc.detector, rig, sc.stereo),
       dead_reckoning_(ToCore(sc.robot.start)),
       progress_("run: frame", total_frames) {}
+
+void TickProcessor::Arrive(TickEvent& ev) {
+  const Tick& t = ev.tick;
+  if (!ev.frame || (t.camera && opt_.frontend_cache && opt_.frontend_cache->hit())) return;
+  FrameWork& w = ev.work.emplace();
+  w.measured.repeated = step_.IsRepeat(ev.frame->left_bgr, ev.frame->right_bgr);
+  w.panel = !w.measured.repeated && std::find(panel_frames_.begin(), panel_frames_.end(),
+                                              t.camera_frame) != panel_frames_.end();
+}
+
+void TickProcessor::Measure(TickEvent& ev) const {
+  if (!ev.work || ev.work->measured.repeated) return;
+  FrameWork& w = *ev.work;
+  const sim::StereoFrame& frame = *ev.frame;
+  w.measured = step_.MeasureNew(frame.left_bgr, frame.right_bgr, w.panel ? &w.debug : nullptr);
+  // The frame scored on its own (what the cache keeps of it), and the ground
+  // truth behind each observation (the harness's eyes only).
+  DetectionAccumulator scored(detection_options_);
+  ScoreDetection(scored, w.measured.detection, frame);
+  w.scored = scored.Result();
+  for (const auto& o : w.measured.observations)
+    w.truth_index.push_back(
+        TruthObjectOf(w.measured.detection.features[o.feature_index], frame.object_ids));
+}
 
 void TickProcessor::Process(TickEvent& ev) {
   const Tick& t = ev.tick;
@@ -80,7 +108,8 @@ void TickProcessor::Process(TickEvent& ev) {
   if (t.camera && opt_.frontend_cache && opt_.frontend_cache->hit()) {
     CameraFromCache(t);
   } else if (ev.frame) {
-    Camera(t, *ev.frame);
+    if (!ev.work) throw std::logic_error("TickProcessor: a frame processed without Arrive");
+    Camera(t, *ev.frame, *ev.work);
   }
   if (ev.scan) Laser(*ev.scan);
   data_.t_s.push_back(t.t_s);
@@ -114,14 +143,10 @@ void TickProcessor::Laser(sim::LaserScan& scan) {
   data_.scans.push_back({std::move(scan.ranges_m), data_.truth.size()});
 }
 
-void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
-  // The frame step (core/pipeline/frame_step.h) measures; the truth scoring,
-  // panels and logs below only read what it found.
-  const bool panel = std::find(data_.panel_frames.begin(), data_.panel_frames.end(),
-                               t.camera_frame) != data_.panel_frames.end();
-  saliency::DetectionDebug debug;
-  const pipeline::FrameMeasurement measured =
-      step_.Measure(frame.left_bgr, frame.right_bgr, panel ? &debug : nullptr);
+void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame, FrameWork& w) {
+  // The frame step (core/pipeline/frame_step.h) measured in Measure; the truth
+  // scoring, panels and logs only read what it found.
+  const pipeline::FrameMeasurement& measured = w.measured;
   FrontEndCache* cache = opt_.frontend_cache;
   if (measured.repeated) {  // a frozen camera's pair: no new measurement
     ++data_.repeated_frames_skipped;
@@ -131,23 +156,15 @@ void TickProcessor::Camera(const Tick& t, const sim::StereoFrame& frame) {
   const saliency::DetectionResult& detection = measured.detection;
   data_.times.detect_ms += detection.timings.total_ms;  // the detector's own clock
   data_.times.stereo_ms += measured.stereo_ms;
-  if (panel) {
-    WriteDetectOutputs(frame.left_bgr, detection, debug, step_.detector().options(),
+  if (w.panel) {
+    WriteDetectOutputs(frame.left_bgr, detection, w.debug, step_.detector().options(),
                        opt_.panel_dir / fmt::format("frame_{:05d}", t.camera_frame),
                        opt_.before_panel_file);
   }
-  // The frame scored on its own, then added: what the cache keeps of it.
-  DetectionAccumulator scored(data_.detection.options());
-  ScoreDetection(scored, detection, frame);
-  data_.detection.Add(scored.Result());
-
-  // Ground truth behind each observation (the harness's eyes only).
-  std::vector<int> truth_index;
-  for (const auto& o : measured.observations)
-    truth_index.push_back(TruthObjectOf(detection.features[o.feature_index], frame.object_ids));
+  data_.detection.Add(w.scored);
   if (cache)
-    cache->Add({t.camera_frame, ForCache(measured), truth_index, scored.Result()}, frame.left_bgr);
-  Consume(t, measured, truth_index, [&] { return frame.left_bgr; });
+    cache->Add({t.camera_frame, ForCache(measured), w.truth_index, w.scored}, frame.left_bgr);
+  Consume(t, measured, w.truth_index, [&] { return frame.left_bgr; });
 }
 
 void TickProcessor::CameraFromCache(const Tick& t) {
@@ -232,30 +249,69 @@ void DriveTicks(TickProcessor& processor, int threads, std::size_t queue_ticks,
   if (threads != 1 && threads != 2)
     throw std::invalid_argument("DriveTicks: threads must be 1 or 2");
   if (threads == 1) {
-    while (auto ev = next()) processor.Process(*ev);
+    while (auto ev = next()) {
+      processor.Arrive(*ev);
+      processor.Measure(*ev);
+      processor.Process(*ev);
+    }
     return;
   }
-  BoundedQueue<TickEvent> queue(queue_ticks);
+  // Each tick, as it arrives, goes into the queue for the processing thread;
+  // a tick with a frame is also handed to the two measuring threads at once,
+  // so frames k and k+1 are measured together while the processing thread
+  // waits for frame k's measurement (its future) and processes in tick order.
+  // A Pending stays where it is (unique_ptr) while a measuring thread works on it.
+  struct Pending {
+    TickEvent ev;
+    std::future<void> measured;  // valid when the tick has a frame to measure
+  };
+  BoundedQueue<std::unique_ptr<Pending>> ticks(queue_ticks);
+  BoundedQueue<std::packaged_task<void()>> jobs(queue_ticks);
   std::exception_ptr failure;
-  std::thread worker([&] {
+  std::thread processing([&] {
     try {
-      while (auto ev = queue.Pop()) processor.Process(*ev);
+      while (auto p = ticks.Pop()) {
+        if ((*p)->measured.valid()) (*p)->measured.get();  // rethrows Measure's exception
+        processor.Process((*p)->ev);
+      }
     } catch (...) {
       failure = std::current_exception();
-      queue.Close();
+      ticks.Close();
     }
   });
+  auto measure = [&] {
+    while (auto job = jobs.Pop()) (*job)();  // a job's exception goes to its future
+  };
+  std::thread measuring_a(measure), measuring_b(measure);
+  // The processing thread first (it may wait on a job), then the measuring
+  // threads (they finish their jobs, whose ticks the queue still holds).
+  const auto stop = [&] {
+    ticks.Close();
+    processing.join();
+    jobs.Close();
+    measuring_a.join();
+    measuring_b.join();
+  };
   try {
     while (auto ev = next()) {
-      if (!queue.Push(std::move(*ev))) break;  // the worker failed
+      auto p = std::make_unique<Pending>(Pending{std::move(*ev), {}});
+      processor.Arrive(p->ev);
+      std::packaged_task<void()> job;
+      if (p->ev.work && !p->ev.work->measured.repeated) {
+        job = std::packaged_task<void()>([&processor, ev = &p->ev] { processor.Measure(*ev); });
+        p->measured = job.get_future();
+      }
+      // The tick first: when the processing has failed it is dropped here with
+      // its job never started. `jobs` closes only in stop(), so the job, once
+      // queued, runs before its tick (kept by `ticks` or the processing) goes.
+      if (!ticks.Push(std::move(p))) break;
+      if (job.valid()) jobs.Push(std::move(job));
     }
   } catch (...) {
-    queue.Close();
-    worker.join();
+    stop();
     throw;
   }
-  queue.Close();
-  worker.join();
+  stop();
   if (failure) std::rethrow_exception(failure);
 }
 

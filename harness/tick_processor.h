@@ -6,11 +6,21 @@
 // filter updates, and truth scoring, panels, logs and loop-closure evidence
 // consume its result beside it; on laser ticks both grids integrate the scan.
 //
-// Threads: DriveTicks calls `next` on the calling thread (which owns the GL
-// context when the simulator renders, or decodes the recorded PNGs) and, with
-// 2 threads, processes the ticks on a second thread, up to a few ticks behind;
-// with 1 both on the calling thread. The processing only consumes what `next`
-// produced and never feeds back, so the numbers are the same either way.
+// A tick goes through three calls: Arrive (in tick order: is the pair a
+// frozen camera's repeat), Measure (the frame step's measurement and the
+// frame's truth scoring: the expensive part, which depends on nothing but the
+// pair, so frames k and k+1 may be measured at once on different threads) and
+// Process (in tick order: the filter, grids, logs).
+//
+// Threads: DriveTicks calls `next` and Arrive on the calling thread (which
+// owns the GL context when the simulator renders, or decodes the recorded
+// PNGs). With 2 threads, two workers each take the next tick, Measure it, and
+// Process it when every earlier tick has been processed: while one updates
+// the filter with frame k the other measures frame k+1, and `next` renders
+// frame k+2 (three threads kept on two cores). With 1 all on the calling
+// thread. The processing only consumes what `next` produced and never feeds
+// back, and Process runs strictly in tick order, so the numbers are the same
+// either way.
 #pragma once
 
 #include <chrono>
@@ -32,6 +42,16 @@
 namespace salsa::harness {
 
 // What a source hands the processing for one tick.
+// The processor's own part of a camera tick with a frame: Arrive and Measure
+// fill it, Process consumes it.
+struct FrameWork {
+  bool panel = false;                   // its detection stages are written
+  pipeline::FrameMeasurement measured;  // `repeated` from Arrive, the rest from Measure
+  saliency::DetectionDebug debug;       // filled on panel frames
+  DetectionMetrics scored;              // the frame's detection scored on its own
+  std::vector<int> truth_index;         // per observation, the object behind it (-1: none)
+};
+
 struct TickEvent {
   Tick tick;
   std::optional<sim::StereoFrame> frame;  // on camera ticks that have a frame (not on a cache hit)
@@ -39,6 +59,7 @@ struct TickEvent {
   // The feature objects where they now are, on a tick a fault moved one (the
   // processing keeps its own copy).
   std::optional<std::vector<sim::FeatureObject>> features_moved;
+  std::optional<FrameWork> work;  // the processor's (TickProcessor::Arrive)
 };
 
 // The RunData every source starts from: the tracks empty, the online and
@@ -52,12 +73,18 @@ class TickProcessor {
                 const stereo::StereoRig& rig, slam::EkfSlam& ekf, RunData& data,
                 const PipelineOptions& options, int total_frames);
 
+  // In tick order, as the source hands the ticks over: the repeat check.
+  void Arrive(TickEvent& ev);
+  // On any thread, several ticks at once, each after its Arrive: the frame's
+  // measurement and truth scoring (nothing for a tick without a frame).
+  void Measure(TickEvent& ev) const;
+  // In tick order, each after its Measure: everything else.
   void Process(TickEvent& ev);
   void Finish() { progress_.Finish(); }
 
  private:
   void Predict(const Tick& t);
-  void Camera(const Tick& t, const sim::StereoFrame& frame);
+  void Camera(const Tick& t, const sim::StereoFrame& frame, FrameWork& work);
   void CameraFromCache(const Tick& t);
   // What follows the measurement, the same for a computed and a cached frame:
   // the filter's update, the logs, the landmark views and the loop closures.
@@ -71,16 +98,18 @@ class TickProcessor {
   slam::EkfSlam& ekf_;
   RunData& data_;
   const PipelineOptions& opt_;
+  const std::vector<int> panel_frames_;       // data.panel_frames, read by Arrive
+  const DetectionOptions detection_options_;  // data.detection's, read by Measure
   pipeline::FrameStep step_;
   geometry::Pose2 dead_reckoning_;
   Progress progress_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-// Calls `next` until it returns nullopt, handing each event to `processor` in
-// order, on `threads` (1 or 2) threads as the header says; `queue_ticks` the
-// most ticks `next` may run ahead. An exception on either side stops both and
-// is rethrown here.
+// Calls `next` until it returns nullopt, handing each event to `processor`
+// (Arrive, Measure, Process) on `threads` (1 or 2) threads as the header says;
+// `queue_ticks` the most ticks `next` may run ahead of the workers. An
+// exception on any thread stops them all and is rethrown here.
 void DriveTicks(TickProcessor& processor, int threads, std::size_t queue_ticks,
                 const std::function<std::optional<TickEvent>()>& next);
 
