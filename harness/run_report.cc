@@ -28,6 +28,7 @@ Report BuildReport(const Scenario& sc, const RunData& data, const RunScores& sco
   r.timing.simulated_s = data.t_s.empty() ? 0.0 : data.t_s.back();
   r.timing.real_time_factor = data.wall_s > 0 ? r.timing.simulated_s / data.wall_s : std::nan("");
   r.timing.threads = data.threads;
+  r.timing.camera_frames = data.camera_frames;
   r.timing.stage_ms = {{"render", data.times.render_ms},
                        {"detect", data.times.detect_ms},
                        {"stereo", data.times.stereo_ms},

@@ -67,6 +67,7 @@ ordered_json ReportToJson(const Report& report, const ReportJsonOptions& o) {
     t["stage_ms"] = ordered_json::object();
     for (const auto& [stage, ms] : report.timing.stage_ms) t["stage_ms"][stage] = Number(ms, d);
     if (report.timing.threads > 0) t["threads"] = report.timing.threads;
+    if (report.timing.camera_frames > 0) t["camera_frames"] = report.timing.camera_frames;
     j["timing"] = std::move(t);
   }
 

@@ -1,7 +1,8 @@
 // report.json, the result of `salsa run` (DESIGN.md, "report.json"):
 //   { scenario, seed, passed, failures: [ {metric, value, bound} ],
-//     metrics: {...}, timing: {wall_s, simulated_s, real_time_factor, stage_ms: {...}, threads},
-//     provenance: {version, renderer: {egl_platform, ...}, seed, seed_streams: {...}} }
+//     metrics: {...}, timing: {wall_s, simulated_s, real_time_factor, stage_ms: {...}, threads,
+//     camera_frames}, provenance: {version, renderer: {egl_platform, ...}, seed, seed_streams:
+//     {...}} }
 // Keys in that fixed order (nlohmann::ordered_json); metrics in the caller's
 // order, then any others by name; stage_ms by name; provenance as given. Every
 // number of failures, metrics and timing rounded to `significant_digits`
@@ -29,7 +30,8 @@ struct ReportTiming {
   double simulated_s = 0.0;                // simulated time covered
   double real_time_factor = 0.0;           // simulated_s / wall_s
   std::map<std::string, double> stage_ms;  // per stage: render, detect, stereo, ekf, grid
-  int threads = 0;  // the pipeline's threads (run --threads); 0: not recorded
+  int threads = 0;        // the pipeline's threads (run --threads); 0: not recorded
+  int camera_frames = 0;  // the camera frames processed (stage_ms / camera_frames: per frame)
 };
 
 // The scalars of `timing` by key, in report.json's order: wall_s, simulated_s,
