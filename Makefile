@@ -7,7 +7,7 @@ SALSA ?= $(BUILD)/harness/salsa
 SCENARIO ?= scenes/three_rooms/loop.yaml
 OUT ?= runs/loop
 
-.PHONY: run test build deps configure bench clean apartments sanitize sanitize-build fuzz format
+.PHONY: run test build deps configure bench clean apartments sanitize sanitize-build tsan fuzz format
 
 run: build
 	$(SALSA) run $(SCENARIO) --out $(OUT)
@@ -45,6 +45,21 @@ sanitize-build: deps
 sanitize: sanitize-build
 	cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest -L unit --output-on-failure -j $(JOBS)
 	$(SANITIZE_ENV) CI=1 $(SANITIZE_BUILD)/harness/salsa run scenes/three_rooms/quick.yaml --out $(SANITIZE_BUILD)/quick
+
+# ThreadSanitizer (clang) in its own folder: `salsa` alone, then a short quick
+# run on its default two threads (the simulation, two measuring threads and the
+# processing: harness/tick_processor.h). Any report in salsa's own code fails it
+# (exit 66); tests/sanitize/tsan.supp lists the third-party ones.
+TSAN_BUILD ?= build-tsan
+tsan: deps
+	@test -f $(TSAN_BUILD)/CMakeCache.txt || cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=Release \
+	  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="-fsanitize=thread -g1" \
+	  -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DSALSA_BUILD_TESTS=OFF -DSALSA_BUILD_BENCH=OFF
+	cmake --build $(TSAN_BUILD) -j $(JOBS) --target salsa
+	TSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/tsan.supp:halt_on_error=1:exitcode=66:report_signal_unsafe=0 \
+	  CI=1 $(TSAN_BUILD)/harness/salsa run scenes/three_rooms/quick.yaml --out $(TSAN_BUILD)/quick \
+	  --set camera.width_px=320 --set camera.height_px=240 --set 'path=[[2.5, 1.6], [3.6, 1.6]]' \
+	  --set 'thresholds={}'
 
 # The libFuzzer targets (tests/fuzz/): clang with ASan + UBSan in $(FUZZ_BUILD),
 # only the targets and the libraries they link; each runs FUZZ_SECONDS on a copy
