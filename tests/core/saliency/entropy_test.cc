@@ -79,8 +79,11 @@ TEST(ComputeEntropy, ManyColouredRegionIsHigherThanAFlatOne) {
   std::mt19937 rng(5);
   std::uniform_int_distribution<int> byte(0, 255);
   for (int r = 0; r < 120; r += 8)
-    for (int c = 0; c < 120; c += 8)
-      bgr(cv::Rect(c, r, 8, 8)).setTo(cv::Scalar(byte(rng), byte(rng), byte(rng)));
+    for (int c = 0; c < 120; c += 8) {
+      // One draw per statement (argument order is unspecified; gcc's, right to left).
+      const int red = byte(rng), green = byte(rng), blue = byte(rng);
+      bgr(cv::Rect(c, r, 8, 8)).setTo(cv::Scalar(blue, green, red));
+    }
   DetectorOptions o;
   const EntropyMaps e = ComputeEntropy(ToHsv(bgr, o.min_saturation_for_hue), o, true);
   const double textured = cv::mean(e.combined(cv::Rect(0, 0, 120, 120)))[0];

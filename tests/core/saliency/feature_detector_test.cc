@@ -298,8 +298,12 @@ TEST(ComputeCandidates, SplitKeepsAPosterApartFromTheWallOutlineAroundIt) {
   std::uniform_int_distribution<int> byte(0, 255), u(0, 110);
   img(poster).setTo(cv::Scalar(240, 240, 240));
   for (int k = 0; k < 120; ++k) {
-    const cv::Point p(poster.x + u(rng), poster.y + u(rng));
-    cv::circle(img, p, 3 + k % 5, cv::Scalar(byte(rng), byte(rng), byte(rng)), cv::FILLED);
+    // One draw per statement: argument order is unspecified (this is gcc's,
+    // right to left: the scene the test was written on, on every compiler).
+    const int dy = u(rng), dx = u(rng);
+    const cv::Point p(poster.x + dx, poster.y + dy);
+    const int red = byte(rng), green = byte(rng), blue = byte(rng);
+    cv::circle(img, p, 3 + k % 5, cv::Scalar(blue, green, red), cv::FILLED);
   }
   cv::Mat grey;
   cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);

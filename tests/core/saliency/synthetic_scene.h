@@ -24,17 +24,24 @@ inline cv::Vec3b WallColour(int row, int wall_bottom) {
                    static_cast<uchar>(215 * k));
 }
 
+// Every draw is its own statement, in a fixed order: the order in which a
+// call's arguments are evaluated is unspecified (gcc goes right to left, clang
+// left to right), and `cv::Point(ux(rng), uy(rng))` drew another scene under
+// clang. The order below is the one gcc used, so the scene the tests were
+// written on is kept; SyntheticScene.IsTheSameImageOnEveryCompiler pins it.
 inline void DrawPoster(cv::Mat& img, const cv::Rect& r, std::mt19937& rng) {
   std::uniform_int_distribution<int> byte(0, 255);
   img(r).setTo(cv::Scalar(245, 245, 245));
   cv::rectangle(img, r, cv::Scalar(30, 30, 30), 3);
   for (int k = 0; k < 14; ++k) {
-    const cv::Scalar colour(byte(rng), byte(rng), byte(rng));
+    const int red = byte(rng), green = byte(rng), blue = byte(rng);
+    const cv::Scalar colour(blue, green, red);
     // Ranges stay valid (lo <= hi) however small the poster is scaled.
     std::uniform_int_distribution<int> ux(r.x + 2, r.x + std::max(2, r.width - 20));
     std::uniform_int_distribution<int> uy(r.y + 2, r.y + std::max(2, r.height - 20));
     std::uniform_int_distribution<int> us(6, std::max(7, r.width / 5));
-    const cv::Point p(ux(rng), uy(rng));
+    const int y = uy(rng), x = ux(rng);
+    const cv::Point p(x, y);
     const int s = us(rng);
     if (k % 2 == 0) {
       cv::circle(img, p, s / 2, colour, cv::FILLED);
@@ -68,7 +75,8 @@ inline void DrawCamouflage(cv::Mat& img, const cv::Rect& r, int wall_bottom, std
   std::uniform_int_distribution<int> uy(r.y, r.y + std::max(0, r.height - 12));
   std::uniform_int_distribution<int> us(6, 22);
   for (int k = 0; k < 40; ++k) {
-    const cv::Rect b = cv::Rect(ux(rng), uy(rng), us(rng), us(rng)) & r;
+    const int h = us(rng), w = us(rng), y = uy(rng), x = ux(rng);
+    const cv::Rect b = cv::Rect(x, y, w, h) & r;
     if (kind == Camouflage::kWallShades) {
       img(b).setTo(cv::Scalar(dark[0], dark[1], dark[2]));
     } else {

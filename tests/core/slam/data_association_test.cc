@@ -143,7 +143,10 @@ TEST_F(Association, AFewMatchesInsideTheGateAreNoDescriptorMatch) {
   // Half of A's keypoints (a partial view): more than the distinct rule allows,
   // fewer than an association needs.
   cv::Mat d;
-  cv::vconcat(NoisyCopy(desc_a_.rowRange(0, 5), 0.02, rng_), RandomDescriptors(7, rng_), d);
+  // One draw per statement (argument order is unspecified; gcc's, right to left).
+  const cv::Mat others = RandomDescriptors(7, rng_);
+  const cv::Mat noisy = NoisyCopy(desc_a_.rowRange(0, 5), 0.02, rng_);
+  cv::vconcat(noisy, others, d);
   const UpdateSummary s = slam_.Update(std::vector{See(slam_, a_, d)});
   EXPECT_EQ(s.outcomes[0].decision, AD::kNoDescriptorMatch);
   EXPECT_GT(s.outcomes[0].descriptor_matches, slam_.options().new_landmark_max_gated_matches);

@@ -22,7 +22,9 @@ TEST(Consistency, SamplesDrawnFromTheCovarianceAreConsistent) {
   std::vector<Pose2> truth, est;
   std::vector<Eigen::Matrix3d> covs;
   for (int i = 0; i < 4000; ++i) {
-    const Eigen::Vector3d e = l * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    // One draw per statement (argument order is unspecified; gcc's, right to left).
+    const double z = n(rng), y = n(rng), x = n(rng);
+    const Eigen::Vector3d e = l * Eigen::Vector3d(x, y, z);
     truth.push_back({0.01 * i, 0.0, 0.1});
     est.push_back({0.01 * i + e.x(), e.y(), 0.1 + e.z()});
     covs.push_back(p);
