@@ -102,6 +102,14 @@ figure::MapFrame FrameOf(const MapFigureLayout& L) {
   return {L.map_rect, L.min_x_m, L.max_y_m, L.px_per_m};
 }
 
+// The index of the cell holding `cells` (a coordinate in cell units) among
+// `n`, or -1 outside them (NaN included): range-checked as a double before it
+// becomes an int, which would be undefined for a wild value (clang's UBSan).
+int CellIndex(double cells, int n) {
+  const double k = std::floor(cells);
+  return k >= 0.0 && k < n ? static_cast<int>(k) : -1;
+}
+
 // Paints the cells of `grid` over the map's pixels by nearest cell: `paint`
 // gets the map pixel and the cell value.
 template <typename Paint>
@@ -112,12 +120,12 @@ void ForEachCell(const MapFigureLayout& L, const cv::Mat& grid, double cell, dou
   std::vector<int> col_of(L.map_rect.width);
   for (int j = 0; j < L.map_rect.width; ++j) {
     const double x = L.min_x_m + (j + 0.5) / L.px_per_m;
-    col_of[j] = static_cast<int>(std::floor((x - ox) / cell));
+    col_of[j] = CellIndex((x - ox) / cell, grid.cols);
   }
   for (int i = 0; i < L.map_rect.height; ++i) {
     const double y = L.max_y_m - (i + 0.5) / L.px_per_m;
-    const int r = static_cast<int>(std::floor((y - oy) / cell));
-    if (r < 0 || r >= grid.rows) continue;
+    const int r = CellIndex((y - oy) / cell, grid.rows);
+    if (r < 0) continue;
     const uchar* row = grid.ptr<uchar>(r);
     for (int j = 0; j < L.map_rect.width; ++j) {
       const int c = col_of[j];
