@@ -77,9 +77,13 @@ TickProcessor::TickProcessor(const Scenario& sc, std::vector<sim::FeatureObject>
       dead_reckoning_(ToCore(sc.robot.start)),
       progress_("run: frame", total_frames) {}
 
+bool TickProcessor::FromCache(const Tick& t) const {
+  return t.camera && opt_.frontend_cache && opt_.frontend_cache->hit();
+}
+
 void TickProcessor::Arrive(TickEvent& ev) {
   const Tick& t = ev.tick;
-  if (!ev.frame || (t.camera && opt_.frontend_cache && opt_.frontend_cache->hit())) return;
+  if (!ev.frame || FromCache(t)) return;
   FrameWork& w = ev.work.emplace();
   w.measured.repeated = step_.IsRepeat(ev.frame->left_bgr, ev.frame->right_bgr);
   w.panel = !w.measured.repeated && std::find(panel_frames_.begin(), panel_frames_.end(),
@@ -105,7 +109,7 @@ void TickProcessor::Process(TickEvent& ev) {
   const Tick& t = ev.tick;
   if (ev.features_moved) features_ = std::move(*ev.features_moved);
   if (t.index > 0) Predict(t);
-  if (t.camera && opt_.frontend_cache && opt_.frontend_cache->hit()) {
+  if (FromCache(t)) {
     CameraFromCache(t);
   } else if (ev.frame) {
     if (!ev.work) throw std::logic_error("TickProcessor: a frame processed without Arrive");

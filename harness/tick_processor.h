@@ -14,13 +14,13 @@
 //
 // Threads: DriveTicks calls `next` and Arrive on the calling thread (which
 // owns the GL context when the simulator renders, or decodes the recorded
-// PNGs). With 2 threads, two workers each take the next tick, Measure it, and
-// Process it when every earlier tick has been processed: while one updates
-// the filter with frame k the other measures frame k+1, and `next` renders
-// frame k+2 (three threads kept on two cores). With 1 all on the calling
-// thread. The processing only consumes what `next` produced and never feeds
-// back, and Process runs strictly in tick order, so the numbers are the same
-// either way.
+// PNGs). With 2 threads, each tick with a frame is handed as it arrives to one
+// of two measuring threads, so frames k and k+1 are measured at once while
+// `next` renders frame k+2, and a processing thread takes every tick in order,
+// waiting for its frame's measurement, and Processes it (four threads kept on
+// two cores). With 1 all on the calling thread, one tick after the other.
+// The processing only consumes what `next` produced and never feeds back, and
+// Process runs strictly in tick order, so the numbers are the same either way.
 #pragma once
 
 #include <chrono>
@@ -41,7 +41,6 @@
 
 namespace salsa::harness {
 
-// What a source hands the processing for one tick.
 // The processor's own part of a camera tick with a frame: Arrive and Measure
 // fill it, Process consumes it.
 struct FrameWork {
@@ -52,6 +51,7 @@ struct FrameWork {
   std::vector<int> truth_index;         // per observation, the object behind it (-1: none)
 };
 
+// What a source hands the processing for one tick.
 struct TickEvent {
   Tick tick;
   std::optional<sim::StereoFrame> frame;  // on camera ticks that have a frame (not on a cache hit)
@@ -83,6 +83,8 @@ class TickProcessor {
   void Finish() { progress_.Finish(); }
 
  private:
+  // A camera tick served by the front-end cache: nothing to measure.
+  bool FromCache(const Tick& t) const;
   void Predict(const Tick& t);
   void Camera(const Tick& t, const sim::StereoFrame& frame, FrameWork& work);
   void CameraFromCache(const Tick& t);
