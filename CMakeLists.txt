@@ -20,14 +20,11 @@ if(SALSA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
-# The libFuzzer targets (tests/fuzz), with the sanitizers: clang only. Every
-# library gets libFuzzer's coverage instrumentation; the unit tests still link.
+# The libFuzzer targets (tests/fuzz), with the sanitizers: clang only. The code
+# their inputs reach gets libFuzzer's coverage instrumentation (see below).
 option(SALSA_FUZZ "Build the libFuzzer targets (clang, with SALSA_SANITIZE)" OFF)
-if(SALSA_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "SALSA_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
-  endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+if(SALSA_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SALSA_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -54,7 +51,20 @@ if(SALSA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# libFuzzer's coverage (-fsanitize=fuzzer-no-link) only where the fuzz targets'
+# inputs go: the harness's readers and parsers, the detector, and every options
+# check the scenario loader calls. Elsewhere (the filter's Eigen code, the
+# simulator) it would only slow the unit tests that share this build
+# (`make sanitize`): test_core_slam ran 2x longer with it.
 if(SALSA_FUZZ)
+  foreach(lib salsa_harness salsa_harness_io salsa_core_saliency salsa_core_features)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+  set_source_files_properties(
+    core/mapping/grid_options.cc core/slam/ekf_options.cc core/slam/slam_options.cc
+    core/stereo/stereo_options.cc sim/options.cc
+    TARGET_DIRECTORY salsa_core_mapping salsa_core_slam salsa_core_stereo salsa_sim
+    PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
   add_subdirectory(tests/fuzz)
 endif()
 

@@ -7,7 +7,7 @@ SALSA ?= $(BUILD)/harness/salsa
 SCENARIO ?= scenes/three_rooms/loop.yaml
 OUT ?= runs/loop
 
-.PHONY: run test build deps configure bench clean apartments sanitize sanitize-build tsan fuzz format
+.PHONY: run test build deps configure bench clean apartments sanitize sanitize-configure sanitize-build tsan fuzz format
 
 run: build
 	$(SALSA) run $(SCENARIO) --out $(OUT)
@@ -31,15 +31,20 @@ SET ?= test
 apartments: build
 	@scripts/generate_set.sh $(SET) runs/apartments/$(SET) $(SEEDS)
 
-# ASan + UBSan (SALSA_SANITIZE) in its own folder: every unit test and the
-# quick scenario. A sanitizer report fails the target (tests/sanitize/).
-SANITIZE_BUILD ?= build-sanitize
+# ASan + UBSan (SALSA_SANITIZE) with clang in its own folder, shared with
+# `make fuzz` (one build: every test, `salsa` and the fuzz targets): every unit
+# test, each test binary run whole in gtest shards (SALSA_WHOLE_BINARY_TESTS),
+# and the quick scenario. A sanitizer report fails the target (tests/sanitize/).
+SANITIZE_BUILD ?= build-asan
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$(CURDIR)/tests/sanitize/ubsan.supp
-sanitize-build: deps
+sanitize-configure: deps
 	@test -f $(SANITIZE_BUILD)/CMakeCache.txt || cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Release \
-	  -DSALSA_SANITIZE=ON -DSALSA_BUILD_BENCH=OFF
+	  -DCMAKE_CXX_COMPILER=clang++ -DSALSA_SANITIZE=ON -DSALSA_FUZZ=ON -DSALSA_WHOLE_BINARY_TESTS=ON \
+	  -DSALSA_BUILD_BENCH=OFF
+
+sanitize-build: sanitize-configure
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 
 sanitize: sanitize-build
@@ -61,24 +66,22 @@ tsan: deps
 	  --set camera.width_px=320 --set camera.height_px=240 --set 'path=[[2.5, 1.6], [3.6, 1.6]]' \
 	  --set 'thresholds={}'
 
-# The libFuzzer targets (tests/fuzz/): clang with ASan + UBSan in $(FUZZ_BUILD),
-# only the targets and the libraries they link; each runs FUZZ_SECONDS on a copy
+# The libFuzzer targets (tests/fuzz/), built in the sanitizer folder (clang,
+# ASan + UBSan, libFuzzer's coverage in every library); `make fuzz` alone builds
+# only the targets and the libraries they link. Each runs FUZZ_SECONDS on a copy
 # of its committed seed corpus (new inputs stay in the build folder). A crash
-# fails the target and leaves the input in $(FUZZ_BUILD)/fuzz/.
-FUZZ_BUILD ?= build-fuzz
+# fails the target and leaves the input in $(SANITIZE_BUILD)/fuzz/.
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS = fuzz_scenario fuzz_sweep_spec fuzz_report fuzz_detector fuzz_frontend_cache fuzz_dataset
-fuzz: deps
-	@test -f $(FUZZ_BUILD)/CMakeCache.txt || cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=Release \
-	  -DCMAKE_CXX_COMPILER=clang++ -DSALSA_SANITIZE=ON -DSALSA_FUZZ=ON -DSALSA_BUILD_TESTS=OFF -DSALSA_BUILD_BENCH=OFF
-	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(FUZZ_TARGETS)
-	@scripts/run_fuzzers.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+fuzz: sanitize-configure
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target $(FUZZ_TARGETS)
+	@scripts/run_fuzzers.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS)
 
 bench: build
 	@for b in $(BUILD)/tests/bench/*_bench; do echo "== $$b"; $$b; done
 
 clean:
-	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD) $(TSAN_BUILD)
 
 # Formats every tracked C++ file in place with .clang-format (the format test checks it).
 format: deps

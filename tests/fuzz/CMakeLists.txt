@@ -3,6 +3,7 @@
 # crash-* in the build folder: add it to the corpus and a unit test.
 foreach(target scenario sweep_spec report detector frontend_cache dataset)
   add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${target}.cc)
+  target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer-no-link)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(fuzz_scenario PRIVATE salsa_harness)
