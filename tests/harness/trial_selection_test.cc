@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <map>
 
 #include "harness/errors.h"
+#include "tests/harness/shard_env.h"
 
 namespace salsa::harness {
 namespace {
@@ -83,6 +85,18 @@ TEST(TrialSelection, ArraysSmallerThanThePlanShardAndLargerOnesIdle) {
   EXPECT_TRUE(SelectTrials(3, {}, {}, Env({{"JOB_COMPLETION_INDEX", "7"}})).indices.empty());
   EXPECT_THROW(SelectTrials(3, {}, {}, Env({{"SLURM_ARRAY_TASK_ID", "x"}})), InputError);
   EXPECT_THROW(SelectTrials(3, {}, {}, Env({{"SALSA_TRIAL_INDEX", "-1"}})), InputError);
+}
+
+// Run as a gtest shard (the sanitizer build), this binary's tests start `salsa`
+// processes that must not take its shard for their own trial selection.
+TEST(TrialSelection, TheCliTestsPassNoGtestShardToTheSalsaTheyStart) {
+  EXPECT_EQ(std::getenv("GTEST_SHARD_INDEX"), nullptr) << "a test sees its gtest shard";
+  EXPECT_EQ(std::getenv("GTEST_TOTAL_SHARDS"), nullptr);
+  setenv("GTEST_SHARD_INDEX", "1", 1);
+  setenv("GTEST_TOTAL_SHARDS", "2", 1);
+  testing::ForgetGtestShard();
+  EXPECT_EQ(std::getenv("GTEST_SHARD_INDEX"), nullptr);
+  EXPECT_EQ(std::getenv("GTEST_TOTAL_SHARDS"), nullptr);
 }
 
 }  // namespace
