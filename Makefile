@@ -67,7 +67,8 @@ tsan: deps
 	  --set 'thresholds={}'
 
 # The libFuzzer targets (tests/fuzz/), built in the sanitizer folder (clang,
-# ASan + UBSan, libFuzzer's coverage in every library); `make fuzz` alone builds
+# ASan + UBSan, libFuzzer's coverage where the fuzz inputs go: CMakeLists.txt);
+# `make fuzz` alone builds
 # only the targets and the libraries they link. Each runs FUZZ_SECONDS on a copy
 # of its committed seed corpus (new inputs stay in the build folder). A crash
 # fails the target and leaves the input in $(SANITIZE_BUILD)/fuzz/.
