@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <future>
 #include <memory>
 #include <stdexcept>
 #include <thread>
 
+#include "core/geometry/angles.h"
 #include "core/geometry/odometry_increment.h"
 #include "harness/bounded_queue.h"
 #include "harness/detection_scoring.h"
@@ -210,11 +212,25 @@ void TickProcessor::Consume(const Tick& t, const pipeline::FrameMeasurement& mea
   for (std::size_t i = 0; i < observations.size(); ++i) {
     const auto& o = observations[i];
     const auto& outcome = summary.outcomes[i];
-    data_.observation_log.push_back({t.t_s, t.camera_frame, o.range_m, o.bearing_rad,
-                                     o.covariance(0, 0), o.covariance(0, 1), o.covariance(1, 1),
-                                     outcome.landmark_id, truth_objects[i],
-                                     std::string(slam::DecisionName(outcome.decision)),
-                                     outcome.mahalanobis_sq, outcome.descriptor_matches});
+    ObservationRow row{t.t_s,
+                       t.camera_frame,
+                       o.range_m,
+                       o.bearing_rad,
+                       o.covariance(0, 0),
+                       o.covariance(0, 1),
+                       o.covariance(1, 1),
+                       outcome.landmark_id,
+                       truth_objects[i],
+                       std::string(slam::DecisionName(outcome.decision)),
+                       outcome.mahalanobis_sq,
+                       outcome.descriptor_matches};
+    if (truth_index[i] >= 0) {  // as ComputeStereoMetrics
+      const Eigen::Vector2d q =
+          truth.InverseTransform(features_[truth_index[i]].position_world.head<2>());
+      row.range_error_m = o.range_m - q.norm();
+      row.bearing_error_rad = geometry::WrapAngle(o.bearing_rad - std::atan2(q.y(), q.x()));
+    }
+    data_.observation_log.push_back(std::move(row));
     data_.labelled.push_back({outcome.landmark_id, truth_objects[i]});
     const auto& f = detection.features[o.feature_index];
     if (outcome.decision == slam::AssociationDecision::kNewLandmark) {

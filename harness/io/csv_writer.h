@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,13 +24,15 @@ struct OdometryRow {
 
 // observations.csv:
 // t_s,frame,range_m,bearing_rad,var_range_m2,cov_range_bearing,var_bearing_rad2,landmark_id,truth_object,
-// decision,mahalanobis_sq,descriptor_matches
+// decision,mahalanobis_sq,descriptor_matches,range_error_m,bearing_error_rad
 // — every observation the filter received; landmark_id -1 when none, a new
-// landmark's new id; truth_object "none" when on no feature object. The last
+// landmark's new id; truth_object "none" when on no feature object. The next
 // three columns (after DESIGN.md's nine) say why: the association decision
 // (slam::DecisionName), the squared Mahalanobis distance at gating (against the
 // chosen landmark, else the nearest; -1 with no landmarks) and the descriptor
-// matches (with the chosen landmark, else the most with any gated one).
+// matches (with the chosen landmark, else the most with any gated one). The last
+// two are the measurement's error against the truth object's range and bearing
+// from the true pose (as stereo_metrics.h; nan when truth_object is "none").
 struct ObservationRow {
   double t_s = 0.0;
   int frame = 0;
@@ -43,6 +46,8 @@ struct ObservationRow {
   std::string decision = "invalid_measurement";
   double mahalanobis_sq = -1.0;
   int descriptor_matches = 0;
+  double range_error_m = std::numeric_limits<double>::quiet_NaN();
+  double bearing_error_rad = std::numeric_limits<double>::quiet_NaN();
 };
 
 // landmarks.csv: id,x_m,y_m,cov_xx,cov_xy,cov_yy,truth_object,error_m — the

@@ -58,14 +58,18 @@ TEST(FormatObservationsCsv, WritesEveryColumnInTheDesignOrder) {
                    .truth_object = "feature_fridge",
                    .decision = "associated",
                    .mahalanobis_sq = 0.75,
-                   .descriptor_matches = 42};
+                   .descriptor_matches = 42,
+                   .range_error_m = -0.125,
+                   .bearing_error_rad = 0.0625};
   const auto lines = Lines(FormatObservationsCsv({r, ObservationRow{}}));
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0],
             "t_s,frame,range_m,bearing_rad,var_range_m2,cov_range_bearing,var_bearing_rad2,"
-            "landmark_id,truth_object,decision,mahalanobis_sq,descriptor_matches");
-  EXPECT_EQ(lines[1], "1.5,15,2.25,-0.5,0.01,0,1e-04,3,feature_fridge,associated,0.75,42");
-  EXPECT_EQ(lines[2], "0,0,0,0,0,0,0,-1,none,invalid_measurement,-1,0");
+            "landmark_id,truth_object,decision,mahalanobis_sq,descriptor_matches,range_error_m,"
+            "bearing_error_rad");
+  EXPECT_EQ(lines[1],
+            "1.5,15,2.25,-0.5,0.01,0,1e-04,3,feature_fridge,associated,0.75,42,-0.125,0.0625");
+  EXPECT_EQ(lines[2], "0,0,0,0,0,0,0,-1,none,invalid_measurement,-1,0,nan,nan");
 }
 
 TEST(FormatLandmarksCsv, WritesNanForAFalseLandmarksError) {
