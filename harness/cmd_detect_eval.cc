@@ -8,6 +8,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cstdio>
+#include <map>
+#include <string>
 
 #include "core/pipeline/frame_step.h"
 #include "core/saliency/candidates.h"
@@ -19,6 +21,7 @@
 #include "harness/fault_injector.h"
 #include "harness/interrupt.h"
 #include "harness/io/number_format.h"
+#include "harness/metrics/false_features.h"
 #include "harness/output_dir.h"
 #include "harness/progress.h"
 #include "harness/provenance.h"
@@ -45,6 +48,17 @@ saliency::DetectionResult KeepAll(const saliency::DetectionResult& r) {
   return all;
 }
 
+// The features the stereo measurement turned into observations (stereo status
+// kOk): what the filter receives of the detection.
+saliency::DetectionResult MeasuredOnly(const pipeline::FrameMeasurement& m) {
+  saliency::DetectionResult kept = m.detection;
+  kept.features.clear();
+  for (const auto& f : m.stereo.features)
+    if (f.status == stereo::StereoStatus::kOk)
+      kept.features.push_back(m.detection.features[f.feature_index]);
+  return kept;
+}
+
 std::string Fmt(double v) {
   return std::isfinite(v) ? fmt::format("{:.3f}", v) : "n/a";
 }
@@ -57,6 +71,43 @@ nlohmann::ordered_json Summary(const DetectionMetrics& m) {
           {"true_positive_features", m.true_positive_features}};
 }
 
+// The geom id under most of mask's pixels (-1: none, or an empty mask); ties to
+// the lower id.
+int MostCommonGeom(const cv::Mat& mask, const cv::Mat& geom_ids) {
+  std::map<int, long> count;
+  for (int r = 0; r < mask.rows; ++r) {
+    const unsigned char* m = mask.ptr<unsigned char>(r);
+    const int* g = geom_ids.ptr<int>(r);
+    for (int c = 0; c < mask.cols; ++c)
+      if (m[c] != 0) ++count[g[c]];
+  }
+  int best = -1;
+  long most = 0;
+  for (const auto& [geom, n] : count)
+    if (n > most) best = geom, most = n;
+  return best;
+}
+
+// A body name without its trailing "_<digits>": "sofa_0" -> "sofa", "wall_3" -> "wall".
+std::string BodyKind(const std::string& name) {
+  const std::size_t u = name.find_last_of('_');
+  if (u == std::string::npos || u + 1 == name.size() ||
+      name.find_first_not_of("0123456789", u + 1) != std::string::npos)
+    return name;
+  return name.substr(0, u);
+}
+
+// What a geom is, for the false-feature breakdown: its top-level body's kind
+// ("sofa"), or for a worldbody geom its own name's ("floor"; "wall" for any
+// name with "wall" in it, "room_1_wall_north").
+std::string KindOfGeom(const sim::World& world, int geom) {
+  if (geom < 0) return "nothing";
+  const std::string body = world.GeomRootBodyName(geom);
+  if (body != "world") return BodyKind(body);
+  const std::string name = world.GeomName(geom);
+  return name.find("wall") != std::string::npos ? "wall" : BodyKind(name);
+}
+
 }  // namespace
 
 int RunDetectEval(const CommonArgs& args) {
@@ -67,9 +118,15 @@ int RunDetectEval(const CommonArgs& args) {
   const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "detect-eval") : args.out_dir,
                       {{sc.file, sc.scene_path}, {"detection_report.json"}});
 
-  const char* names[] = {"salsa", "all_candidates", "spectral_residual", "fine_grained"};
-  std::vector<DetectionAccumulator> acc(4);
+  // acc[4]: the run's detector, only the features the stereo measurement kept.
+  const char* names[] = {"salsa", "all_candidates", "spectral_residual", "fine_grained",
+                         "salsa_measured"};
+  std::vector<DetectionAccumulator> acc(5);
   const pipeline::FrameStep step(sc.detector, RigFor(world), sc.stereo);
+  FalseFeatureCounts false_features;         // of the run's own detector
+  std::map<std::string, int> false_by_kind;  // the same, by the kind of body under most of them
+  // The stereo status of each detected feature: [0] true features, [1] false ones.
+  std::map<std::string, int> stereo_status[2];
   Progress progress("detect-eval: frame", loop.total_camera_frames());
   int frames = 0;
   Tick t;
@@ -84,9 +141,22 @@ int RunDetectEval(const CommonArgs& args) {
     // The run's own detector (the frame step's), then the same candidates
     // selected with other saliency maps.
     saliency::DetectionDebug debug;
-    const saliency::DetectionResult ours = step.Detect(frame.left_bgr, &debug);
+    const pipeline::FrameMeasurement measured =
+        step.MeasureNew(frame.left_bgr, frame.right_bgr, &debug);
+    const saliency::DetectionResult& ours = measured.detection;
+    ScoreDetection(acc[4], MeasuredOnly(measured), frame);
     const saliency::Candidates& cands = debug.candidates;
-    ScoreDetection(acc[0], ours, frame);
+    const FrameDetection scored = ScoreDetection(acc[0], ours, frame);
+    for (std::size_t i = 0; i < scored.features.size(); ++i) {
+      const std::string status(stereo::ToString(measured.stereo.features[i].status));
+      ++stereo_status[scored.features[i].true_positive ? 0 : 1][status];
+      if (scored.features[i].true_positive) continue;
+      const auto& f = ours.features[i];
+      const cv::Mat mask = saliency::FullImageMask(f.mask, f.bbox, frame.object_ids.size());
+      false_features.Add(SurfaceUnder(mask, frame.object_ids));
+      const int geom = MostCommonGeom(mask, frame.geom_ids);
+      ++false_by_kind[KindOfGeom(world, geom)];
+    }
     ScoreDetection(acc[1], KeepAll(ours), frame);
     ScoreDetection(
         acc[2],
@@ -123,28 +193,64 @@ int RunDetectEval(const CommonArgs& args) {
                                    {"rejected", m.candidates_rejected},
                                    {"kept_true_features", m.kept_true_features},
                                    {"rejected_true_features", m.rejected_true_features}};
+  // What the false features lie on (metrics/false_features.h).
+  const nlohmann::ordered_json false_on = {{"part_of_object", false_features.part_object},
+                                           {"wall", false_features.wall},
+                                           {"floor", false_features.floor},
+                                           {"other", false_features.other},
+                                           {"nothing", false_features.nothing}};
+  nlohmann::ordered_json stereo_funnel = nlohmann::ordered_json::object();
+  for (int k = 0; k < 2; ++k) {
+    nlohmann::ordered_json counts = nlohmann::ordered_json::object();
+    for (const auto& [status, n] : stereo_status[k]) counts[status] = n;
+    stereo_funnel[k == 0 ? "true_features" : "false_features"] = counts;
+  }
+  nlohmann::ordered_json by_kind = nlohmann::ordered_json::object();
+  for (const auto& [kind, n] : false_by_kind) by_kind[kind] = n;
   nlohmann::ordered_json baselines = nlohmann::ordered_json::object();
   for (int i = 1; i < 4; ++i) baselines[names[i]] = Summary(acc[i].Result());
   out.WriteJson("detection_report.json", {{"scenario", sc.name},
                                           {"frames", frames},
                                           {"metrics", metrics},
+                                          {"measured", Summary(acc[4].Result())},
                                           {"funnel", funnel},
+                                          {"false_features_on", false_on},
+                                          {"false_features_by_body", by_kind},
+                                          {"stereo_status", stereo_funnel},
                                           {"per_object", per_object},
                                           {"baselines", baselines},
                                           {"provenance", ProvenanceJson(sc, world.renderer())}});
 
   std::printf("detect-eval %s: %d frames\n\n%-18s %9s %9s %12s\n", sc.name.c_str(), frames,
               "method", "precision", "recall", "features/fr");
-  for (int i = 0; i < 4; ++i) {
+  for (const int i : {0, 4, 1, 2, 3}) {
     const DetectionMetrics r = acc[i].Result();
     std::printf("%-18s %9s %9s %12s\n", names[i], Fmt(r.detection_precision).c_str(),
                 Fmt(r.detection_recall).c_str(), Fmt(r.features_per_frame).c_str());
   }
+  std::printf("(salsa_measured: the features the stereo measurement made observations of)\n");
   std::printf(
       "\nfunnel: %d candidates -> %d kept (%d true features); %d rejected (%d were true "
       "features)\n",
       m.candidates, m.candidates_kept, m.kept_true_features, m.candidates_rejected,
       m.rejected_true_features);
+  std::printf(
+      "false features on: %d part of an object (below the overlap rule), %d wall, %d floor, %d "
+      "other geometry (furniture, frames), %d nothing\n",
+      false_features.part_object, false_features.wall, false_features.floor, false_features.other,
+      false_features.nothing);
+  for (int k = 0; k < 2; ++k) {
+    std::string counts;
+    for (const auto& [status, n] : stereo_status[k]) counts += fmt::format(" {} {},", status, n);
+    if (!counts.empty()) counts.pop_back();
+    std::printf("stereo status of the %s features:%s\n", k == 0 ? "true" : "false",
+                counts.empty() ? " none" : counts.c_str());
+  }
+  std::string kinds;
+  for (const auto& [kind, n] : false_by_kind) kinds += fmt::format(" {} {},", kind, n);
+  if (!kinds.empty()) kinds.pop_back();
+  std::printf("false features by the body under most of them:%s\n",
+              kinds.empty() ? " none" : kinds.c_str());
   std::printf("\n%-28s %8s %8s %7s\n", "object", "eligible", "detected", "recall");
   for (const auto& [object, r] : m.per_object) {
     std::printf("%-28s %8d %8d %7s\n", world.features()[object].body_name.c_str(),

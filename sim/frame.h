@@ -46,6 +46,8 @@ struct StereoFrame {
   cv::Mat depth_m;    // CV_32F, left camera z-depth in metres; +inf where object_ids == kNone
   cv::Mat
       object_ids;  // CV_32S, per left pixel: feature index >= 0, or kNone / kWall / kOther / kFloor
+  cv::Mat geom_ids;  // CV_32S, per left pixel: the MuJoCo geom id seen there, -1 for none (what
+                     // a kOther pixel is: World::GeomName, World::GeomRootBodyName)
   std::vector<VisibleObject> visible;      // features with pixel_area > 0, by feature index
   Eigen::Isometry3d T_world_left_camera;   // OpenCV camera axes: x right, y down, z forward
   Eigen::Isometry3d T_world_right_camera;  // = T_world_left_camera * translation(baseline, 0, 0)

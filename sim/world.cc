@@ -333,6 +333,15 @@ std::string World::BodyName(int body_id) const {
   return n ? n : "";
 }
 
+std::string World::GeomRootBodyName(int geom_id) const {
+  const mjModel* m = impl_->m;
+  if (geom_id < 0 || geom_id >= m->ngeom)
+    throw std::out_of_range("World::GeomRootBodyName: no geom " + std::to_string(geom_id));
+  int body = m->geom_bodyid[geom_id];
+  while (body > 0 && m->body_parentid[body] > 0) body = m->body_parentid[body];
+  return body == 0 ? "world" : BodyName(body);
+}
+
 int World::GeomClass(int geom_id) const {
   return impl_->geom_class.at(geom_id);
 }

@@ -150,6 +150,9 @@ class World {
   // MuJoCo names, for tools and tests.
   std::string GeomName(int geom_id) const;
   std::string BodyName(int body_id) const;
+  // The name of the top-level body (a child of the world body) the geom belongs
+  // to, e.g. "sofa_0" for any geom of the sofa; "world" for worldbody geoms.
+  std::string GeomRootBodyName(int geom_id) const;
   // The object-id class of a geom: feature index, kWall, kOther or kFloor
   // (robot geoms: kNone).
   int GeomClass(int geom_id) const;

@@ -73,20 +73,26 @@ StereoFrame World::RenderStereo() {
   // Segmentation of the left camera, decoded before the next mjv_updateScene.
   w.Render(w.cam_left, /*segment=*/true);
   mjr_readPixels(rgb.data(), nullptr, viewport, &w.con);
-  std::vector<int> seg_class(w.scn.ngeom + 1, kOther);
+  std::vector<int> seg_class(w.scn.ngeom + 1, kOther), seg_geom(w.scn.ngeom + 1, -1);
   seg_class[0] = kNone;
   for (int i = 0; i < w.scn.ngeom; ++i) {
     const mjvGeom& g = w.scn.geoms[i];
-    if (g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < w.m->ngeom)
+    if (g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < w.m->ngeom) {
       seg_class[i + 1] = w.geom_class[g.objid];
+      seg_geom[i + 1] = g.objid;
+    }
   }
   f.object_ids.create(H, W, CV_32S);
+  f.geom_ids.create(H, W, CV_32S);
   for (int r = 0; r < H; ++r) {
     const unsigned char* src = rgb.data() + static_cast<std::size_t>(H - 1 - r) * W * 3;
     int* dst = f.object_ids.ptr<int>(r);
+    int* geom = f.geom_ids.ptr<int>(r);
     for (int c = 0; c < W; ++c) {
       const int id = src[3 * c] | (src[3 * c + 1] << 8) | (src[3 * c + 2] << 16);
-      dst[c] = id < static_cast<int>(seg_class.size()) ? seg_class[id] : kOther;
+      const bool known = id < static_cast<int>(seg_class.size());
+      dst[c] = known ? seg_class[id] : kOther;
+      geom[c] = known ? seg_geom[id] : -1;
     }
   }
 

@@ -1,0 +1,53 @@
+#include "harness/metrics/false_features.h"
+
+#include <array>
+#include <cassert>
+
+namespace salsa::harness {
+
+void FalseFeatureCounts::Add(FalseSurface s) {
+  switch (s) {
+    case FalseSurface::kPartObject:
+      ++part_object;
+      break;
+    case FalseSurface::kWall:
+      ++wall;
+      break;
+    case FalseSurface::kFloor:
+      ++floor;
+      break;
+    case FalseSurface::kOther:
+      ++other;
+      break;
+    case FalseSurface::kNothing:
+      ++nothing;
+      break;
+  }
+}
+
+FalseSurface SurfaceUnder(const cv::Mat& mask, const cv::Mat& object_ids) {
+  assert(mask.type() == CV_8U && object_ids.type() == CV_32S && mask.size() == object_ids.size());
+  // Indexed as FalseSurface.
+  std::array<long, 5> count{};
+  for (int r = 0; r < mask.rows; ++r) {
+    const unsigned char* m = mask.ptr<unsigned char>(r);
+    const int* id = object_ids.ptr<int>(r);
+    for (int c = 0; c < mask.cols; ++c) {
+      if (m[c] == 0) continue;
+      const int v = id[c];
+      const FalseSurface s = v >= 0    ? FalseSurface::kPartObject
+                             : v == -2 ? FalseSurface::kWall
+                             : v == -4 ? FalseSurface::kFloor
+                             : v == -3 ? FalseSurface::kOther
+                                       : FalseSurface::kNothing;
+      ++count[static_cast<int>(s)];
+    }
+  }
+  int best = static_cast<int>(FalseSurface::kNothing);
+  for (int s = 0; s < 5; ++s)
+    if (count[s] > count[best] || (count[s] == count[best] && s < best)) best = s;
+  if (count[best] == 0) return FalseSurface::kNothing;
+  return static_cast<FalseSurface>(best);
+}
+
+}  // namespace salsa::harness
