@@ -105,6 +105,7 @@ void BindDetector(YamlSection& s, saliency::DetectorOptions* o) {
       s, "candidate_form", &o->candidate_form,
       {{"union", saliency::CandidateForm::kUnion}, {"split", saliency::CandidateForm::kSplit}});
   s.Field("contour_attach_frac", &o->contour_attach_frac);
+  s.Field("contour_texture_frac", &o->contour_texture_frac);
   s.Field("contour_only_candidates", &o->contour_only_candidates);
   s.Field("min_saturation_for_hue", &o->min_saturation_for_hue);
   s.Field("sigma_hue_deg", &o->sigma_hue_deg);
@@ -152,6 +153,7 @@ void BindStereo(YamlSection& s, stereo::StereoOptions* o) {
        {"matched_keypoints", stereo::FeaturePoint::kMatchedKeypoints}});
   s.Field("plane_min_matches", &o->plane_min_matches);
   s.Field("border_margin_px", &o->border_margin_px);
+  s.Field("max_surface_tilt_deg", &o->max_surface_tilt_deg);
   s.Field("min_range_m", &o->min_range_m);
   s.Field("max_range_m", &o->max_range_m);
   s.Field("disparity_sigma_px", &o->disparity_sigma_px);

@@ -50,13 +50,22 @@ void LabelComponents(const cv::Mat& mask, double min_area_px, cv::Mat& labels,
 }
 
 // CandidateForm::kSplit: each filled contour goes to `joined` (with the cluster
-// regions) when the cluster regions cover at least attach_frac of it, else to
-// `apart`; apart ends without the joined pixels.
-void SplitContours(const cv::Mat& cluster_mask, const std::vector<std::vector<cv::Point>>& contours,
-                   double attach_frac, cv::Mat* joined, cv::Mat* apart) {
+// regions) when the cluster regions cover at least attach_frac of it, or when it
+// is textured (texture_frac > 0: it holds at least min_keypoints keypoints and
+// `texture` covers at least texture_frac of it), else to `apart`; apart ends
+// without the joined pixels.
+struct SplitRule {
+  double attach_frac = 0.5;
+  double texture_frac = 0.0;  // 0: no contour joins for its texture
+  int min_keypoints = 1;
+};
+
+void SplitContours(const cv::Mat& cluster_mask, const cv::Mat& texture,
+                   const std::vector<cv::KeyPoint>& keypoints,
+                   const std::vector<std::vector<cv::Point>>& contours, const SplitRule& rule,
+                   cv::Mat* joined, cv::Mat* apart) {
   *joined = cluster_mask.clone();
   *apart = cv::Mat::zeros(cluster_mask.size(), CV_8U);
-  const std::vector<std::vector<cv::Point>> one(1);
   for (const auto& contour : contours) {
     const cv::Rect box =
         cv::boundingRect(contour) & cv::Rect(0, 0, cluster_mask.cols, cluster_mask.rows);
@@ -68,11 +77,38 @@ void SplitContours(const cv::Mat& cluster_mask, const std::vector<std::vector<cv
     if (area == 0) continue;
     cv::Mat covered;
     cv::bitwise_and(filled, cluster_mask(box), covered);
-    cv::Mat target =
-        cv::countNonZero(covered) >= attach_frac * area ? (*joined)(box) : (*apart)(box);
+    bool join = cv::countNonZero(covered) >= rule.attach_frac * area;
+    if (!join && rule.texture_frac > 0.0) {
+      int inside = 0;
+      for (const cv::KeyPoint& k : keypoints) {
+        const cv::Point p(static_cast<int>(std::lround(k.pt.x)) - box.x,
+                          static_cast<int>(std::lround(k.pt.y)) - box.y);
+        if (p.x >= 0 && p.y >= 0 && p.x < box.width && p.y < box.height &&
+            filled.at<unsigned char>(p) != 0)
+          ++inside;
+      }
+      if (inside >= rule.min_keypoints) {
+        cv::bitwise_and(filled, texture(box), covered);
+        join = cv::countNonZero(covered) >= rule.texture_frac * area;
+      }
+    }
+    cv::Mat target = join ? (*joined)(box) : (*apart)(box);
     target |= filled;
   }
   apart->setTo(0, *joined);
+}
+
+// The pixels within radius_px of a keypoint (CV_8U, 255 there).
+cv::Mat KeypointCoverage(const std::vector<cv::KeyPoint>& keypoints, double radius_px,
+                         cv::Size size) {
+  cv::Mat mask = cv::Mat::zeros(size, CV_8U);
+  const int r = std::max(1, static_cast<int>(std::lround(radius_px)));
+  for (const cv::KeyPoint& k : keypoints)
+    cv::circle(
+        mask,
+        cv::Point(static_cast<int>(std::lround(k.pt.x)), static_cast<int>(std::lround(k.pt.y))), r,
+        cv::Scalar(255), cv::FILLED, cv::LINE_8);
+  return mask;
 }
 
 }  // namespace
@@ -113,8 +149,13 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
     LabelComponents(out.feature_mask, 0.0, out.labels, out.regions);
   } else {
     cv::Mat joined, apart;
-    SplitContours(out.cluster_mask, contours.contours, options.contour_attach_frac, &joined,
-                  &apart);
+    const cv::Mat texture = options.contour_texture_frac > 0.0
+                                ? KeypointCoverage(out.keypoints, link_px, grey.size())
+                                : cv::Mat();
+    SplitContours(
+        out.cluster_mask, texture, out.keypoints, contours.contours,
+        {options.contour_attach_frac, options.contour_texture_frac, options.min_cluster_keypoints},
+        &joined, &apart);
     // Cluster regions with the contours that joined them, then the other contours'
     // pieces (small leftovers dropped), labelled after them.
     LabelComponents(joined, 0.0, out.labels, out.regions);

@@ -25,6 +25,7 @@ std::optional<std::string> DetectorOptions::Validate() const {
           OutOfRange("min_contour_area_px", o.min_contour_area_px, Closed(0, kMaxImagePx)),
           OutOfRange("max_contour_area_frac", o.max_contour_area_frac, OpenLow(0, 1)),
           OutOfRange("contour_attach_frac", o.contour_attach_frac, OpenLow(0, 1)),
+          OutOfRange("contour_texture_frac", o.contour_texture_frac, Closed(0, 1)),
           OutOfRange("min_saturation_for_hue", o.min_saturation_for_hue, Closed(0, 255)),
           OutOfRange("sigma_hue_deg", o.sigma_hue_deg, OpenLow(0, 360)),
           OutOfRange("sigma_sat", o.sigma_sat, OpenLow(0, 255)),

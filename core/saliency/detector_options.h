@@ -75,6 +75,13 @@ struct DetectorOptions {
   CandidateForm candidate_form = CandidateForm::kSplit;  // kUnion: the paper
   double contour_attach_frac = 0.5;  // share (0, 1] of a filled contour that cluster regions must
                                      // cover for the contour to join them (kSplit)
+  // kSplit, a choice beyond the paper: a filled contour whose inside is textured also joins
+  // the cluster regions as a candidate, so a poster whose keypoints are too sparse for core
+  // points (only a dense patch of it clusters) is its whole outline, not that patch. Textured:
+  // it holds at least min_cluster_keypoints keypoints and the disks of radius link distance
+  // (cluster_link_frac × width) around them cover at least this share [0, 1] of it (a wall's
+  // outline with two posters on it is covered where the posters are only). 0: off.
+  double contour_texture_frac = 0.0;
   bool contour_only_candidates = false;  // kSplit: true keeps the contours that join no cluster
                                          // (clusters cut out) as candidates; false makes them
                                          // background: textureless outlines (walls, plain

@@ -109,6 +109,18 @@ std::optional<DisparityPlane> FitDisparityPlane(const std::vector<Eigen::Vector3
   return plane;
 }
 
+std::optional<Eigen::Vector3d> DisparityPlaneNormal(const DisparityPlane& plane,
+                                                    const StereoRig& rig) {
+  Eigen::Vector3d n(plane.b * rig.fx, plane.c * rig.fy,
+                    plane.a + plane.b * rig.cx + plane.c * rig.cy);
+  const double norm = n.norm();
+  if (!(norm > 0.0) || !std::isfinite(norm)) return std::nullopt;
+  n /= norm;
+  // d > 0 in front of the camera means ρ > 0 with n·X = ρ: n points away from
+  // the camera; flip it to face the camera.
+  return Eigen::Vector3d(-n);
+}
+
 std::optional<Eigen::Vector3d> RegionPlaneCentroid(const FeatureKeypoints& f, const StereoRig& rig,
                                                    const DisparityPlane& plane,
                                                    double min_disparity_px) {

@@ -44,6 +44,13 @@ struct DisparityPlane {
 std::optional<DisparityPlane> FitDisparityPlane(const std::vector<Eigen::Vector3d>& uvds,
                                                 int min_inliers, double min_bound_px = 0.5);
 
+// The unit normal, in the left camera frame, of the 3-D plane whose disparity
+// is `plane`, pointing towards the camera. A plane n·X = ρ has disparity
+// d = (fx·B/ρ)(n_x·x + n_y·y + n_z) at x = (u - cx)/fx, y = (v - cy)/fy, so
+// n ∝ (b·fx, c·fy, a + b·cx + c·cy). nullopt for a zero plane.
+std::optional<Eigen::Vector3d> DisparityPlaneNormal(const DisparityPlane& plane,
+                                                    const StereoRig& rig);
+
 // The area centroid, in the left camera frame, of the region laid on `plane`:
 // each mask pixel back-projected at the plane's disparity, weighted by the area
 // it covers there (∝ Z³ on a plane). For a flat object seen whole this is its

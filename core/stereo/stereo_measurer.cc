@@ -54,6 +54,15 @@ StereoMeasurer::StereoMeasurer(const StereoRig& rig, const StereoOptions& option
   assert(!options.Validate());
 }
 
+bool StereoMeasurer::IsUpright(const DisparityPlane& plane) const {
+  const std::optional<Eigen::Vector3d> n_camera = DisparityPlaneNormal(plane, rig_);
+  if (!n_camera) return true;  // nothing to test
+  const Eigen::Vector3d n_robot = rig_.T_robot_left_camera.linear() * *n_camera;
+  // The surface's tilt from vertical is its normal's elevation from horizontal.
+  const double tilt_rad = std::asin(std::min(1.0, std::abs(n_robot.z())));
+  return tilt_rad <= options_.max_surface_tilt_deg * std::acos(-1.0) / 180.0;
+}
+
 StereoResult StereoMeasurer::Measure(const std::vector<FeatureKeypoints>& features,
                                      const std::vector<cv::KeyPoint>& right_keypoints,
                                      const cv::Mat& right_descriptors) const {
@@ -104,6 +113,14 @@ StereoResult StereoMeasurer::Measure(const std::vector<FeatureKeypoints>& featur
     }
     Eigen::Vector3d p_camera, spread;
     MedianAndSpread(points, &p_camera, &spread);
+    const bool test_upright = options_.max_surface_tilt_deg < 90.0;
+    std::optional<DisparityPlane> plane;
+    if (test_upright || options_.feature_point == FeaturePoint::kRegionPlaneCentroid)
+      plane = FitDisparityPlane(uvds, options_.plane_min_matches);
+    if (test_upright && plane && !IsUpright(*plane)) {
+      m.status = StereoStatus::kNotUpright;
+      continue;
+    }
     std::optional<Eigen::Vector2d> centroid;
     std::optional<Eigen::Vector3d> plane_point;
     switch (options_.feature_point) {
@@ -113,7 +130,7 @@ StereoResult StereoMeasurer::Measure(const std::vector<FeatureKeypoints>& featur
         centroid = RegionPixelCentroid(feature);
         break;
       case FeaturePoint::kRegionPlaneCentroid:
-        if (const auto plane = FitDisparityPlane(uvds, options_.plane_min_matches))
+        if (plane)
           plane_point = RegionPlaneCentroid(feature, rig_, *plane, options_.min_disparity_px);
         // The ray centroid too: the point when no plane fits, and in any case the
         // (u, v) whose disagreement with the matches widens the covariance below.

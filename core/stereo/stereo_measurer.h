@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/stereo/feature_keypoints.h"
+#include "core/stereo/region_point.h"
 #include "core/stereo/right_features.h"
 #include "core/stereo/stereo_options.h"
 #include "core/stereo/stereo_result.h"
@@ -38,7 +39,9 @@ class StereoMeasurer {
   // triangulated points. Every input feature gets a
   // FeatureMeasurement with a status, in input order: too few matches gives
   // kTooFewMatches (or kBehindCamera, see StereoStatus); else kTooFar, kTooClose
-  // or kOk by the planar range.
+  // or kOk by the planar range. With max_surface_tilt_deg < 90, a feature whose
+  // matches fit a disparity plane tilted more than that from vertical is
+  // kNotUpright before its point is formed.
   // Asserts descriptors are CV_32F with one row per keypoint and equal widths.
   StereoResult Measure(const std::vector<FeatureKeypoints>& features,
                        const std::vector<cv::KeyPoint>& right_keypoints,
@@ -52,6 +55,9 @@ class StereoMeasurer {
   const StereoOptions& options() const { return options_; }
 
  private:
+  // The plane's surface is within max_surface_tilt_deg of vertical in the robot frame.
+  bool IsUpright(const DisparityPlane& plane) const;
+
   StereoRig rig_;
   StereoOptions options_;
 };

@@ -72,6 +72,13 @@ struct StereoOptions {
   // border is cut by it, which moves its centroid as the view turns. -1 disables
   // the test.
   int border_margin_px = 20;
+  // A feature whose matches fit a disparity plane (plane_min_matches inliers)
+  // tilted more than this from vertical, in the robot frame, is rejected
+  // (kNotUpright): a patterned floor, a table top or a rug seen at a grazing
+  // angle is no salient object (the truth's false features on the train
+  // apartments were mostly floor tiles), and the region on it moves with the
+  // view. Degrees in [0, 90]; 90: off. A feature with no plane is not tested.
+  double max_surface_tilt_deg = 90.0;
 
   // --- accepted ranges (robot frame, x-y plane) ---
   double min_range_m = 0.2;   // closer than this: kTooClose, metres

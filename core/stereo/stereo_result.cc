@@ -18,6 +18,8 @@ std::string_view ToString(StereoStatus status) {
       return "too_close";
     case StereoStatus::kAtImageBorder:
       return "at_image_border";
+    case StereoStatus::kNotUpright:
+      return "not_upright";
   }
   return "unknown";
 }

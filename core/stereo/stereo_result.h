@@ -18,6 +18,8 @@ enum class StereoStatus {
   kTooFar,         // median point's planar range > max_range_m
   kTooClose,       // median point's planar range < min_range_m
   kAtImageBorder,  // the feature's region is within border_margin_px of the image border
+  kNotUpright,     // the matches' disparity plane is tilted more than max_surface_tilt_deg from
+                   // vertical (a floor, a table top): not an object on a wall or an upright front
 };
 
 std::string_view ToString(StereoStatus status);

@@ -76,6 +76,7 @@ TEST(DetectorOptions, EachBrokenFieldIsNamedWithItsValue) {
       {"candidate_form",
        [](DetectorOptions& o) { o.candidate_form = static_cast<CandidateForm>(9); }},
       {"contour_attach_frac", [](DetectorOptions& o) { o.contour_attach_frac = 0.0; }},
+      {"contour_texture_frac", [](DetectorOptions& o) { o.contour_texture_frac = 1.5; }},
       {"min_saturation_for_hue", [](DetectorOptions& o) { o.min_saturation_for_hue = 300; }},
       {"sigma_hue_deg", [](DetectorOptions& o) { o.sigma_hue_deg = 0.0; }},
       {"sigma_sat", [](DetectorOptions& o) { o.sigma_sat = -3.0; }},

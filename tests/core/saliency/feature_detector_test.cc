@@ -323,5 +323,55 @@ TEST(ComputeCandidates, SplitKeepsAPosterApartFromTheWallOutlineAroundIt) {
   for (const Candidate& r : split.regions) EXPECT_LT(r.area_px, wall.area() / 4) << r.bbox;
 }
 
+// A poster with a clean frame whose texture is sparse except in one corner:
+// only that corner clusters (core points), so by default the candidate is the
+// corner's patch and its centroid is far from the poster's centre. With
+// contour_texture_frac the textured outline joins: the candidate is the whole
+// poster. The wall's outline around it is textured only where the poster is,
+// and stays out.
+TEST(ComputeCandidates, ATexturedOutlineJoinsAsTheWholePoster) {
+  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(200, 200, 200));
+  const cv::Rect wall(100, 60, 440, 330), poster(200, 130, 220, 180);
+  img(wall).setTo(cv::Scalar(150, 170, 190));
+  img(poster).setTo(cv::Scalar(235, 235, 235));
+  cv::rectangle(img, poster, cv::Scalar(40, 40, 40), 3);
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> byte(40, 200), corner(0, 44);
+  for (int k = 0; k < 60; ++k) {  // the dense corner
+    const int dy = corner(rng);
+    const int dx = corner(rng);
+    const int grey_level = byte(rng);
+    cv::circle(img, {poster.x + 12 + dx, poster.y + 12 + dy}, 2 + k % 3,
+               cv::Scalar::all(grey_level), cv::FILLED);
+  }
+  for (int y = poster.y + 20; y < poster.br().y - 12; y += 34) {  // sparse dots elsewhere
+    for (int x = poster.x + 20; x < poster.br().x - 12; x += 34) {
+      if (x < poster.x + 70 && y < poster.y + 70) continue;
+      const int grey_level = byte(rng);
+      cv::circle(img, {x, y}, 4, cv::Scalar::all(grey_level), cv::FILLED);
+    }
+  }
+  cv::Mat grey;
+  cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
+  // The share of the poster that the candidate covering most of it covers.
+  auto poster_cover = [&](const Candidates& c) {
+    double best = 0.0;
+    for (const Candidate& r : c.regions) {
+      const cv::Mat full = FullImageMask(r.mask, r.bbox, img.size());
+      best = std::max(best, cv::countNonZero(full(poster)) / double(poster.area()));
+    }
+    return best;
+  };
+  DetectorOptions o;
+  const Candidates plain = ComputeCandidates(grey, o);
+  EXPECT_GE(plain.num_clusters, 1);
+  EXPECT_LT(poster_cover(plain), 0.3)
+      << plain.num_clusters << " clusters, " << plain.keypoints.size() << " keypoints";
+  o.contour_texture_frac = 0.6;
+  const Candidates textured = ComputeCandidates(grey, o);
+  EXPECT_GT(poster_cover(textured), 0.9);
+  for (const Candidate& r : textured.regions) EXPECT_LT(r.area_px, 1.2 * poster.area()) << r.bbox;
+}
+
 }  // namespace
 }  // namespace salsa::saliency

@@ -179,5 +179,31 @@ TEST(RegionPlaneCentroid, IsTheCentreOfAnObliqueFlatObject) {
   EXPECT_FALSE(RegionPlaneCentroid(f, rig, steep, 1.0));
 }
 
+// The plane's normal: the oblique poster's, and a floor's (vertical in the
+// camera's y), both facing the camera.
+TEST(DisparityPlaneNormal, IsTheNormalOfTheFittedSurface) {
+  const StereoRig rig = Rig640();
+  const Rectangle poster = ObliquePoster();
+  const auto plane = FitDisparityPlane(PosterMatches(rig, poster, 40, 0.0, 0, 13), 8);
+  ASSERT_TRUE(plane);
+  const auto n = DisparityPlaneNormal(*plane, rig);
+  ASSERT_TRUE(n);
+  EXPECT_NEAR(n->norm(), 1.0, 1e-12);
+  EXPECT_NEAR(std::abs(n->dot(poster.Normal())), 1.0, 1e-6);
+  EXPECT_LT(n->dot(poster.centre), 0.0);  // towards the camera
+
+  Rectangle floor;  // 0.5 m below the camera (camera y is down), 3 m ahead
+  floor.centre = Eigen::Vector3d(0.0, 0.5, 3.0);
+  floor.axis_u = Eigen::Vector3d::UnitX();
+  floor.axis_v = Eigen::Vector3d::UnitZ();
+  floor.half_u = floor.half_v = 0.5;
+  const auto floor_plane = FitDisparityPlane(PosterMatches(rig, floor, 40, 0.0, 0, 17), 8);
+  ASSERT_TRUE(floor_plane);
+  const auto up = DisparityPlaneNormal(*floor_plane, rig);
+  ASSERT_TRUE(up);
+  EXPECT_NEAR(up->y(), -1.0, 1e-6);  // camera -y: up, towards the camera above the floor
+  EXPECT_FALSE(DisparityPlaneNormal(DisparityPlane{}, rig));
+}
+
 }  // namespace
 }  // namespace salsa::stereo

@@ -452,8 +452,45 @@ TEST(StereoMeasurer, RegionAtTheImageBorderIsRejected) {
             StereoStatus::kOk);
 }
 
+// Keypoints on a floor patch (horizontal, below the camera) and on a wall
+// patch (upright, facing it): with max_surface_tilt_deg the floor's disparity
+// plane is not upright, the wall's is; 90 tests nothing.
+TEST(StereoMeasurer, AFeatureOnAFloorIsNotUpright) {
+  const StereoRig rig = MountedRig();  // pitched 4 deg: the test is in the robot frame
+  sim::GaussianStream rng(31);
+  FeatureKeypoints floor, wall;
+  floor.feature_index = 0;
+  wall.feature_index = 1;
+  std::vector<cv::KeyPoint> right;
+  cv::Mat right_desc;
+  const Eigen::Isometry3d T_camera_robot = rig.T_robot_left_camera.inverse();
+  auto add = [&](FeatureKeypoints& f, const Eigen::Vector3d& p_robot) {
+    const Eigen::Vector3d uvd = ProjectToUvd(rig, T_camera_robot * p_robot);
+    const cv::Mat desc = RandomDescriptor(rng);
+    f.keypoints.emplace_back(static_cast<float>(uvd.x()), static_cast<float>(uvd.y()), 4.0f);
+    f.descriptors.push_back(desc);
+    right.emplace_back(static_cast<float>(uvd.x() - uvd.z()), static_cast<float>(uvd.y()), 4.0f);
+    right_desc.push_back(desc);
+  };
+  for (int i = 0; i < 20; ++i) {
+    const double a = rng.Uniform01(), b = rng.Uniform01();
+    add(floor, {2.5 + 1.0 * a, -0.5 + 1.0 * b, 0.0});  // robot z = 0: the floor
+    add(wall, {4.0, -0.5 + 1.0 * a, 0.6 + 0.8 * b});   // robot x = 4 m: a wall ahead
+  }
+  StereoOptions o;
+  o.max_surface_tilt_deg = 45.0;
+  const StereoResult r = StereoMeasurer(rig, o).Measure({floor, wall}, right, right_desc);
+  EXPECT_EQ(r.features[0].status, StereoStatus::kNotUpright);
+  EXPECT_FALSE(r.features[0].observation);
+  EXPECT_EQ(r.features[1].status, StereoStatus::kOk);
+  o.max_surface_tilt_deg = 90.0;
+  EXPECT_EQ(StereoMeasurer(rig, o).Measure({floor, wall}, right, right_desc).features[0].status,
+            StereoStatus::kOk);
+}
+
 TEST(StereoStatus, HasAName) {
   EXPECT_EQ(ToString(StereoStatus::kAtImageBorder), "at_image_border");
+  EXPECT_EQ(ToString(StereoStatus::kNotUpright), "not_upright");
   EXPECT_EQ(ToString(StereoStatus::kOk), "ok");
   EXPECT_EQ(ToString(StereoStatus::kBehindCamera), "behind_camera");
   EXPECT_EQ(ToString(StereoStatus::kTooFewMatches), "too_few_matches");

@@ -55,6 +55,9 @@ TEST(StereoOptions, ValidateNamesTheBrokenField) {
   o.border_margin_px = -2;
   EXPECT_TRUE(Names(o.Validate(), "border_margin_px"));
   o = {};
+  o.max_surface_tilt_deg = 91.0;
+  EXPECT_TRUE(Names(o.Validate(), "max_surface_tilt_deg"));
+  o = {};
   o.region_sigma_px = -1.0;
   EXPECT_TRUE(Names(o.Validate(), "region_sigma_px"));
   o = {};
