@@ -125,6 +125,7 @@ int RunDetectEval(const CommonArgs& args) {
   const pipeline::FrameStep step(sc.detector, RigFor(world), sc.stereo);
   FalseFeatureCounts false_features;         // of the run's own detector
   std::map<std::string, int> false_by_kind;  // the same, by the kind of body under most of them
+  std::map<std::string, int> measured_false_by_kind;  // those the stereo measurement kept
   // The stereo status of each detected feature: [0] true features, [1] false ones.
   std::map<std::string, int> stereo_status[2];
   Progress progress("detect-eval: frame", loop.total_camera_frames());
@@ -156,6 +157,8 @@ int RunDetectEval(const CommonArgs& args) {
       false_features.Add(SurfaceUnder(mask, frame.object_ids));
       const int geom = MostCommonGeom(mask, frame.geom_ids);
       ++false_by_kind[KindOfGeom(world, geom)];
+      if (measured.stereo.features[i].status == stereo::StereoStatus::kOk)
+        ++measured_false_by_kind[KindOfGeom(world, geom)];
     }
     ScoreDetection(acc[1], KeepAll(ours), frame);
     ScoreDetection(
@@ -207,6 +210,8 @@ int RunDetectEval(const CommonArgs& args) {
   }
   nlohmann::ordered_json by_kind = nlohmann::ordered_json::object();
   for (const auto& [kind, n] : false_by_kind) by_kind[kind] = n;
+  nlohmann::ordered_json measured_by_kind = nlohmann::ordered_json::object();
+  for (const auto& [kind, n] : measured_false_by_kind) measured_by_kind[kind] = n;
   nlohmann::ordered_json baselines = nlohmann::ordered_json::object();
   for (int i = 1; i < 4; ++i) baselines[names[i]] = Summary(acc[i].Result());
   out.WriteJson("detection_report.json", {{"scenario", sc.name},
@@ -216,6 +221,7 @@ int RunDetectEval(const CommonArgs& args) {
                                           {"funnel", funnel},
                                           {"false_features_on", false_on},
                                           {"false_features_by_body", by_kind},
+                                          {"measured_false_features_by_body", measured_by_kind},
                                           {"stereo_status", stereo_funnel},
                                           {"per_object", per_object},
                                           {"baselines", baselines},
@@ -250,6 +256,11 @@ int RunDetectEval(const CommonArgs& args) {
   for (const auto& [kind, n] : false_by_kind) kinds += fmt::format(" {} {},", kind, n);
   if (!kinds.empty()) kinds.pop_back();
   std::printf("false features by the body under most of them:%s\n",
+              kinds.empty() ? " none" : kinds.c_str());
+  kinds.clear();
+  for (const auto& [kind, n] : measured_false_by_kind) kinds += fmt::format(" {} {},", kind, n);
+  if (!kinds.empty()) kinds.pop_back();
+  std::printf("of them, measured (observations the filter receives):%s\n",
               kinds.empty() ? " none" : kinds.c_str());
   std::printf("\n%-28s %8s %8s %7s\n", "object", "eligible", "detected", "recall");
   for (const auto& [object, r] : m.per_object) {

@@ -171,6 +171,34 @@ TEST_F(CameraTest, MaskSeparatesFloorWallsAndFeatures) {
   EXPECT_GT(f.depth_m.at<float>(f.object_ids.rows - 1, 320), 2.0);
 }
 
+// geom_ids names the geom behind each pixel, agreeing with object_ids: a
+// feature pixel's geom has that feature's class, a wall pixel's a wall's.
+TEST_F(CameraTest, GeomIdsNameTheGeomBehindEachPixel) {
+  World world = World::Load(WriteScene("geoms", kBoxRoom), WorldOptions{});
+  world.SetRobotPose({-1.8, 0.3, 0.0});
+  const StereoFrame f = world.RenderStereo();
+  ASSERT_EQ(f.geom_ids.size(), f.object_ids.size());
+  ASSERT_EQ(f.geom_ids.type(), CV_32S);
+  int checked = 0;
+  for (int v = 0; v < f.geom_ids.rows; v += 7) {
+    for (int u = 0; u < f.geom_ids.cols; u += 7) {
+      const int geom = f.geom_ids.at<int>(v, u), cls = f.object_ids.at<int>(v, u);
+      if (cls == kNone) {
+        EXPECT_EQ(geom, -1);
+        continue;
+      }
+      ASSERT_GE(geom, 0) << u << "," << v;
+      EXPECT_EQ(world.GeomClass(geom), cls) << world.GeomName(geom);
+      if (cls >= 0) EXPECT_EQ(world.GeomRootBodyName(geom), world.features()[cls].body_name);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  const int wall_geom = f.geom_ids.at<int>(100, 5);
+  EXPECT_EQ(world.GeomRootBodyName(wall_geom), "world");  // walls are worldbody geoms here
+  EXPECT_THROW(world.GeomRootBodyName(-1), std::out_of_range);
+}
+
 TEST_F(CameraTest, VisibleObjectReportsAreaBoxAndFractionInsideImage) {
   World world = World::Load(WriteScene("fraction", kBoxRoom), WorldOptions{});
   world.SetRobotPose({0.0, 0.0, 0.0});
