@@ -154,6 +154,7 @@ void BindStereo(YamlSection& s, stereo::StereoOptions* o) {
   s.Field("plane_min_matches", &o->plane_min_matches);
   s.Field("border_margin_px", &o->border_margin_px);
   s.Field("max_surface_tilt_deg", &o->max_surface_tilt_deg);
+  s.Field("max_plane_rms_px", &o->max_plane_rms_px);
   s.Field("min_range_m", &o->min_range_m);
   s.Field("max_range_m", &o->max_range_m);
   s.Field("disparity_sigma_px", &o->disparity_sigma_px);

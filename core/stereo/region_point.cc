@@ -102,9 +102,24 @@ std::optional<DisparityPlane> FitDisparityPlane(const std::vector<Eigen::Vector3
     if (!plane) return std::nullopt;
     plane->inliers = kept;
     double ss = 0.0;
-    for (size_t i = 0; i < uvds.size(); ++i)
-      if (use[i]) ss += std::pow(uvds[i].z() - plane->At(uvds[i].x(), uvds[i].y()), 2);
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (size_t i = 0; i < uvds.size(); ++i) {
+      if (!use[i]) continue;
+      ss += std::pow(uvds[i].z() - plane->At(uvds[i].x(), uvds[i].y()), 2);
+      mean += uvds[i].head<2>();
+    }
     plane->rms_px = std::sqrt(ss / kept);
+    // var(b, c) = s² (Σ x xᵀ)⁻¹ over the centred (u, v) of the inliers, s² = ss / (n - 3).
+    mean /= kept;
+    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+    for (size_t i = 0; i < uvds.size(); ++i) {
+      if (!use[i]) continue;
+      const Eigen::Vector2d x = uvds[i].head<2>() - mean;
+      scatter += x * x.transpose();
+    }
+    const double det = scatter.determinant();
+    const double s2 = kept > 3 ? ss / (kept - 3) : 0.0;
+    plane->c_sigma = det > 0.0 ? std::sqrt(s2 * scatter(0, 0) / det) : 0.0;
   }
   return plane;
 }

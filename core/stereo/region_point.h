@@ -32,6 +32,10 @@ struct DisparityPlane {
   double a = 0.0, b = 0.0, c = 0.0;
   int inliers = 0;      // matches within the final residual bound
   double rms_px = 0.0;  // RMS residual of the inliers, pixels
+  // Standard error of c (pixels of disparity per image row) from the inliers'
+  // residuals and spread in (u, v): how well the fit knows the plane's slope
+  // along the image's vertical.
+  double c_sigma = 0.0;
 
   double At(double u, double v) const { return a + b * u + c * v; }
 };

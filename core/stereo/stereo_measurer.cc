@@ -54,7 +54,14 @@ StereoMeasurer::StereoMeasurer(const StereoRig& rig, const StereoOptions& option
   assert(!options.Validate());
 }
 
-bool StereoMeasurer::IsUpright(const DisparityPlane& plane) const {
+bool StereoMeasurer::IsUpright(const DisparityPlane& fitted) const {
+  // The benefit of the doubt: the plane with its vertical slope c moved three
+  // standard errors towards 0 (an upright surface's, with a level camera), so a
+  // few noisy disparities on a small or far patch do not reject it.
+  DisparityPlane plane = fitted;
+  const double c_abs = std::max(0.0, std::abs(fitted.c) - 3.0 * fitted.c_sigma);
+  plane.c = fitted.c < 0.0 ? -c_abs : c_abs;
+  plane.a = fitted.a + (fitted.c - plane.c) * rig_.cy;  // the same disparity at the centre row
   const std::optional<Eigen::Vector3d> n_camera = DisparityPlaneNormal(plane, rig_);
   if (!n_camera) return true;  // nothing to test
   const Eigen::Vector3d n_robot = rig_.T_robot_left_camera.linear() * *n_camera;
@@ -114,11 +121,16 @@ StereoResult StereoMeasurer::Measure(const std::vector<FeatureKeypoints>& featur
     Eigen::Vector3d p_camera, spread;
     MedianAndSpread(points, &p_camera, &spread);
     const bool test_upright = options_.max_surface_tilt_deg < 90.0;
+    const bool test_planar = options_.max_plane_rms_px > 0.0;
     std::optional<DisparityPlane> plane;
-    if (test_upright || options_.feature_point == FeaturePoint::kRegionPlaneCentroid)
+    if (test_upright || test_planar || options_.feature_point == FeaturePoint::kRegionPlaneCentroid)
       plane = FitDisparityPlane(uvds, options_.plane_min_matches);
     if (test_upright && plane && !IsUpright(*plane)) {
       m.status = StereoStatus::kNotUpright;
+      continue;
+    }
+    if (test_planar && plane && plane->rms_px > options_.max_plane_rms_px) {
+      m.status = StereoStatus::kNotPlanar;
       continue;
     }
     std::optional<Eigen::Vector2d> centroid;

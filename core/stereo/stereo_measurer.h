@@ -41,7 +41,8 @@ class StereoMeasurer {
   // kTooFewMatches (or kBehindCamera, see StereoStatus); else kTooFar, kTooClose
   // or kOk by the planar range. With max_surface_tilt_deg < 90, a feature whose
   // matches fit a disparity plane tilted more than that from vertical is
-  // kNotUpright before its point is formed.
+  // kNotUpright before its point is formed; with max_plane_rms_px > 0, one whose
+  // matches fit their plane worse than that is kNotPlanar.
   // Asserts descriptors are CV_32F with one row per keypoint and equal widths.
   StereoResult Measure(const std::vector<FeatureKeypoints>& features,
                        const std::vector<cv::KeyPoint>& right_keypoints,
@@ -55,7 +56,8 @@ class StereoMeasurer {
   const StereoOptions& options() const { return options_; }
 
  private:
-  // The plane's surface is within max_surface_tilt_deg of vertical in the robot frame.
+  // The plane's surface is within max_surface_tilt_deg of vertical in the robot
+  // frame, or cannot be told from it: its vertical slope less three standard errors.
   bool IsUpright(const DisparityPlane& plane) const;
 
   StereoRig rig_;

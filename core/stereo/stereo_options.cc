@@ -25,6 +25,7 @@ std::optional<std::string> StereoOptions::Validate() const {
            OutOfRange("plane_min_matches", plane_min_matches, Closed(3, 10000)),
            OutOfRange("border_margin_px", border_margin_px, Closed(-1, 4096)),
            OutOfRange("max_surface_tilt_deg", max_surface_tilt_deg, Closed(0, 90)),
+           OutOfRange("max_plane_rms_px", max_plane_rms_px, Closed(0, 100)),
            OutOfRange("min_range_m", min_range_m, Closed(0, 1000))}))
     return e;
   if (!(max_range_m > min_range_m && max_range_m <= 1000))

@@ -78,7 +78,14 @@ struct StereoOptions {
   // angle is no salient object (the truth's false features on the train
   // apartments were mostly floor tiles), and the region on it moves with the
   // view. Degrees in [0, 90]; 90: off. A feature with no plane is not tested.
-  double max_surface_tilt_deg = 90.0;
+  // 45 (60 gave the same): one false landmark fewer per train apartment
+  // (docs/TUNING.md).
+  double max_surface_tilt_deg = 45.0;
+  // A feature whose disparity plane fits its matches with an RMS residual above
+  // this (pixels) is rejected (kNotPlanar): its keypoints lie at several depths
+  // (a plant, a region spanning an object and the wall behind it), so no one
+  // point stands for it. 0: off. A feature with no plane is not tested.
+  double max_plane_rms_px = 0.0;
 
   // --- accepted ranges (robot frame, x-y plane) ---
   double min_range_m = 0.2;   // closer than this: kTooClose, metres

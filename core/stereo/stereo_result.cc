@@ -20,6 +20,8 @@ std::string_view ToString(StereoStatus status) {
       return "at_image_border";
     case StereoStatus::kNotUpright:
       return "not_upright";
+    case StereoStatus::kNotPlanar:
+      return "not_planar";
   }
   return "unknown";
 }

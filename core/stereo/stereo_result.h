@@ -20,6 +20,8 @@ enum class StereoStatus {
   kAtImageBorder,  // the feature's region is within border_margin_px of the image border
   kNotUpright,     // the matches' disparity plane is tilted more than max_surface_tilt_deg from
                    // vertical (a floor, a table top): not an object on a wall or an upright front
+  kNotPlanar,      // the matches fit their disparity plane with an RMS residual above
+                   // max_plane_rms_px: keypoints at several depths
 };
 
 std::string_view ToString(StereoStatus status);

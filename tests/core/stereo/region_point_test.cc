@@ -143,6 +143,9 @@ TEST(FitDisparityPlane, RecoversAPlaneDespiteOutliers) {
   ASSERT_TRUE(plane);
   EXPECT_EQ(plane->inliers, 36);  // the four 8-px outliers are out
   EXPECT_LT(plane->rms_px, 0.5);
+  // The slope's standard error: 0.3 px noise over a spread of ~100 rows.
+  EXPECT_GT(plane->c_sigma, 0.0005);
+  EXPECT_LT(plane->c_sigma, 0.01);
   for (const Eigen::Vector3d& p :
        std::vector<Eigen::Vector3d>{poster.centre, poster.centre + 0.3 * poster.axis_u}) {
     const Eigen::Vector3d uvd = ProjectToUvd(rig, p);

@@ -488,9 +488,44 @@ TEST(StereoMeasurer, AFeatureOnAFloorIsNotUpright) {
             StereoStatus::kOk);
 }
 
+// Keypoints of one feature at two depths 1 m apart (a plant, or a region on an
+// object and the wall behind it) fit no plane: kNotPlanar with
+// max_plane_rms_px; a flat patch fits within a fraction of a pixel.
+TEST(StereoMeasurer, AFeatureAtTwoDepthsIsNotPlanar) {
+  const StereoRig rig;
+  sim::GaussianStream rng(37);
+  FeatureKeypoints deep, flat;
+  deep.feature_index = 0;
+  flat.feature_index = 1;
+  std::vector<cv::KeyPoint> right;
+  cv::Mat right_desc;
+  auto add = [&](FeatureKeypoints& f, const Eigen::Vector3d& p_camera) {
+    const Eigen::Vector3d uvd = ProjectToUvd(rig, p_camera);
+    const cv::Mat desc = RandomDescriptor(rng);
+    f.keypoints.emplace_back(static_cast<float>(uvd.x()), static_cast<float>(uvd.y()), 4.0f);
+    f.descriptors.push_back(desc);
+    right.emplace_back(static_cast<float>(uvd.x() - uvd.z()), static_cast<float>(uvd.y()), 4.0f);
+    right_desc.push_back(desc);
+  };
+  for (int i = 0; i < 24; ++i) {
+    const double a = rng.Uniform01() - 0.5, b = rng.Uniform01() - 0.5;
+    add(deep, {-1.0 + 0.6 * a, 0.6 * b, i % 2 ? 2.0 : 3.0});  // interleaved depths
+    add(flat, {1.0 + 0.6 * a, 0.6 * b, 2.5});
+  }
+  StereoOptions o;
+  o.max_plane_rms_px = 1.0;
+  const StereoResult r = StereoMeasurer(rig, o).Measure({deep, flat}, right, right_desc);
+  EXPECT_EQ(r.features[0].status, StereoStatus::kNotPlanar);
+  EXPECT_EQ(r.features[1].status, StereoStatus::kOk);
+  o.max_plane_rms_px = 0.0;  // off
+  EXPECT_EQ(StereoMeasurer(rig, o).Measure({deep, flat}, right, right_desc).features[0].status,
+            StereoStatus::kOk);
+}
+
 TEST(StereoStatus, HasAName) {
   EXPECT_EQ(ToString(StereoStatus::kAtImageBorder), "at_image_border");
   EXPECT_EQ(ToString(StereoStatus::kNotUpright), "not_upright");
+  EXPECT_EQ(ToString(StereoStatus::kNotPlanar), "not_planar");
   EXPECT_EQ(ToString(StereoStatus::kOk), "ok");
   EXPECT_EQ(ToString(StereoStatus::kBehindCamera), "behind_camera");
   EXPECT_EQ(ToString(StereoStatus::kTooFewMatches), "too_few_matches");

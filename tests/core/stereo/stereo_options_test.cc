@@ -58,6 +58,9 @@ TEST(StereoOptions, ValidateNamesTheBrokenField) {
   o.max_surface_tilt_deg = 91.0;
   EXPECT_TRUE(Names(o.Validate(), "max_surface_tilt_deg"));
   o = {};
+  o.max_plane_rms_px = -0.5;
+  EXPECT_TRUE(Names(o.Validate(), "max_plane_rms_px"));
+  o = {};
   o.region_sigma_px = -1.0;
   EXPECT_TRUE(Names(o.Validate(), "region_sigma_px"));
   o = {};
