@@ -51,9 +51,9 @@ void LabelComponents(const cv::Mat& mask, double min_area_px, cv::Mat& labels,
 
 // CandidateForm::kSplit: each filled contour goes to `joined` (with the cluster
 // regions) when the cluster regions cover at least attach_frac of it, or when it
-// is textured (texture_frac > 0: it holds at least min_keypoints keypoints and
-// `texture` covers at least texture_frac of it), else to `apart`; apart ends
-// without the joined pixels.
+// overlaps a cluster region and is textured (texture_frac > 0: it holds at least
+// min_keypoints keypoints and `texture` covers at least texture_frac of it),
+// else to `apart`; apart ends without the joined pixels.
 struct SplitRule {
   double attach_frac = 0.5;
   double texture_frac = 0.0;  // 0: no contour joins for its texture
@@ -77,8 +77,9 @@ void SplitContours(const cv::Mat& cluster_mask, const cv::Mat& texture,
     if (area == 0) continue;
     cv::Mat covered;
     cv::bitwise_and(filled, cluster_mask(box), covered);
-    bool join = cv::countNonZero(covered) >= rule.attach_frac * area;
-    if (!join && rule.texture_frac > 0.0) {
+    const int on_clusters = cv::countNonZero(covered);
+    bool join = on_clusters >= rule.attach_frac * area;
+    if (!join && rule.texture_frac > 0.0 && on_clusters > 0) {
       int inside = 0;
       for (const cv::KeyPoint& k : keypoints) {
         const cv::Point p(static_cast<int>(std::lround(k.pt.x)) - box.x,
