@@ -68,10 +68,12 @@ struct StereoOptions {
   int plane_min_matches = 8;  // kRegionPlaneCentroid: inlier matches a disparity plane needs, >= 3
   // A feature whose region comes within this many pixels of the image border is
   // rejected (kAtImageBorder): the object is probably cut off, so its region's
-  // centroid (and the matched keypoints) are not its centre; a region near the
-  // border is cut by it, which moves its centroid as the view turns. -1 disables
-  // the test.
-  int border_margin_px = 20;
+  // centroid (and the matched keypoints) are not its centre; a region cut by the
+  // border moves its centroid as the view turns. -1 disables the test. 3 (a
+  // region touching the border, give or take the contour's pixels): on the train
+  // apartments 20 rejected four in ten true features, and 3 gave a better final
+  // pose, ATE and landmark RMSE (docs/TUNING.md).
+  int border_margin_px = 3;
   // A feature whose matches fit a disparity plane (plane_min_matches inliers)
   // tilted more than this from vertical, in the robot frame, is rejected
   // (kNotUpright): a patterned floor, a table top or a rug seen at a grazing
