@@ -452,6 +452,23 @@ TEST(StereoMeasurer, RegionAtTheImageBorderIsRejected) {
             StereoStatus::kOk);
 }
 
+// A noise-free match of a point (left camera frame): its left keypoint on f,
+// its right keypoint with the same random descriptor.
+struct ExactPair {
+  std::vector<cv::KeyPoint> right;
+  cv::Mat right_desc;
+
+  void Add(const StereoRig& rig, sim::GaussianStream& rng, FeatureKeypoints& f,
+           const Eigen::Vector3d& p_camera) {
+    const Eigen::Vector3d uvd = ProjectToUvd(rig, p_camera);
+    const cv::Mat desc = RandomDescriptor(rng);
+    f.keypoints.emplace_back(static_cast<float>(uvd.x()), static_cast<float>(uvd.y()), 4.0f);
+    f.descriptors.push_back(desc);
+    right.emplace_back(static_cast<float>(uvd.x() - uvd.z()), static_cast<float>(uvd.y()), 4.0f);
+    right_desc.push_back(desc);
+  }
+};
+
 // Keypoints on a floor patch (horizontal, below the camera) and on a wall
 // patch (upright, facing it): with max_surface_tilt_deg the floor's disparity
 // plane is not upright, the wall's is; 90 tests nothing.
@@ -461,16 +478,10 @@ TEST(StereoMeasurer, AFeatureOnAFloorIsNotUpright) {
   FeatureKeypoints floor, wall;
   floor.feature_index = 0;
   wall.feature_index = 1;
-  std::vector<cv::KeyPoint> right;
-  cv::Mat right_desc;
+  ExactPair pair;
   const Eigen::Isometry3d T_camera_robot = rig.T_robot_left_camera.inverse();
   auto add = [&](FeatureKeypoints& f, const Eigen::Vector3d& p_robot) {
-    const Eigen::Vector3d uvd = ProjectToUvd(rig, T_camera_robot * p_robot);
-    const cv::Mat desc = RandomDescriptor(rng);
-    f.keypoints.emplace_back(static_cast<float>(uvd.x()), static_cast<float>(uvd.y()), 4.0f);
-    f.descriptors.push_back(desc);
-    right.emplace_back(static_cast<float>(uvd.x() - uvd.z()), static_cast<float>(uvd.y()), 4.0f);
-    right_desc.push_back(desc);
+    pair.Add(rig, rng, f, T_camera_robot * p_robot);
   };
   for (int i = 0; i < 20; ++i) {
     const double a = rng.Uniform01(), b = rng.Uniform01();
@@ -479,13 +490,14 @@ TEST(StereoMeasurer, AFeatureOnAFloorIsNotUpright) {
   }
   StereoOptions o;
   o.max_surface_tilt_deg = 45.0;
-  const StereoResult r = StereoMeasurer(rig, o).Measure({floor, wall}, right, right_desc);
+  const StereoResult r = StereoMeasurer(rig, o).Measure({floor, wall}, pair.right, pair.right_desc);
   EXPECT_EQ(r.features[0].status, StereoStatus::kNotUpright);
   EXPECT_FALSE(r.features[0].observation);
   EXPECT_EQ(r.features[1].status, StereoStatus::kOk);
   o.max_surface_tilt_deg = 90.0;
-  EXPECT_EQ(StereoMeasurer(rig, o).Measure({floor, wall}, right, right_desc).features[0].status,
-            StereoStatus::kOk);
+  EXPECT_EQ(
+      StereoMeasurer(rig, o).Measure({floor, wall}, pair.right, pair.right_desc).features[0].status,
+      StereoStatus::kOk);
 }
 
 // Keypoints of one feature at two depths 1 m apart (a plant, or a region on an
@@ -497,15 +509,9 @@ TEST(StereoMeasurer, AFeatureAtTwoDepthsIsNotPlanar) {
   FeatureKeypoints deep, flat;
   deep.feature_index = 0;
   flat.feature_index = 1;
-  std::vector<cv::KeyPoint> right;
-  cv::Mat right_desc;
+  ExactPair pair;
   auto add = [&](FeatureKeypoints& f, const Eigen::Vector3d& p_camera) {
-    const Eigen::Vector3d uvd = ProjectToUvd(rig, p_camera);
-    const cv::Mat desc = RandomDescriptor(rng);
-    f.keypoints.emplace_back(static_cast<float>(uvd.x()), static_cast<float>(uvd.y()), 4.0f);
-    f.descriptors.push_back(desc);
-    right.emplace_back(static_cast<float>(uvd.x() - uvd.z()), static_cast<float>(uvd.y()), 4.0f);
-    right_desc.push_back(desc);
+    pair.Add(rig, rng, f, p_camera);
   };
   for (int i = 0; i < 24; ++i) {
     const double a = rng.Uniform01() - 0.5, b = rng.Uniform01() - 0.5;
@@ -514,12 +520,13 @@ TEST(StereoMeasurer, AFeatureAtTwoDepthsIsNotPlanar) {
   }
   StereoOptions o;
   o.max_plane_rms_px = 1.0;
-  const StereoResult r = StereoMeasurer(rig, o).Measure({deep, flat}, right, right_desc);
+  const StereoResult r = StereoMeasurer(rig, o).Measure({deep, flat}, pair.right, pair.right_desc);
   EXPECT_EQ(r.features[0].status, StereoStatus::kNotPlanar);
   EXPECT_EQ(r.features[1].status, StereoStatus::kOk);
   o.max_plane_rms_px = 0.0;  // off
-  EXPECT_EQ(StereoMeasurer(rig, o).Measure({deep, flat}, right, right_desc).features[0].status,
-            StereoStatus::kOk);
+  EXPECT_EQ(
+      StereoMeasurer(rig, o).Measure({deep, flat}, pair.right, pair.right_desc).features[0].status,
+      StereoStatus::kOk);
 }
 
 TEST(StereoStatus, HasAName) {
