@@ -49,10 +49,10 @@ saliency::DetectionResult KeepAll(const saliency::DetectionResult& r) {
 }
 
 // The features the stereo measurement turned into observations (stereo status
-// kOk): what the filter receives of the detection.
+// kOk): what the filter receives of the detection. No candidates: the funnel
+// is the detector's, scored once with it.
 saliency::DetectionResult MeasuredOnly(const pipeline::FrameMeasurement& m) {
-  saliency::DetectionResult kept = m.detection;
-  kept.features.clear();
+  saliency::DetectionResult kept;
   for (const auto& f : m.stereo.features)
     if (f.status == stereo::StereoStatus::kOk)
       kept.features.push_back(m.detection.features[f.feature_index]);
@@ -155,10 +155,10 @@ int RunDetectEval(const CommonArgs& args) {
       const auto& f = ours.features[i];
       const cv::Mat mask = saliency::FullImageMask(f.mask, f.bbox, frame.object_ids.size());
       false_features.Add(SurfaceUnder(mask, frame.object_ids));
-      const int geom = MostCommonGeom(mask, frame.geom_ids);
-      ++false_by_kind[KindOfGeom(world, geom)];
+      const std::string kind = KindOfGeom(world, MostCommonGeom(mask, frame.geom_ids));
+      ++false_by_kind[kind];
       if (measured.stereo.features[i].status == stereo::StereoStatus::kOk)
-        ++measured_false_by_kind[KindOfGeom(world, geom)];
+        ++measured_false_by_kind[kind];
     }
     ScoreDetection(acc[1], KeepAll(ours), frame);
     ScoreDetection(

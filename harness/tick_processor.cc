@@ -3,14 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <exception>
 #include <future>
 #include <memory>
 #include <stdexcept>
 #include <thread>
 
-#include "core/geometry/angles.h"
 #include "core/geometry/odometry_increment.h"
 #include "harness/bounded_queue.h"
 #include "harness/detection_scoring.h"
@@ -224,11 +222,13 @@ void TickProcessor::Consume(const Tick& t, const pipeline::FrameMeasurement& mea
                        std::string(slam::DecisionName(outcome.decision)),
                        outcome.mahalanobis_sq,
                        outcome.descriptor_matches};
-    if (truth_index[i] >= 0) {  // as ComputeStereoMetrics
-      const Eigen::Vector2d q =
-          truth.InverseTransform(features_[truth_index[i]].position_world.head<2>());
-      row.range_error_m = o.range_m - q.norm();
-      row.bearing_error_rad = geometry::WrapAngle(o.bearing_rad - std::atan2(q.y(), q.x()));
+    if (truth_index[i] >= 0) {
+      const StereoSample sample{truth, features_[truth_index[i]].position_world.head<2>(),
+                                o.range_m, o.bearing_rad, o.covariance};
+      const Eigen::Vector2d e = StereoError(sample);
+      row.range_error_m = e.x();
+      row.bearing_error_rad = e.y();
+      data_.stereo_samples.push_back(sample);
     }
     data_.observation_log.push_back(std::move(row));
     data_.labelled.push_back({outcome.landmark_id, truth_objects[i]});
@@ -236,10 +236,6 @@ void TickProcessor::Consume(const Tick& t, const pipeline::FrameMeasurement& mea
     if (outcome.decision == slam::AssociationDecision::kNewLandmark) {
       data_.first_views[outcome.landmark_id] = {t.camera_frame, t.t_s, left(), f.keypoints,
                                                 f.descriptors};
-    }
-    if (truth_index[i] >= 0) {
-      data_.stereo_samples.push_back({truth, features_[truth_index[i]].position_world.head<2>(),
-                                      o.range_m, o.bearing_rad, o.covariance});
     }
   }
   for (const auto& lc : summary.loop_closures) {

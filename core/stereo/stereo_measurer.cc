@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "core/geometry/angles.h"
 #include "core/median.h"
 #include "core/stereo/epipolar_matcher.h"
 #include "core/stereo/measurement_covariance.h"
@@ -67,7 +68,7 @@ bool StereoMeasurer::IsUpright(const DisparityPlane& fitted) const {
   const Eigen::Vector3d n_robot = rig_.T_robot_left_camera.linear() * *n_camera;
   // The surface's tilt from vertical is its normal's elevation from horizontal.
   const double tilt_rad = std::asin(std::min(1.0, std::abs(n_robot.z())));
-  return tilt_rad <= options_.max_surface_tilt_deg * std::acos(-1.0) / 180.0;
+  return tilt_rad <= geometry::DegToRad(options_.max_surface_tilt_deg);
 }
 
 StereoResult StereoMeasurer::Measure(const std::vector<FeatureKeypoints>& features,

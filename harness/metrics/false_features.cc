@@ -43,9 +43,9 @@ FalseSurface SurfaceUnder(const cv::Mat& mask, const cv::Mat& object_ids) {
       ++count[static_cast<int>(s)];
     }
   }
-  int best = static_cast<int>(FalseSurface::kNothing);
-  for (int s = 0; s < 5; ++s)
-    if (count[s] > count[best] || (count[s] == count[best] && s < best)) best = s;
+  int best = 0;  // a strict > keeps the earlier surface on a tie
+  for (int s = 1; s < 5; ++s)
+    if (count[s] > count[best]) best = s;
   if (count[best] == 0) return FalseSurface::kNothing;
   return static_cast<FalseSurface>(best);
 }

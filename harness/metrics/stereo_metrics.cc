@@ -7,6 +7,11 @@
 
 namespace salsa::harness {
 
+Eigen::Vector2d StereoError(const StereoSample& s) {
+  const Eigen::Vector2d q = s.robot_truth.InverseTransform(s.object_world_m);
+  return {s.range_m - q.norm(), geometry::WrapAngle(s.bearing_rad - std::atan2(q.y(), q.x()))};
+}
+
 StereoMetrics ComputeStereoMetrics(const std::vector<StereoSample>& samples) {
   StereoMetrics m;
   m.observations = static_cast<int>(samples.size());
@@ -20,9 +25,8 @@ StereoMetrics ComputeStereoMetrics(const std::vector<StereoSample>& samples) {
   double sum_r = 0.0, sum_r2 = 0.0, sum_b = 0.0, sum_b2 = 0.0;
   int in_r = 0, in_b = 0;
   for (const StereoSample& s : samples) {
-    const Eigen::Vector2d q = s.robot_truth.InverseTransform(s.object_world_m);
-    const double e_r = s.range_m - q.norm();
-    const double e_b = geometry::WrapAngle(s.bearing_rad - std::atan2(q.y(), q.x()));
+    const Eigen::Vector2d e = StereoError(s);
+    const double e_r = e.x(), e_b = e.y();
     sum_r += e_r;
     sum_r2 += e_r * e_r;
     sum_b += e_b;

@@ -40,4 +40,7 @@ struct StereoMetrics {
 
 StereoMetrics ComputeStereoMetrics(const std::vector<StereoSample>& samples);
 
+// One sample's (e_r, e_b) as above: metres, radians.
+Eigen::Vector2d StereoError(const StereoSample& sample);
+
 }  // namespace salsa::harness
