@@ -129,6 +129,7 @@ void BindDetector(YamlSection& s, saliency::DetectorOptions* o) {
   s.Field("ring_px", &o->ring_px);
   s.Field("min_contrast_ratio", &o->min_contrast_ratio);
   s.Field("min_saliency", &o->min_saliency);
+  s.Field("min_surround_frac", &o->min_surround_frac);
   s.Field("parallel", &o->parallel);
 }
 

@@ -41,8 +41,10 @@ struct ScoredCandidate {
   double s_in = 0.0;  // mean saliency over the region
   double s_out =
       0.0;  // mean saliency over the ring dilate(R, ring_px) \ R (0 if the ring is empty)
-  double ratio = 0.0;     // s_in / max(s_out, kMinRingSaliency); finite
-  bool selected = false;  // s_in >= min_contrast_ratio·s_out and s_in >= min_saliency
+  double ratio = 0.0;          // s_in / max(s_out, kMinRingSaliency); finite
+  double surround_frac = 1.0;  // share of the unclipped ring inside the image, [0, 1]
+  bool selected = false;       // s_in >= min_contrast_ratio·s_out, s_in >= min_saliency and
+                               // surround_frac >= min_surround_frac
 };
 
 inline constexpr double kMinRingSaliency = 1e-6;  // floor of s_out in ratio (no division by 0)

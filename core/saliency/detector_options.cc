@@ -36,6 +36,7 @@ std::optional<std::string> DetectorOptions::Validate() const {
           OutOfRange("ring_px", o.ring_px, Closed(1, 500)),
           OutOfRange("min_contrast_ratio", o.min_contrast_ratio, Closed(0, 1e6)),
           OutOfRange("min_saliency", o.min_saliency, Closed(0, 1)),
+          OutOfRange("min_surround_frac", o.min_surround_frac, Closed(0, 1)),
       }))
     return e;
   if (!(o.canny_high >= o.canny_low && o.canny_high <= 100000))
@@ -61,6 +62,7 @@ DetectorOptions DetectorOptions::Paper() {
   o.candidate_form = CandidateForm::kUnion;
   o.scale_large_region_entropy = false;
   o.min_contrast_ratio = 2.0;
+  o.min_surround_frac = 0.0;
   return o;
 }
 

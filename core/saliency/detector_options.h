@@ -113,6 +113,12 @@ struct DetectorOptions {
   // (kSplit), a poster on a bright side wall stands out by 1.5–2 only (docs/TUNING.md).
   double min_contrast_ratio = 1.5;  // keep R when s_in >= this × s_out
   double min_saliency = 0.05;       // saliency (0–1); and when s_in >= this
+  // A choice beyond the paper: R is judged only when at least this share [0, 1] of its ring
+  // (dilate(R, ring_px) \ R, unclipped) lies inside the image. A candidate that fills the frame
+  // has almost no surround, and its s_out over the few pixels left can vanish (a photograph
+  // given whole became one feature with ratio 388). A region cut by one image edge keeps most
+  // of its ring. 0: off (the paper).
+  double min_surround_frac = 0.25;
 
   // --- Execution. ---
   bool parallel = true;  // cv::parallel_for_ over rows (HSV, Eq. 3 pass) and over the three

@@ -11,14 +11,24 @@ namespace {
 
 struct Means {
   double in = 0.0, out = 0.0;
+  double surround_frac = 1.0;  // ring pixels inside the image / the unclipped ring's
 };
+
+// Pixels of dilate(mask) \ mask on a canvas that holds the whole dilation.
+long UnclippedRingPx(const Candidate& c, const cv::Mat& kernel, int ring) {
+  cv::Mat canvas = cv::Mat::zeros(c.bbox.height + 2 * ring, c.bbox.width + 2 * ring, CV_8U);
+  c.mask.copyTo(canvas(cv::Rect(ring, ring, c.bbox.width, c.bbox.height)));
+  cv::Mat grown;
+  cv::dilate(canvas, grown, kernel);
+  return static_cast<long>(cv::countNonZero(grown)) - cv::countNonZero(canvas);
+}
 
 // Mean saliency inside the candidate and on its ring, in a bbox-local window.
 Means RegionAndRingMeans(const Candidate& c, const cv::Mat& sal, const cv::Mat& kernel, int ring) {
   const cv::Rect image(0, 0, sal.cols, sal.rows);
-  const cv::Rect roi = cv::Rect(c.bbox.x - ring, c.bbox.y - ring, c.bbox.width + 2 * ring,
-                                c.bbox.height + 2 * ring) &
-                       image;
+  const cv::Rect whole(c.bbox.x - ring, c.bbox.y - ring, c.bbox.width + 2 * ring,
+                       c.bbox.height + 2 * ring);
+  const cv::Rect roi = whole & image;
   cv::Mat inside = cv::Mat::zeros(roi.size(), CV_8U);
   c.mask.copyTo(inside(cv::Rect(c.bbox.x - roi.x, c.bbox.y - roi.y, c.bbox.width, c.bbox.height)));
   cv::Mat grown;
@@ -40,7 +50,12 @@ Means RegionAndRingMeans(const Candidate& c, const cv::Mat& sal, const cv::Mat& 
       }
     }
   }
-  return {n_in > 0 ? sum_in / n_in : 0.0, n_out > 0 ? sum_out / n_out : 0.0};
+  Means m{n_in > 0 ? sum_in / n_in : 0.0, n_out > 0 ? sum_out / n_out : 0.0};
+  if (roi != whole) {  // the ring reaches past the image: how much of it is left
+    const long full = UnclippedRingPx(c, kernel, ring);
+    m.surround_frac = full > 0 ? static_cast<double>(n_out) / static_cast<double>(full) : 0.0;
+  }
+  return m;
 }
 
 std::vector<cv::Point> OuterContour(const cv::Mat& local_mask, cv::Point offset) {
@@ -93,7 +108,9 @@ DetectionResult SelectCandidates(const Candidates& candidates, const cv::Mat& sa
     s.s_in = m.in;
     s.s_out = m.out;
     s.ratio = m.in / std::max(m.out, kMinRingSaliency);
-    s.selected = s.s_in >= options.min_contrast_ratio * s.s_out && s.s_in >= options.min_saliency;
+    s.surround_frac = m.surround_frac;
+    s.selected = s.s_in >= options.min_contrast_ratio * s.s_out && s.s_in >= options.min_saliency &&
+                 s.surround_frac >= options.min_surround_frac;
     result.candidates.push_back(s);
     if (!s.selected) continue;
 

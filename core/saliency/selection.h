@@ -10,7 +10,8 @@ namespace salsa::saliency {
 
 // For each candidate R: s_in = mean saliency over R, s_out = mean over the ring
 // dilate(R, ring_px) \ R (elliptic kernel, clipped to the image; 0 when empty).
-// R is selected when s_in >= min_contrast_ratio · s_out and s_in >= min_saliency.
+// R is selected when s_in >= min_contrast_ratio · s_out, s_in >= min_saliency and
+// at least min_surround_frac of its unclipped ring lies inside the image.
 // Selected candidates become SalientFeatures with their keypoints, descriptors and
 // outer contour.
 //

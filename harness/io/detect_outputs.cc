@@ -133,6 +133,7 @@ std::string FeaturesJson(const cv::Mat& bgr, const DetectionResult& r) {
                                {"s_in", c.s_in},
                                {"s_out", c.s_out},
                                {"ratio", c.ratio},
+                               {"surround_frac", c.surround_frac},
                                {"selected", c.selected}});
   }
   return j.dump(2) + "\n";

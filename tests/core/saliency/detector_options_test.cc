@@ -88,6 +88,7 @@ TEST(DetectorOptions, EachBrokenFieldIsNamedWithItsValue) {
       {"ring_px", [](DetectorOptions& o) { o.ring_px = 0; }},
       {"min_contrast_ratio", [](DetectorOptions& o) { o.min_contrast_ratio = -1.0; }},
       {"min_saliency", [](DetectorOptions& o) { o.min_saliency = 2.0; }},
+      {"min_surround_frac", [](DetectorOptions& o) { o.min_surround_frac = -0.1; }},
   };
   for (const Broken& c : cases) {
     DetectorOptions o;

@@ -83,6 +83,49 @@ TEST(SelectCandidates, AppliesMinSaliencyAndGivesAFiniteRatioOnAZeroRing) {
   EXPECT_TRUE(SelectCandidates(c, s, o).candidates[0].selected);
 }
 
+// One candidate at `box` in a 200 x 100 map that is 0.8 inside it and 0.05 around.
+DetectionResult SelectOne(const cv::Rect& box, const DetectorOptions& o) {
+  Candidates c;
+  c.labels = cv::Mat::zeros(100, 200, CV_32S);
+  c.labels(box).setTo(1);
+  Candidate r;
+  r.bbox = box;
+  r.mask = cv::Mat(box.height, box.width, CV_8U, cv::Scalar(255));
+  r.area_px = box.area();
+  c.regions.push_back(r);
+  c.descriptors = cv::Mat(0, 128, CV_32F);
+  cv::Mat s(100, 200, CV_32F, cv::Scalar(0.05));
+  s(box).setTo(0.8);
+  return SelectCandidates(c, s, o);
+}
+
+TEST(SelectCandidates, ACandidateThatFillsTheFrameHasNoSurroundToStandOutFrom) {
+  // The ring of a region 1 px from every edge is almost all outside the image.
+  const cv::Rect frame(1, 1, 198, 98);
+  const DetectionResult r = SelectOne(frame, DetectorOptions{});
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_GT(r.candidates[0].ratio, 10.0);  // it stands out from the 1 px left of its ring …
+  EXPECT_LT(r.candidates[0].surround_frac, 0.15);
+  EXPECT_FALSE(r.candidates[0].selected);  // … but that is no surround
+  DetectorOptions off;
+  off.min_surround_frac = 0.0;
+  EXPECT_TRUE(SelectOne(frame, off).candidates[0].selected);
+  EXPECT_EQ(DetectorOptions::Paper().min_surround_frac, 0.0);
+}
+
+TEST(SelectCandidates, ARegionCutByOneEdgeKeepsMostOfItsRing) {
+  const DetectionResult edge = SelectOne(cv::Rect(0, 20, 30, 30), DetectorOptions{});
+  EXPECT_GT(edge.candidates[0].surround_frac, 0.6);  // a 30 px square loses its left side
+  EXPECT_LT(edge.candidates[0].surround_frac, 0.8);
+  EXPECT_TRUE(edge.candidates[0].selected);
+  const DetectionResult inside = SelectOne(cv::Rect(50, 20, 30, 30), DetectorOptions{});
+  EXPECT_EQ(inside.candidates[0].surround_frac, 1.0);
+  DetectorOptions strict;
+  strict.min_surround_frac = 0.9;
+  EXPECT_FALSE(SelectOne(cv::Rect(0, 20, 30, 30), strict).candidates[0].selected);
+  EXPECT_TRUE(SelectOne(cv::Rect(50, 20, 30, 30), strict).candidates[0].selected);
+}
+
 TEST(SelectCandidates, AcceptsAnEightBitMapAsValueOver255) {
   const Candidates c = TwoSquares();
   cv::Mat s(100, 200, CV_8U, cv::Scalar(51));
