@@ -189,7 +189,9 @@ TEST_F(CameraTest, GeomIdsNameTheGeomBehindEachPixel) {
       }
       ASSERT_GE(geom, 0) << u << "," << v;
       EXPECT_EQ(world.GeomClass(geom), cls) << world.GeomName(geom);
-      if (cls >= 0) EXPECT_EQ(world.GeomRootBodyName(geom), world.features()[cls].body_name);
+      if (cls >= 0) {
+        EXPECT_EQ(world.GeomRootBodyName(geom), world.features()[cls].body_name);
+      }
       ++checked;
     }
   }
