@@ -58,7 +58,19 @@ struct SplitRule {
   double attach_frac = 0.5;
   double texture_frac = 0.0;  // 0: no contour joins for its texture
   int min_keypoints = 1;
+  int max_vertices =
+      0;  // > 0: only a convex outline of at most this many corners joins for texture
 };
+
+// True when the contour, simplified by Douglas-Peucker at 2 % of its perimeter, is a
+// convex polygon of at most max_vertices corners (a poster's frame seen in perspective:
+// four).
+bool IsSimpleConvexOutline(const std::vector<cv::Point>& contour, int max_vertices) {
+  std::vector<cv::Point> polygon;
+  cv::approxPolyDP(contour, polygon, 0.02 * cv::arcLength(contour, true), true);
+  return polygon.size() >= 3 && static_cast<int>(polygon.size()) <= max_vertices &&
+         cv::isContourConvex(polygon);
+}
 
 void SplitContours(const cv::Mat& cluster_mask, const cv::Mat& texture,
                    const std::vector<cv::KeyPoint>& keypoints,
@@ -79,7 +91,8 @@ void SplitContours(const cv::Mat& cluster_mask, const cv::Mat& texture,
     cv::bitwise_and(filled, cluster_mask(box), covered);
     const int on_clusters = cv::countNonZero(covered);
     bool join = on_clusters >= rule.attach_frac * area;
-    if (!join && rule.texture_frac > 0.0 && on_clusters > 0) {
+    if (!join && rule.texture_frac > 0.0 && on_clusters > 0 &&
+        (rule.max_vertices == 0 || IsSimpleConvexOutline(contour, rule.max_vertices))) {
       int inside = 0;
       for (const cv::KeyPoint& k : keypoints) {
         const cv::Point p(static_cast<int>(std::lround(k.pt.x)) - box.x,
@@ -153,10 +166,10 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
     const cv::Mat texture = options.contour_texture_frac > 0.0
                                 ? KeypointCoverage(out.keypoints, link_px, grey.size())
                                 : cv::Mat();
-    SplitContours(
-        out.cluster_mask, texture, out.keypoints, contours.contours,
-        {options.contour_attach_frac, options.contour_texture_frac, options.min_cluster_keypoints},
-        &joined, &apart);
+    SplitContours(out.cluster_mask, texture, out.keypoints, contours.contours,
+                  {options.contour_attach_frac, options.contour_texture_frac,
+                   options.min_cluster_keypoints, options.contour_texture_max_vertices},
+                  &joined, &apart);
     // Cluster regions with the contours that joined them, then the other contours'
     // pieces (small leftovers dropped), labelled after them.
     LabelComponents(joined, 0.0, out.labels, out.regions);

@@ -26,6 +26,8 @@ std::optional<std::string> DetectorOptions::Validate() const {
           OutOfRange("max_contour_area_frac", o.max_contour_area_frac, OpenLow(0, 1)),
           OutOfRange("contour_attach_frac", o.contour_attach_frac, OpenLow(0, 1)),
           OutOfRange("contour_texture_frac", o.contour_texture_frac, Closed(0, 1)),
+          OutOfRange("contour_texture_max_vertices", o.contour_texture_max_vertices,
+                     Closed(0, 1000)),
           OutOfRange("min_saturation_for_hue", o.min_saturation_for_hue, Closed(0, 255)),
           OutOfRange("sigma_hue_deg", o.sigma_hue_deg, OpenLow(0, 360)),
           OutOfRange("sigma_sat", o.sigma_sat, OpenLow(0, 255)),
@@ -63,6 +65,8 @@ DetectorOptions DetectorOptions::Paper() {
   o.scale_large_region_entropy = false;
   o.min_contrast_ratio = 2.0;
   o.min_surround_frac = 0.0;
+  o.contour_texture_frac = 0.0;
+  o.contour_texture_max_vertices = 0;
   return o;
 }
 

@@ -80,8 +80,16 @@ struct DetectorOptions {
   // points (only a dense patch of it clusters) is its whole outline, not that patch. Textured:
   // it holds at least min_cluster_keypoints keypoints and the disks of radius link distance
   // (cluster_link_frac × width) around them cover at least this share [0, 1] of it (a wall's
-  // outline with two posters on it is covered where the posters are only). 0: off.
+  // outline with two posters on it is covered where the posters are only). 0: off. At 0.6 on the
+  // train apartments the stereo bearing RMSE fell by a quarter and the ATE with it, but on the
+  // shipped loop per-frame precision fell (outlines taking in wall), so it stays off for now
+  // (docs/TUNING.md).
   double contour_texture_frac = 0.0;
+  // With contour_texture_frac: > 0 admits only outlines that simplify (Douglas-Peucker at 2 % of
+  // the perimeter) to a convex polygon of at most this many corners — a poster's frame, not the
+  // outline of a table with its legs or of a fridge with what stands around it (without it, at
+  // 0.6, precision fell by a quarter on the train apartments). 0: any outline.
+  int contour_texture_max_vertices = 4;
   bool contour_only_candidates = false;  // kSplit: true keeps the contours that join no cluster
                                          // (clusters cut out) as candidates; false makes them
                                          // background: textureless outlines (walls, plain

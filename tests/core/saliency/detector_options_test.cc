@@ -77,6 +77,8 @@ TEST(DetectorOptions, EachBrokenFieldIsNamedWithItsValue) {
        [](DetectorOptions& o) { o.candidate_form = static_cast<CandidateForm>(9); }},
       {"contour_attach_frac", [](DetectorOptions& o) { o.contour_attach_frac = 0.0; }},
       {"contour_texture_frac", [](DetectorOptions& o) { o.contour_texture_frac = 1.5; }},
+      {"contour_texture_max_vertices",
+       [](DetectorOptions& o) { o.contour_texture_max_vertices = -1; }},
       {"min_saturation_for_hue", [](DetectorOptions& o) { o.min_saturation_for_hue = 300; }},
       {"sigma_hue_deg", [](DetectorOptions& o) { o.sigma_hue_deg = 0.0; }},
       {"sigma_sat", [](DetectorOptions& o) { o.sigma_sat = -3.0; }},

@@ -323,54 +323,86 @@ TEST(ComputeCandidates, SplitKeepsAPosterApartFromTheWallOutlineAroundIt) {
   for (const Candidate& r : split.regions) EXPECT_LT(r.area_px, wall.area() / 4) << r.bbox;
 }
 
-// A poster with a clean frame whose texture is sparse except in one corner:
-// only that corner clusters (core points), so by default the candidate is the
-// corner's patch and its centroid is far from the poster's centre. With
-// contour_texture_frac the textured outline joins: the candidate is the whole
-// poster. The wall's outline around it is textured only where the poster is,
-// and stays out.
-TEST(ComputeCandidates, ATexturedOutlineJoinsAsTheWholePoster) {
+// A poster with a clean frame (the polygon `outline`, inside the box 200..420 x
+// 130..310 on a wall) whose texture is sparse except in its top-left corner:
+// only that corner clusters (core points). Grey image; `poster` is its mask.
+struct SparsePoster {
+  cv::Mat grey, poster;
+};
+SparsePoster SparselyTexturedPoster(const std::vector<cv::Point>& outline) {
   cv::Mat img(480, 640, CV_8UC3, cv::Scalar(200, 200, 200));
-  const cv::Rect wall(100, 60, 440, 330), poster(200, 130, 220, 180);
+  const cv::Rect wall(100, 60, 440, 330);
   img(wall).setTo(cv::Scalar(150, 170, 190));
-  img(poster).setTo(cv::Scalar(235, 235, 235));
-  cv::rectangle(img, poster, cv::Scalar(40, 40, 40), 3);
+  SparsePoster out;
+  out.poster = cv::Mat::zeros(img.size(), CV_8U);
+  cv::fillPoly(out.poster, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(255));
+  img.setTo(cv::Scalar(235, 235, 235), out.poster);
+  cv::polylines(img, std::vector<std::vector<cv::Point>>{outline}, true, cv::Scalar(40, 40, 40), 3);
   std::mt19937 rng(5);
   std::uniform_int_distribution<int> byte(40, 200), corner(0, 44);
   for (int k = 0; k < 60; ++k) {  // the dense corner
     const int dy = corner(rng);
     const int dx = corner(rng);
     const int grey_level = byte(rng);
-    cv::circle(img, {poster.x + 12 + dx, poster.y + 12 + dy}, 2 + k % 3,
-               cv::Scalar::all(grey_level), cv::FILLED);
+    cv::circle(img, {212 + dx, 142 + dy}, 2 + k % 3, cv::Scalar::all(grey_level), cv::FILLED);
   }
-  for (int y = poster.y + 20; y < poster.br().y - 12; y += 34) {  // sparse dots elsewhere
-    for (int x = poster.x + 20; x < poster.br().x - 12; x += 34) {
-      if (x < poster.x + 70 && y < poster.y + 70) continue;
+  for (int y = 150; y < 298; y += 34) {  // sparse dots elsewhere, inside the frame
+    for (int x = 220; x < 408; x += 34) {
+      if ((x < 270 && y < 200) || out.poster.at<unsigned char>(y, x) == 0) continue;
       const int grey_level = byte(rng);
       cv::circle(img, {x, y}, 4, cv::Scalar::all(grey_level), cv::FILLED);
     }
   }
-  cv::Mat grey;
-  cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
-  // The share of the poster that the candidate covering most of it covers.
-  auto poster_cover = [&](const Candidates& c) {
-    double best = 0.0;
-    for (const Candidate& r : c.regions) {
-      const cv::Mat full = FullImageMask(r.mask, r.bbox, img.size());
-      best = std::max(best, cv::countNonZero(full(poster)) / double(poster.area()));
-    }
-    return best;
-  };
+  cv::cvtColor(img, out.grey, cv::COLOR_BGR2GRAY);
+  return out;
+}
+
+// The share of the poster that the candidate covering most of it covers.
+double PosterCover(const Candidates& c, const cv::Mat& poster) {
+  double best = 0.0;
+  for (const Candidate& r : c.regions) {
+    const cv::Mat full = FullImageMask(r.mask, r.bbox, poster.size());
+    best = std::max(best, cv::countNonZero(full & poster) / double(cv::countNonZero(poster)));
+  }
+  return best;
+}
+
+// By default the candidate is the corner's patch and its centroid is far from
+// the poster's centre. With contour_texture_frac the textured outline joins:
+// the candidate is the whole poster. The wall's outline around it is textured
+// only where the poster is, and stays out.
+TEST(ComputeCandidates, ATexturedOutlineJoinsAsTheWholePoster) {
+  const cv::Rect box(200, 130, 220, 180);
+  const SparsePoster p =
+      SparselyTexturedPoster({box.tl(), {box.br().x, box.y}, box.br(), {box.x, box.br().y}});
   DetectorOptions o;
-  const Candidates plain = ComputeCandidates(grey, o);
+  o.contour_texture_frac = 0.0;
+  const Candidates plain = ComputeCandidates(p.grey, o);
   EXPECT_GE(plain.num_clusters, 1);
-  EXPECT_LT(poster_cover(plain), 0.3)
+  EXPECT_LT(PosterCover(plain, p.poster), 0.3)
       << plain.num_clusters << " clusters, " << plain.keypoints.size() << " keypoints";
   o.contour_texture_frac = 0.6;
-  const Candidates textured = ComputeCandidates(grey, o);
-  EXPECT_GT(poster_cover(textured), 0.9);
-  for (const Candidate& r : textured.regions) EXPECT_LT(r.area_px, 1.2 * poster.area()) << r.bbox;
+  o.contour_texture_max_vertices = 0;
+  const Candidates textured = ComputeCandidates(p.grey, o);
+  EXPECT_GT(PosterCover(textured, p.poster), 0.9);
+  for (const Candidate& r : textured.regions) EXPECT_LT(r.area_px, 1.2 * box.area()) << r.bbox;
+  o.contour_texture_max_vertices = 4;  // a rectangle's frame is a convex quadrilateral
+  EXPECT_GT(PosterCover(ComputeCandidates(p.grey, o), p.poster), 0.9);
+}
+
+// contour_texture_max_vertices: a textured outline that is not a simple convex
+// polygon (here an L, six corners, one of them reflex) joins only without it.
+TEST(ComputeCandidates, OnlyASimpleConvexTexturedOutlineJoinsWithMaxVertices) {
+  const SparsePoster p = SparselyTexturedPoster(
+      {{200, 130}, {420, 130}, {420, 220}, {300, 220}, {300, 310}, {200, 310}});
+  DetectorOptions o;
+  o.contour_texture_frac = 0.6;
+  o.contour_texture_max_vertices = 0;
+  EXPECT_GT(PosterCover(ComputeCandidates(p.grey, o), p.poster), 0.9);
+  o.contour_texture_max_vertices = 6;  // six corners, but not convex
+  EXPECT_LT(PosterCover(ComputeCandidates(p.grey, o), p.poster), 0.5);
+  o.contour_texture_max_vertices = 4;
+  EXPECT_LT(PosterCover(ComputeCandidates(p.grey, o), p.poster), 0.5);
 }
 
 }  // namespace
