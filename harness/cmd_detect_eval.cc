@@ -11,6 +11,7 @@
 #include <map>
 #include <string>
 
+#include "core/geometry/angles.h"
 #include "core/pipeline/frame_step.h"
 #include "core/saliency/candidates.h"
 #include "core/saliency/saliency_map.h"
@@ -116,7 +117,7 @@ int RunDetectEval(const CommonArgs& args) {
   SensorLoop loop(sc);
   FaultInjector faults(sc);  // image faults and moved objects act here as in `run`
   const OutputDir out(args.out_dir.empty() ? DefaultOutDir(sc.file, "detect-eval") : args.out_dir,
-                      {{sc.file, sc.scene_path}, {"detection_report.json"}});
+                      {{sc.file, sc.scene_path}, {"detection_report.json", "false_features.csv"}});
 
   // acc[4]: the run's detector, only the features the stereo measurement kept.
   const char* names[] = {"salsa", "all_candidates", "spectral_residual", "fine_grained",
@@ -128,6 +129,11 @@ int RunDetectEval(const CommonArgs& args) {
   std::map<std::string, int> measured_false_by_kind;  // those the stereo measurement kept
   // The stereo status of each detected feature: [0] true features, [1] false ones.
   std::map<std::string, int> stereo_status[2];
+  // One row per false feature of the run's detector, to find the frames to look at.
+  std::string false_rows =
+      "frame,t_s,x_m,y_m,heading_deg,bbox_x,bbox_y,bbox_w,bbox_h,area_px,surface,body,stereo_"
+      "status,s_in,s_out,"
+      "ratio,keypoints\n";
   Progress progress("detect-eval: frame", loop.total_camera_frames());
   int frames = 0;
   Tick t;
@@ -154,9 +160,17 @@ int RunDetectEval(const CommonArgs& args) {
       if (scored.features[i].true_positive) continue;
       const auto& f = ours.features[i];
       const cv::Mat mask = saliency::FullImageMask(f.mask, f.bbox, frame.object_ids.size());
-      false_features.Add(SurfaceUnder(mask, frame.object_ids));
+      const FalseSurface surface = SurfaceUnder(mask, frame.object_ids);
+      false_features.Add(surface);
       const std::string kind = KindOfGeom(world, MostCommonGeom(mask, frame.geom_ids));
       ++false_by_kind[kind];
+      false_rows +=
+          fmt::format("{},{},{:.4f},{:.4f},{:.3f},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                      t.camera_frame, FormatNumberExact(t.t_s), t.truth_pose.x_m, t.truth_pose.y_m,
+                      geometry::RadToDeg(t.truth_pose.theta_rad), f.bbox.x, f.bbox.y, f.bbox.width,
+                      f.bbox.height, cv::countNonZero(f.mask), ToString(surface), kind, status,
+                      RoundToSignificant(f.s_in, 6), RoundToSignificant(f.s_out, 6),
+                      RoundToSignificant(f.ratio, 6), f.keypoints.size());
       if (measured.stereo.features[i].status == stereo::StereoStatus::kOk)
         ++measured_false_by_kind[kind];
     }
@@ -214,6 +228,7 @@ int RunDetectEval(const CommonArgs& args) {
   for (const auto& [kind, n] : measured_false_by_kind) measured_by_kind[kind] = n;
   nlohmann::ordered_json baselines = nlohmann::ordered_json::object();
   for (int i = 1; i < 4; ++i) baselines[names[i]] = Summary(acc[i].Result());
+  out.WriteText("false_features.csv", false_rows);
   out.WriteJson("detection_report.json", {{"scenario", sc.name},
                                           {"frames", frames},
                                           {"metrics", metrics},
@@ -267,7 +282,8 @@ int RunDetectEval(const CommonArgs& args) {
     std::printf("%-28s %8d %8d %7s\n", world.features()[object].body_name.c_str(),
                 r.frames_eligible, r.frames_detected, Fmt(r.recall).c_str());
   }
-  std::printf("\nwrote %s\n", (out.path() / "detection_report.json").c_str());
+  std::printf("\nwrote %s and false_features.csv (one row per false feature)\n",
+              (out.path() / "detection_report.json").c_str());
   return kExitPassed;
 }
 

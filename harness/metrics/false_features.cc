@@ -25,6 +25,22 @@ void FalseFeatureCounts::Add(FalseSurface s) {
   }
 }
 
+const char* ToString(FalseSurface s) {
+  switch (s) {
+    case FalseSurface::kPartObject:
+      return "part_of_object";
+    case FalseSurface::kWall:
+      return "wall";
+    case FalseSurface::kFloor:
+      return "floor";
+    case FalseSurface::kOther:
+      return "other";
+    case FalseSurface::kNothing:
+      return "nothing";
+  }
+  return "nothing";
+}
+
 FalseSurface SurfaceUnder(const cv::Mat& mask, const cv::Mat& object_ids) {
   assert(mask.type() == CV_8U && object_ids.type() == CV_32S && mask.size() == object_ids.size());
   // Indexed as FalseSurface.

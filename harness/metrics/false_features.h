@@ -13,6 +13,10 @@ namespace salsa::harness {
 // (the region spilled off it or spans two objects).
 enum class FalseSurface { kPartObject, kWall, kFloor, kOther, kNothing };
 
+// The surface's name as detection_report.json's false_features_on keys it:
+// part_of_object, wall, floor, other, nothing.
+const char* ToString(FalseSurface s);
+
 // Counts of false features by FalseSurface.
 struct FalseFeatureCounts {
   int part_object = 0;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <numeric>
 #include <set>
@@ -322,7 +323,31 @@ TEST(GenerateEndToEnd, RunAndDetectEvalOnAGeneratedApartment) {
   EXPECT_TRUE(report["metrics"]["detection_precision"].is_number());
   const auto eval = RunSalsa("detect-eval apt/loop.yaml --out e" + small + " 2>&1", t.path());
   EXPECT_EQ(eval.exit_code, 0) << eval.out;
-  EXPECT_FALSE(Files(t / "e").empty());
+  // false_features.csv: one row per false feature, as many as the report counts.
+  const auto det = Json(t / "e/detection_report.json");
+  const int false_features =
+      det["metrics"]["features"].get<int>() - det["metrics"]["true_positive_features"].get<int>();
+  std::istringstream csv(Read(t / "e/false_features.csv"));
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  EXPECT_EQ(line,
+            "frame,t_s,x_m,y_m,heading_deg,bbox_x,bbox_y,bbox_w,bbox_h,area_px,surface,body,stereo_"
+            "status,s_in,s_out,"
+            "ratio,keypoints");
+  int rows = 0;
+  std::map<std::string, int> by_surface;
+  for (; std::getline(csv, line); ++rows) {
+    std::vector<std::string> cells;
+    std::stringstream cell_stream(line);
+    for (std::string c; std::getline(cell_stream, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 17u) << line;
+    ++by_surface[cells[10]];
+    EXPECT_FALSE(cells[11].empty()) << line;
+    EXPECT_GT(std::stoi(cells[9]), 0) << line;
+  }
+  EXPECT_EQ(rows, false_features);
+  for (const auto& [surface, n] : by_surface)
+    EXPECT_EQ(det["false_features_on"][surface].get<int>(), n) << surface;
 }
 
 // A sweep over generated apartments: the plan makes them in the sweep folder,

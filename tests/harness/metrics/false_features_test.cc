@@ -20,6 +20,14 @@ cv::Mat Box(cv::Rect r) {
   return m;
 }
 
+TEST(FalseSurface, NamesMatchTheReportKeys) {
+  EXPECT_STREQ(ToString(FalseSurface::kPartObject), "part_of_object");
+  EXPECT_STREQ(ToString(FalseSurface::kWall), "wall");
+  EXPECT_STREQ(ToString(FalseSurface::kFloor), "floor");
+  EXPECT_STREQ(ToString(FalseSurface::kOther), "other");
+  EXPECT_STREQ(ToString(FalseSurface::kNothing), "nothing");
+}
+
 TEST(SurfaceUnder, NamesTheSurfaceUnderMostOfTheMask) {
   const cv::Mat ids = Ids();
   EXPECT_EQ(SurfaceUnder(Box({0, 0, 3, 3}), ids), FalseSurface::kWall);
