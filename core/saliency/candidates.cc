@@ -52,15 +52,25 @@ void LabelComponents(const cv::Mat& mask, double min_area_px, cv::Mat& labels,
 // CandidateForm::kSplit: each filled contour goes to `joined` (with the cluster
 // regions) when the cluster regions cover at least attach_frac of it, or when it
 // overlaps a cluster region and is textured (texture_frac > 0: it holds at least
-// min_keypoints keypoints and `texture` covers at least texture_frac of it),
-// else to `apart`; apart ends without the joined pixels.
+// min_keypoints keypoints and the disks of radius_px around those keypoints cover
+// at least texture_frac of it; a keypoint outside it, say on the books beside a
+// table top, does not texture it, and an outline thinner than a disk's diameter,
+// which a few keypoints on its edges cover, cannot show texture this way), else
+// to `apart`; apart ends without the joined pixels.
 struct SplitRule {
   double attach_frac = 0.5;
   double texture_frac = 0.0;  // 0: no contour joins for its texture
   int min_keypoints = 1;
-  int max_vertices =
-      0;  // > 0: only a convex outline of at most this many corners joins for texture
+  double radius_px = 1.0;  // of the disk a keypoint textures
+  // > 0: only a convex outline of at most this many corners joins for its texture
+  int max_vertices = 0;
 };
+
+// The short side of the contour's minimum-area rectangle, px.
+double ShortSide(const std::vector<cv::Point>& contour) {
+  const cv::Size2f size = cv::minAreaRect(contour).size;
+  return std::min(size.width, size.height);
+}
 
 // True when the contour, simplified by Douglas-Peucker at 2 % of its perimeter, is a
 // convex polygon of at most max_vertices corners (a poster's frame seen in perspective:
@@ -72,8 +82,7 @@ bool IsSimpleConvexOutline(const std::vector<cv::Point>& contour, int max_vertic
          cv::isContourConvex(polygon);
 }
 
-void SplitContours(const cv::Mat& cluster_mask, const cv::Mat& texture,
-                   const std::vector<cv::KeyPoint>& keypoints,
+void SplitContours(const cv::Mat& cluster_mask, const std::vector<cv::KeyPoint>& keypoints,
                    const std::vector<std::vector<cv::Point>>& contours, const SplitRule& rule,
                    cv::Mat* joined, cv::Mat* apart) {
   *joined = cluster_mask.clone();
@@ -92,17 +101,22 @@ void SplitContours(const cv::Mat& cluster_mask, const cv::Mat& texture,
     const int on_clusters = cv::countNonZero(covered);
     bool join = on_clusters >= rule.attach_frac * area;
     if (!join && rule.texture_frac > 0.0 && on_clusters > 0 &&
+        ShortSide(contour) >= 2.0 * rule.radius_px &&
         (rule.max_vertices == 0 || IsSimpleConvexOutline(contour, rule.max_vertices))) {
       int inside = 0;
+      cv::Mat texture = cv::Mat::zeros(box.size(), CV_8U);  // disks of the keypoints inside
+      const int r = std::max(1, static_cast<int>(std::lround(rule.radius_px)));
       for (const cv::KeyPoint& k : keypoints) {
         const cv::Point p(static_cast<int>(std::lround(k.pt.x)) - box.x,
                           static_cast<int>(std::lround(k.pt.y)) - box.y);
         if (p.x >= 0 && p.y >= 0 && p.x < box.width && p.y < box.height &&
-            filled.at<unsigned char>(p) != 0)
+            filled.at<unsigned char>(p) != 0) {
           ++inside;
+          cv::circle(texture, p, r, cv::Scalar(255), cv::FILLED, cv::LINE_8);
+        }
       }
       if (inside >= rule.min_keypoints) {
-        cv::bitwise_and(filled, texture(box), covered);
+        cv::bitwise_and(filled, texture, covered);
         join = cv::countNonZero(covered) >= rule.texture_frac * area;
       }
     }
@@ -110,19 +124,6 @@ void SplitContours(const cv::Mat& cluster_mask, const cv::Mat& texture,
     target |= filled;
   }
   apart->setTo(0, *joined);
-}
-
-// The pixels within radius_px of a keypoint (CV_8U, 255 there).
-cv::Mat KeypointCoverage(const std::vector<cv::KeyPoint>& keypoints, double radius_px,
-                         cv::Size size) {
-  cv::Mat mask = cv::Mat::zeros(size, CV_8U);
-  const int r = std::max(1, static_cast<int>(std::lround(radius_px)));
-  for (const cv::KeyPoint& k : keypoints)
-    cv::circle(
-        mask,
-        cv::Point(static_cast<int>(std::lround(k.pt.x)), static_cast<int>(std::lround(k.pt.y))), r,
-        cv::Scalar(255), cv::FILLED, cv::LINE_8);
-  return mask;
 }
 
 }  // namespace
@@ -163,12 +164,9 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
     LabelComponents(out.feature_mask, 0.0, out.labels, out.regions);
   } else {
     cv::Mat joined, apart;
-    const cv::Mat texture = options.contour_texture_frac > 0.0
-                                ? KeypointCoverage(out.keypoints, link_px, grey.size())
-                                : cv::Mat();
-    SplitContours(out.cluster_mask, texture, out.keypoints, contours.contours,
+    SplitContours(out.cluster_mask, out.keypoints, contours.contours,
                   {options.contour_attach_frac, options.contour_texture_frac,
-                   options.min_cluster_keypoints, options.contour_texture_max_vertices},
+                   options.min_cluster_keypoints, link_px, options.contour_texture_max_vertices},
                   &joined, &apart);
     // Cluster regions with the contours that joined them, then the other contours'
     // pieces (small leftovers dropped), labelled after them.

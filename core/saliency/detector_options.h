@@ -80,9 +80,10 @@ struct DetectorOptions {
   // points (only a dense patch of it clusters) is its whole outline, not that patch. Textured:
   // it holds at least min_cluster_keypoints keypoints and the disks of radius link distance
   // (cluster_link_frac × width) around them cover at least this share [0, 1] of it (a wall's
-  // outline with two posters on it is covered where the posters are only). 0: off. At 0.6 on the
-  // train apartments the stereo bearing RMSE fell by a quarter and the ATE with it, but on the
-  // shipped loop per-frame precision fell (outlines taking in wall), so it stays off for now
+  // outline with two posters on it is covered where the posters are only; only keypoints inside
+  // the outline count, and an outline thinner than a disk's diameter never joins). 0: off. At
+  // 0.6, with contour_texture_max_vertices 4 and stereo.max_plane_rms_px 0.5, the train
+  // apartments' ATE fell by a quarter, but the test set's final error and ATE rose: off
   // (docs/TUNING.md).
   double contour_texture_frac = 0.0;
   // With contour_texture_frac: > 0 admits only outlines that simplify (Douglas-Peucker at 2 % of

@@ -87,6 +87,7 @@ struct StereoOptions {
   // this (pixels) is rejected (kNotPlanar): its keypoints lie at several depths
   // (a plant, a region spanning an object and the wall behind it), so no one
   // point stands for it. 0: off. A feature with no plane is not tested.
+  // 0.5 went with the detector's textured outlines (docs/TUNING.md).
   double max_plane_rms_px = 0.0;
 
   // --- accepted ranges (robot frame, x-y plane) ---

@@ -405,5 +405,34 @@ TEST(ComputeCandidates, OnlyASimpleConvexTexturedOutlineJoinsWithMaxVertices) {
   EXPECT_LT(PosterCover(ComputeCandidates(p.grey, o), p.poster), 0.5);
 }
 
+// The texture test needs texture inside the outline: an outline thinner than a
+// keypoint disk's diameter (a strip of wall between a table leg and the wall's
+// edge, say), which a few keypoints on its edges cover whole, does not join the
+// textured cluster it touches.
+TEST(ComputeCandidates, AThinOutlineBesideAClusterDoesNotJoinForTexture) {
+  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(190, 200, 210));
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> byte(20, 230), dx(0, 110), dy(0, 70);
+  for (int k = 0; k < 220; ++k) {  // a densely textured block: one cluster
+    const int grey_level = byte(rng);
+    cv::circle(img, {150 + dx(rng), 60 + dy(rng)}, 2 + k % 3, cv::Scalar::all(grey_level),
+               cv::FILLED);
+  }
+  // A plain 30 px outline from under the block, with a column of dots down one side.
+  const cv::Rect strip(180, 139, 30, 300);
+  cv::rectangle(img, strip, cv::Scalar(40, 40, 40), 3);
+  for (int y = strip.y + 14; y < strip.br().y - 40; y += 26)
+    cv::circle(img, {strip.x + 9, y}, 3, cv::Scalar::all(byte(rng)), cv::FILLED);
+  cv::Mat grey, mask = cv::Mat::zeros(img.size(), CV_8U);
+  cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
+  mask(strip).setTo(255);
+  DetectorOptions o;
+  o.contour_texture_frac = 0.0;
+  ASSERT_LT(PosterCover(ComputeCandidates(grey, o), mask), 0.5);  // the clusters do not take it
+  o.contour_texture_frac = 0.6;                  // its keypoints' 38 px disks would cover all of it
+  ASSERT_EQ(o.contour_texture_max_vertices, 4);  // the strip's outline is a rectangle
+  EXPECT_LT(PosterCover(ComputeCandidates(grey, o), mask), 0.5);
+}
+
 }  // namespace
 }  // namespace salsa::saliency
