@@ -131,9 +131,8 @@ int RunDetectEval(const CommonArgs& args) {
   std::map<std::string, int> stereo_status[2];
   // One row per false feature of the run's detector, to find the frames to look at.
   std::string false_rows =
-      "frame,t_s,x_m,y_m,heading_deg,bbox_x,bbox_y,bbox_w,bbox_h,area_px,surface,body,stereo_"
-      "status,s_in,s_out,"
-      "ratio,keypoints\n";
+      "frame,t_s,x_m,y_m,heading_deg,bbox_x,bbox_y,bbox_w,bbox_h,area_px,"
+      "surface,body,stereo_status,s_in,s_out,ratio,keypoints\n";
   Progress progress("detect-eval: frame", loop.total_camera_frames());
   int frames = 0;
   Tick t;
@@ -211,11 +210,12 @@ int RunDetectEval(const CommonArgs& args) {
                                    {"kept_true_features", m.kept_true_features},
                                    {"rejected_true_features", m.rejected_true_features}};
   // What the false features lie on (metrics/false_features.h).
-  const nlohmann::ordered_json false_on = {{"part_of_object", false_features.part_object},
-                                           {"wall", false_features.wall},
-                                           {"floor", false_features.floor},
-                                           {"other", false_features.other},
-                                           {"nothing", false_features.nothing}};
+  const nlohmann::ordered_json false_on = {
+      {ToString(FalseSurface::kPartObject), false_features.part_object},
+      {ToString(FalseSurface::kWall), false_features.wall},
+      {ToString(FalseSurface::kFloor), false_features.floor},
+      {ToString(FalseSurface::kOther), false_features.other},
+      {ToString(FalseSurface::kNothing), false_features.nothing}};
   nlohmann::ordered_json stereo_funnel = nlohmann::ordered_json::object();
   for (int k = 0; k < 2; ++k) {
     nlohmann::ordered_json counts = nlohmann::ordered_json::object();
