@@ -16,6 +16,7 @@
 #include "core/saliency/candidates.h"
 #include "core/saliency/saliency_map.h"
 #include "core/saliency/selection.h"
+#include "harness/apartment_images.h"
 #include "harness/commands.h"
 #include "harness/detection_scoring.h"
 #include "harness/errors.h"
@@ -23,6 +24,7 @@
 #include "harness/interrupt.h"
 #include "harness/io/number_format.h"
 #include "harness/metrics/false_features.h"
+#include "harness/metrics/grouped_recall.h"
 #include "harness/output_dir.h"
 #include "harness/progress.h"
 #include "harness/provenance.h"
@@ -109,10 +111,51 @@ std::string KindOfGeom(const sim::World& world, int geom) {
   return name.find("wall") != std::string::npos ? "wall" : BodyKind(name);
 }
 
+// Recall pooled by what the objects show (a generated apartment's
+// generate.json): by object kind, image kind and image tag. Appends the
+// printed table to *table.
+nlohmann::ordered_json RecallByImage(const DetectionMetrics& m, const sim::World& world,
+                                     const std::map<std::string, ObjectImage>& images,
+                                     std::string* table) {
+  std::map<int, std::vector<std::string>> object_kind, image_kind, tag;
+  for (const auto& [object, r] : m.per_object) {
+    const auto it = images.find(world.features()[object].body_name);
+    if (it == images.end()) continue;
+    object_kind[object] = {it->second.object_kind};
+    image_kind[object] = {it->second.image_kind};
+    if (it->second.image_kind != "none") tag[object] = it->second.tags;
+  }
+  nlohmann::ordered_json j = {{"source", "generate.json"}};
+  struct Grouping {
+    const char* key;    // the report's key
+    const char* label;  // the printed table's
+    const std::map<int, std::vector<std::string>>* groups;
+  };
+  const Grouping groupings[] = {{"by_object_kind", "object kind", &object_kind},
+                                {"by_image_kind", "image kind", &image_kind},
+                                {"by_image_tag", "image tag", &tag}};
+  for (const auto& [key, label, groups] : groupings) {
+    nlohmann::ordered_json g = nlohmann::ordered_json::object();
+    for (const auto& [name, p] : PoolRecall(m.per_object, *groups)) {
+      g[name] = {{"objects", p.objects},
+                 {"frames_eligible", p.frames_eligible},
+                 {"frames_detected", p.frames_detected},
+                 {"recall", RoundToSignificant(p.recall, 6)}};
+      *table += fmt::format("{:<28} {:>8} {:>8} {:>8} {:>7}\n", fmt::format("{} {}", label, name),
+                            p.objects, p.frames_eligible, p.frames_detected, Fmt(p.recall));
+    }
+    j[key] = g;
+  }
+  return j;
+}
+
 }  // namespace
 
 int RunDetectEval(const CommonArgs& args) {
   const Scenario sc = LoadScenario(args.scenario, args.overrides);
+  // What the objects show, for recall by kind of image: a generated apartment's
+  // generate.json beside its scene (read first: a broken one fails before the frames).
+  const auto images = ReadObjectImages(sc.scene_path.parent_path() / "generate.json");
   sim::World world = LoadScoredWorld(sc);
   SensorLoop loop(sc);
   FaultInjector faults(sc);  // image faults and moved objects act here as in `run`
@@ -200,6 +243,9 @@ int RunDetectEval(const CommonArgs& args) {
                                                       {"frames_detected", r.frames_detected},
                                                       {"recall", RoundToSignificant(r.recall, 6)}};
   }
+  std::string image_table;
+  std::optional<nlohmann::ordered_json> by_image;
+  if (images) by_image = RecallByImage(m, world, *images, &image_table);
   nlohmann::ordered_json metrics = Summary(m);
   metrics["frames_scored"] = m.frames;
   metrics["objects_eligible"] = m.objects_eligible;
@@ -229,18 +275,20 @@ int RunDetectEval(const CommonArgs& args) {
   nlohmann::ordered_json baselines = nlohmann::ordered_json::object();
   for (int i = 1; i < 4; ++i) baselines[names[i]] = Summary(acc[i].Result());
   out.WriteText("false_features.csv", false_rows);
-  out.WriteJson("detection_report.json", {{"scenario", sc.name},
-                                          {"frames", frames},
-                                          {"metrics", metrics},
-                                          {"measured", Summary(acc[4].Result())},
-                                          {"funnel", funnel},
-                                          {"false_features_on", false_on},
-                                          {"false_features_by_body", by_kind},
-                                          {"measured_false_features_by_body", measured_by_kind},
-                                          {"stereo_status", stereo_funnel},
-                                          {"per_object", per_object},
-                                          {"baselines", baselines},
-                                          {"provenance", ProvenanceJson(sc, world.renderer())}});
+  nlohmann::ordered_json report = {{"scenario", sc.name},
+                                   {"frames", frames},
+                                   {"metrics", metrics},
+                                   {"measured", Summary(acc[4].Result())},
+                                   {"funnel", funnel},
+                                   {"false_features_on", false_on},
+                                   {"false_features_by_body", by_kind},
+                                   {"measured_false_features_by_body", measured_by_kind},
+                                   {"stereo_status", stereo_funnel},
+                                   {"per_object", per_object},
+                                   {"baselines", baselines},
+                                   {"provenance", ProvenanceJson(sc, world.renderer())}};
+  if (by_image) report["recall_by_image"] = *by_image;
+  out.WriteJson("detection_report.json", report);
 
   std::printf("detect-eval %s: %d frames\n\n%-18s %9s %9s %12s\n", sc.name.c_str(), frames,
               "method", "precision", "recall", "features/fr");
@@ -281,6 +329,10 @@ int RunDetectEval(const CommonArgs& args) {
   for (const auto& [object, r] : m.per_object) {
     std::printf("%-28s %8d %8d %7s\n", world.features()[object].body_name.c_str(),
                 r.frames_eligible, r.frames_detected, Fmt(r.recall).c_str());
+  }
+  if (by_image) {
+    std::printf("\nrecall by what the objects show (generate.json)\n%-28s %8s %8s %8s %7s\n%s",
+                "group", "objects", "eligible", "detected", "recall", image_table.c_str());
   }
   std::printf("\nwrote %s and false_features.csv (one row per false feature)\n",
               (out.path() / "detection_report.json").c_str());

@@ -191,5 +191,17 @@ TEST_F(CliBadInput, AFaultAfterTheRunEndsIsRefused) {
       "ends at");
 }
 
+// detect-eval reads a generate.json beside the scene (recall by kind of image):
+// one that is not salsa generate's is bad input, named before any frame renders.
+TEST_F(CliBadInput, DetectEvalNamesABrokenGenerateJsonBesideTheScene) {
+  dir_.Write("generate.json", "{\"objects\": [{\"name\": \"p\"}]}");
+  const auto r = RunSalsa("detect-eval ok.yaml --out out", dir_.path());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("generate.json: not a generate.json of salsa generate"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out"));
+}
+
 }  // namespace
 }  // namespace salsa::harness

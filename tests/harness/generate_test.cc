@@ -348,6 +348,30 @@ TEST(GenerateEndToEnd, RunAndDetectEvalOnAGeneratedApartment) {
   EXPECT_EQ(rows, false_features);
   for (const auto& [surface, n] : by_surface)
     EXPECT_EQ(det["false_features_on"][surface].get<int>(), n) << surface;
+  // recall_by_image pools per_object by what generate.json says each object shows:
+  // every object is of one object kind and one image kind, so both groupings sum
+  // to per_object's frames; a poster's image has a kind, a tag or "untagged".
+  ASSERT_TRUE(det.contains("recall_by_image")) << eval.out;
+  const auto& by_image = det["recall_by_image"];
+  int eligible = 0, detected = 0;
+  for (const auto& [name, o] : det["per_object"].items()) {
+    eligible += o["frames_eligible"].get<int>();
+    detected += o["frames_detected"].get<int>();
+  }
+  for (const char* grouping : {"by_object_kind", "by_image_kind"}) {
+    int e = 0, d = 0, objects = 0;
+    for (const auto& [name, g] : by_image[grouping].items()) {
+      e += g["frames_eligible"].get<int>();
+      d += g["frames_detected"].get<int>();
+      objects += g["objects"].get<int>();
+    }
+    EXPECT_EQ(e, eligible) << grouping;
+    EXPECT_EQ(d, detected) << grouping;
+    EXPECT_EQ(objects, static_cast<int>(det["per_object"].size())) << grouping;
+  }
+  EXPECT_TRUE(by_image["by_object_kind"].contains("poster")) << by_image.dump();
+  EXPECT_FALSE(by_image["by_image_tag"].empty()) << by_image.dump();
+  EXPECT_NE(eval.out.find("recall by what the objects show"), std::string::npos) << eval.out;
 }
 
 // A sweep over generated apartments: the plan makes them in the sweep folder,
