@@ -13,7 +13,8 @@ namespace salsa::harness {
 struct ObjectImage {
   std::string object_kind;        // "poster", "fridge", "books"
   std::string image_kind;         // "photograph", "artwork", "procedural", "recipe"; "none"
-  std::vector<std::string> tags;  // "dark", "low_texture", "repetitive", "busy"; "untagged"
+  std::vector<std::string> tags;  // "dark", "low_texture", "repetitive", "busy"; "untagged"; none
+                                  // without an image
 };
 
 // Body name -> what it shows, for every feature object of generate_json.

@@ -123,7 +123,7 @@ nlohmann::ordered_json RecallByImage(const DetectionMetrics& m, const sim::World
     if (it == images.end()) continue;
     object_kind[object] = {it->second.object_kind};
     image_kind[object] = {it->second.image_kind};
-    if (it->second.image_kind != "none") tag[object] = it->second.tags;
+    tag[object] = it->second.tags;  // empty for an object without an image: no tag group
   }
   nlohmann::ordered_json j = {{"source", "generate.json"}};
   struct Grouping {
