@@ -206,6 +206,8 @@ void BindSlam(YamlSection& s, slam::SlamOptions* o) {
   s.Field("min_new_landmark_descriptors", &o->min_new_landmark_descriptors);
   s.Field("min_new_landmark_range_m", &o->min_new_landmark_range_m);
   s.Field("max_new_landmark_range_m", &o->max_new_landmark_range_m);
+  s.Field("min_new_landmark_separation_m", &o->min_new_landmark_separation_m);
+  s.Field("separation_max_sight_angle_deg", &o->separation_max_sight_angle_deg);
   s.Field("loop_min_travel_m", &o->loop_min_travel_m);
   EnumField<slam::SmootherHistory>(s, "smoother_history", &o->smoother_history,
                                    {{"none", slam::SmootherHistory::kNone},

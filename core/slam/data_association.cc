@@ -5,8 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#include "core/geometry/angles.h"
 #include "core/slam/descriptor_matching.h"
 #include "core/slam/keypoint_anchor.h"
+#include "core/slam/observation_model.h"
 
 namespace salsa::slam {
 namespace {
@@ -23,6 +25,25 @@ bool BetterScore(const Candidate& a, const Candidate& b) {
   if (a.matches != b.matches) return a.matches > b.matches;
   if (a.mahalanobis_sq != b.mahalanobis_sq) return a.mahalanobis_sq < b.mahalanobis_sq;
   return std::pair(a.observation, a.landmark) < std::pair(b.observation, b.landmark);
+}
+
+// Euclidean distance from the observation's point, at the current pose estimate,
+// to the nearest landmark estimate whose mean line of sight lies within
+// max_sight_angle_rad of the observation's (any landmark without sightings
+// counts); infinity when none.
+double NearestLandmarkDistance(const EkfState& state, const LandmarkDatabase& database,
+                               const stereo::Observation& o, double max_sight_angle_rad) {
+  const Eigen::Vector2d point = InverseObservation(state.pose(), MeasurementOf(o));
+  const Eigen::Vector2d sight = SightOf(state.pose(), o);
+  const double min_cos = std::cos(max_sight_angle_rad);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < state.landmark_count(); ++j) {
+    const Eigen::Vector2d& seen = database[j].sight_sum;
+    const double norm = seen.norm();
+    if (norm > 0.0 && sight.dot(seen) < min_cos * norm) continue;  // seen from another side
+    nearest = std::min(nearest, (state.landmark(j) - point).norm());
+  }
+  return nearest;
 }
 
 }  // namespace
@@ -118,6 +139,11 @@ std::vector<AssociationProposal> AssociateObservations(
       oc.decision = AssociationDecision::kRangeOutOfBounds;
     } else if (o.descriptors.rows < options.min_new_landmark_descriptors) {
       oc.decision = AssociationDecision::kTooFewDescriptors;
+    } else if (options.min_new_landmark_separation_m > 0.0 &&
+               NearestLandmarkDistance(state, database, o,
+                                       geometry::DegToRad(options.separation_max_sight_angle_deg)) <
+                   options.min_new_landmark_separation_m) {
+      oc.decision = AssociationDecision::kTooClose;
     } else {
       oc.decision = AssociationDecision::kNewLandmark;
     }

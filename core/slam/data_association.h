@@ -18,12 +18,17 @@
 //     new_landmark_max_gated_matches >= 0 and no landmark inside the new-landmark
 //     gate has more than that many descriptor matches with it: then the gates are
 //     waived (it is another object) and only the range and row checks remain.
+//     Last, with min_new_landmark_separation_m > 0, one whose point (at the pose
+//     estimate) lies that close to the estimate of a landmark seen along lines of
+//     sight whose mean lies within separation_max_sight_angle_deg of its own is
+//     kTooClose.
 //  5. With anchor_gate_chi2 > 0, a pair of step 1 whose observation and landmark
 //     both carry row geometry is a candidate only when the observation's point
 //     agrees with the landmark's anchored point (keypoint_anchor.h); an observation
 //     that lost every candidate this way is kOffAnchor.
 #pragma once
 
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -47,6 +52,12 @@ bool IsValidObservation(const stereo::Observation& observation);
 // z = (range_m, bearing_rad) of an observation.
 inline Eigen::Vector2d MeasurementOf(const stereo::Observation& o) {
   return {o.range_m, o.bearing_rad};
+}
+
+// Unit vector of the world-frame line of sight to an observation from `pose`.
+inline Eigen::Vector2d SightOf(const geometry::Pose2& pose, const stereo::Observation& o) {
+  const double a = pose.theta_rad + o.bearing_rad;
+  return {std::cos(a), std::sin(a)};
 }
 
 // One proposal per observation, same order. O(observations x landmarks) gating plus

@@ -103,6 +103,7 @@ UpdateSummary EkfSlam::Apply(std::span<const stereo::Observation> observations,
       event.pose_before = state_.pose();
       event.pose_covariance_before = state_.pose_covariance();
     }
+    database_[oc.landmark_id].sight_sum += SightOf(state_.pose(), o);
     oc.nis = state_.Update(oc.landmark_id, MeasurementOf(o), o.covariance).mahalanobis_sq;
     database_.RecordSighting(oc.landmark_id, o.descriptors, proposals[i].observation_row_matched,
                              frame_, travel_m_, RowOffsets(o, state_.pose().theta_rad));
@@ -128,6 +129,7 @@ UpdateSummary EkfSlam::Apply(std::span<const stereo::Observation> observations,
     const int id =
         database_.Add(o.descriptors, frame_, travel_m_, RowOffsets(o, state_.pose().theta_rad));
     assert(index == id);
+    database_[id].sight_sum += SightOf(state_.pose(), o);
     oc.landmark_id = id;
     ++summary.new_landmarks;
   }

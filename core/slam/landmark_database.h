@@ -23,6 +23,11 @@ struct Landmark {
   int last_seen_frame = -1;
   double first_seen_travel_m = 0;  // odometry distance travelled at the first sighting
   double last_seen_travel_m = 0;   // ... at the latest sighting
+  // Sum of the unit vectors of the world-frame lines of sight (pose heading +
+  // bearing) of its sightings; zero when not known. Its direction is where the
+  // landmark is seen from: a poster only from its front, so two landmarks a few
+  // centimetres apart but seen from opposite sides of a wall are two objects.
+  Eigen::Vector2d sight_sum = Eigen::Vector2d::Zero();
 };
 
 // Descriptor-set policy. A new landmark keeps the first sighting's rows (evenly

@@ -45,6 +45,15 @@ std::optional<std::string> SlamOptions::Validate() const {
     return core::WithValue("max_new_landmark_range_m must be in (min_new_landmark_range_m, 1000]",
                            max_new_landmark_range_m);
   }
+  if (!(min_new_landmark_separation_m == -1.0 ||
+        (min_new_landmark_separation_m > 0.0 && min_new_landmark_separation_m <= 100.0))) {
+    return core::WithValue("min_new_landmark_separation_m must be -1 (off) or in (0, 100]",
+                           min_new_landmark_separation_m);
+  }
+  if (!(separation_max_sight_angle_deg > 0.0 && separation_max_sight_angle_deg <= 180.0)) {
+    return core::WithValue("separation_max_sight_angle_deg must be in (0, 180]",
+                           separation_max_sight_angle_deg);
+  }
   return std::nullopt;
 }
 

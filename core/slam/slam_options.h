@@ -49,6 +49,18 @@ struct SlamOptions {
   int min_new_landmark_descriptors = 3;      // rows an observation needs to start a landmark
   double min_new_landmark_range_m = 0.2;     // m: closer observations never start a landmark
   double max_new_landmark_range_m = 8.0;     // m: farther observations never start a landmark
+  // An observation whose point (at the current pose estimate) lies within this
+  // distance of an existing landmark's estimate never starts a landmark
+  // (kTooClose): a region on part of a mapped object, seen with a biased bearing,
+  // would otherwise become its duplicate (they lay 0.09-0.13 m from the first
+  // landmark in the shipped loop). Over train apartments 0-59, 0.4 m (with 60 deg
+  // below) takes the duplicates from 117 to 48, with no detectable change of the
+  // trajectory (docs/TUNING.md, 2026-12-24 later). -1: off.
+  double min_new_landmark_separation_m = 0.4;
+  // ... counting only landmarks whose mean line of sight (over their sightings)
+  // lies within this angle of the observation's: one seen from the other side of
+  // a wall (a poster on its back) is another object. 180: every landmark.
+  double separation_max_sight_angle_deg = 60.0;
 
   // Loop closure: a re-association with a landmark last seen more than this much
   // odometry travel ago.

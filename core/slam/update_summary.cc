@@ -18,6 +18,8 @@ std::string_view DecisionName(AssociationDecision d) {
       return "range_out_of_bounds";
     case AssociationDecision::kTooFewDescriptors:
       return "too_few_descriptors";
+    case AssociationDecision::kTooClose:
+      return "too_close";
     case AssociationDecision::kInvalidMeasurement:
       return "invalid_measurement";
     case AssociationDecision::kNoOracleKey:

@@ -22,6 +22,8 @@ enum class AssociationDecision {
                         // max]_new_landmark_range_m
   kTooFewDescriptors,   // would start a landmark, but has fewer than min_new_landmark_descriptors
                         // rows
+  kTooClose,            // would start a landmark, but its point lies within
+                        // min_new_landmark_separation_m of an existing landmark
   kInvalidMeasurement,  // non-finite or non-positive range, or covariance not positive definite
   kNoOracleKey,         // oracle mode: the caller gave no key for it
 };

@@ -130,12 +130,89 @@ TEST_F(Association, WithoutTheDistinctRuleAnythingBetweenTheGatesDoesNeither) {
 }
 
 TEST_F(Association, AnotherObjectInsideTheGateStartsALandmark) {
+  // A turn there and back leaves the heading uncertain: A's gate is wide.
   slam_.Update(std::vector{See(slam_, a_, desc_a_)});
-  const UpdateSummary s = slam_.Update(std::vector{See(slam_, a_, RandomDescriptors(12, rng_))});
+  slam_.Predict({M_PI / 2, 0.0, 0.0});
+  slam_.Predict({-M_PI / 2, 0.0, 0.0});
+  const Eigen::Vector2d p = a_ + Eigen::Vector2d(0.0, 0.6);  // beyond the minimum separation
+  ASSERT_LT(slam_.state().Innovate(0, PredictObservation(slam_.pose(), p), kR).mahalanobis_sq,
+            slam_.options().association_gate_chi2);
+  const UpdateSummary s = slam_.Update(std::vector{See(slam_, p, RandomDescriptors(12, rng_))});
   EXPECT_EQ(s.outcomes[0].decision, AD::kNewLandmark);
   EXPECT_EQ(s.outcomes[0].landmark_id, 1);
   EXPECT_LE(s.outcomes[0].descriptor_matches, slam_.options().new_landmark_max_gated_matches);
   EXPECT_EQ(slam_.landmark_count(), 2);
+}
+
+TEST(DistinctRule, WithoutTheMinimumSeparationAnotherObjectAtTheSamePointStarts) {
+  sim::GaussianStream rng(3);
+  SlamOptions o;
+  o.min_new_landmark_separation_m = -1.0;
+  EkfSlam slam(o, Pose2{});
+  const Eigen::Vector2d a(3.0, 0.0);
+  slam.Update(std::vector{See(slam, a, RandomDescriptors(12, rng))});
+  const UpdateSummary s = slam.Update(std::vector{See(slam, a, RandomDescriptors(12, rng))});
+  EXPECT_EQ(s.outcomes[0].decision, AD::kNewLandmark);
+  EXPECT_EQ(slam.landmark_count(), 2);
+}
+
+TEST(MinimumSeparation, NoLandmarkStartsBesideAMappedOneSeenFromTheSameSide) {
+  sim::GaussianStream rng(5);
+  SlamOptions o;
+  o.min_new_landmark_separation_m = 0.25;
+  EkfSlam slam(o, Pose2{});
+  const Eigen::Vector2d a(3.0, 0.0);
+  slam.Update(std::vector{See(slam, a, RandomDescriptors(12, rng))});
+  const Eigen::VectorXd X0 = slam.state().mean();
+  const Eigen::MatrixXd P0 = slam.state().covariance();
+  // Unlike A (the distinct rule would start it), 12 cm from A: refused.
+  UpdateSummary s =
+      slam.Update(std::vector{See(slam, a + Eigen::Vector2d(0, 0.12), RandomDescriptors(12, rng))});
+  EXPECT_EQ(s.outcomes[0].decision, AD::kTooClose);
+  EXPECT_EQ(s.outcomes[0].landmark_id, -1);
+  EXPECT_EQ(slam.landmark_count(), 1);
+  EXPECT_EQ(slam.state().mean(), X0);
+  EXPECT_EQ(slam.state().covariance(), P0);
+  // 40 cm from A: another object.
+  s = slam.Update(std::vector{See(slam, a + Eigen::Vector2d(0, 0.40), RandomDescriptors(12, rng))});
+  EXPECT_EQ(s.outcomes[0].decision, AD::kNewLandmark);
+  EXPECT_EQ(slam.landmark_count(), 2);
+
+  // From the other side of A's wall, 12 cm from it: a poster on its back.
+  slam.Predict({0.0, 6.0, M_PI});  // to (6, 0), facing -x
+  s = slam.Update(
+      std::vector{See(slam, a + Eigen::Vector2d(0, -0.12), RandomDescriptors(12, rng))});
+  EXPECT_EQ(s.outcomes[0].decision, AD::kNewLandmark);
+  EXPECT_EQ(slam.landmark_count(), 3);
+
+  // Off, the 12 cm one starts a landmark.
+  SlamOptions off;
+  off.min_new_landmark_separation_m = -1.0;
+  EkfSlam plain(off, Pose2{});
+  plain.Update(std::vector{See(plain, a, RandomDescriptors(12, rng))});
+  s = plain.Update(
+      std::vector{See(plain, a + Eigen::Vector2d(0, 0.12), RandomDescriptors(12, rng))});
+  EXPECT_EQ(s.outcomes[0].decision, AD::kNewLandmark);
+}
+
+TEST(MinimumSeparation, CountsTheMeanLineOfSightOfEverySighting) {
+  sim::GaussianStream rng(8);
+  SlamOptions o;  // the defaults: 0.4 m, 60 deg
+  EkfSlam slam(o, Pose2{});
+  const Eigen::Vector2d a(3.0, 0.0);
+  const cv::Mat desc_a = RandomDescriptors(12, rng);
+  slam.Update(std::vector{See(slam, a, desc_a)});                 // first line of sight: 0 deg
+  slam.Predict({M_PI / 4, 3.0 * std::sqrt(2.0), -3 * M_PI / 4});  // to (3, 3), facing -y
+  for (int k = 0; k < 3; ++k) {  // three sightings along -90 deg: the mean is -72 deg
+    const UpdateSummary s = slam.Update(std::vector{See(slam, a, NoisyCopy(desc_a, 0.02, rng))});
+    ASSERT_EQ(s.outcomes[0].decision, AD::kAssociated);
+  }
+  // Another region 12 cm from A, seen along -88 deg: 16 deg from A's mean line of
+  // sight (88 deg from its first).
+  const UpdateSummary s = slam.Update(std::vector{See(
+      slam, slam.state().landmark(0) + Eigen::Vector2d(0.12, 0.0), RandomDescriptors(12, rng))});
+  EXPECT_EQ(s.outcomes[0].decision, AD::kTooClose);
+  EXPECT_EQ(slam.landmark_count(), 1);
 }
 
 TEST_F(Association, AFewMatchesInsideTheGateAreNoDescriptorMatch) {
@@ -252,6 +329,7 @@ TEST(DecisionName, NamesEveryDecision) {
   EXPECT_EQ(DecisionName(AD::kAmbiguous), "ambiguous");
   EXPECT_EQ(DecisionName(AD::kNoOracleKey), "no_oracle_key");
   EXPECT_EQ(DecisionName(AD::kOffAnchor), "off_anchor");
+  EXPECT_EQ(DecisionName(AD::kTooClose), "too_close");
 }
 
 }  // namespace

@@ -48,6 +48,12 @@ TEST(SlamOptions, ValidateNamesTheBrokenField) {
   ExpectNamed([](SlamOptions& o) { o.min_new_landmark_range_m = -0.1; },
               "min_new_landmark_range_m");
   ExpectNamed([](SlamOptions& o) { o.max_new_landmark_range_m = 0.1; }, "max_new_landmark_range_m");
+  ExpectNamed([](SlamOptions& o) { o.min_new_landmark_separation_m = 0.0; },
+              "min_new_landmark_separation_m");
+  ExpectNamed([](SlamOptions& o) { o.min_new_landmark_separation_m = std::nan(""); },
+              "min_new_landmark_separation_m");
+  ExpectNamed([](SlamOptions& o) { o.separation_max_sight_angle_deg = 0.0; },
+              "separation_max_sight_angle_deg");
   ExpectNamed([](SlamOptions& o) { o.loop_min_travel_m = -1; }, "loop_min_travel_m");
 }
 
