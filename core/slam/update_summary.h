@@ -23,7 +23,8 @@ enum class AssociationDecision {
   kTooFewDescriptors,   // would start a landmark, but has fewer than min_new_landmark_descriptors
                         // rows
   kTooClose,            // would start a landmark, but its point lies within
-                        // min_new_landmark_separation_m of an existing landmark
+                        // min_new_landmark_separation_m of a landmark seen from the
+                        // same side (separation_max_sight_angle_deg)
   kInvalidMeasurement,  // non-finite or non-positive range, or covariance not positive definite
   kNoOracleKey,         // oracle mode: the caller gave no key for it
 };
