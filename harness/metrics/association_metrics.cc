@@ -1,5 +1,6 @@
 #include "harness/metrics/association_metrics.h"
 
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -26,6 +27,10 @@ AssociationMetrics ComputeAssociationMetrics(const std::vector<LabelledObservati
       ++m.association_errors;
     }
   }
+  const int associations = m.correct_associations + m.association_errors;
+  m.association_error_frac = associations > 0
+                                 ? static_cast<double>(m.association_errors) / associations
+                                 : std::numeric_limits<double>::quiet_NaN();
   return m;
 }
 

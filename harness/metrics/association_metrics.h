@@ -15,6 +15,8 @@ struct AssociationMetrics {
   int association_errors = 0;         // associations whose truth_object != label(landmark)
   int landmark_initialisations = 0;   // observations that created their landmark
   int unassociated_observations = 0;  // observations with landmark_id < 0
+  // association_errors / (correct_associations + association_errors); NaN with none.
+  double association_error_frac = 0.0;
 };
 
 // Counts over the observations in filter order. The first observation of each

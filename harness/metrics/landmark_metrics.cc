@@ -42,7 +42,7 @@ LandmarkMetrics ComputeLandmarkMetrics(const std::vector<EstimatedLandmark>& lan
   LandmarkMetrics m;
   m.landmarks_mapped = static_cast<int>(landmarks.size());
   std::set<std::string> seen;
-  double sum_sq = 0.0;
+  double sum_sq = 0.0, first_sum_sq = 0.0;
   int labelled = 0;
   for (const EstimatedLandmark* l : by_id) {
     LandmarkError e;
@@ -61,13 +61,23 @@ LandmarkMetrics ComputeLandmarkMetrics(const std::vector<EstimatedLandmark>& lan
       sum_sq += e.error_m * e.error_m;
       ++labelled;
       e.duplicate = !seen.insert(l->truth_object).second;
-      if (e.duplicate) ++m.duplicate_landmarks;
+      if (e.duplicate) {
+        ++m.duplicate_landmarks;
+      } else {
+        first_sum_sq += e.error_m * e.error_m;
+      }
     }
     m.per_landmark.push_back(std::move(e));
   }
   m.objects_mapped = static_cast<int>(seen.size());
   m.landmark_rmse_m =
       labelled > 0 ? std::sqrt(sum_sq / labelled) : std::numeric_limits<double>::quiet_NaN();
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  m.object_landmark_rmse_m =
+      m.objects_mapped > 0 ? std::sqrt(first_sum_sq / m.objects_mapped) : kNaN;
+  const double mapped = m.landmarks_mapped;
+  m.false_landmark_frac = mapped > 0 ? m.false_landmarks / mapped : kNaN;
+  m.duplicate_landmark_frac = mapped > 0 ? m.duplicate_landmarks / mapped : kNaN;
   return m;
 }
 

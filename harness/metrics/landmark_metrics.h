@@ -51,6 +51,13 @@ struct LandmarkMetrics {
   // sqrt( (1/K) * sum_k |p_k - p_object(k)|^2 ) over the K landmarks labelled
   // with an object, duplicates included; NaN when K = 0.
   double landmark_rmse_m = 0.0;
+  // The same over the M mapped objects, each by its first landmark only (lowest id), so
+  // that a duplicate, near its object or far from it, moves neither way; NaN when M = 0.
+  double object_landmark_rmse_m = 0.0;
+  // false_landmarks / landmarks_mapped and duplicate_landmarks / landmarks_mapped;
+  // NaN for an empty map.
+  double false_landmark_frac = 0.0;
+  double duplicate_landmark_frac = 0.0;
   std::vector<LandmarkError> per_landmark;  // ascending id
 };
 

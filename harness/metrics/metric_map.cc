@@ -30,11 +30,15 @@ void AddMetrics(const LandmarkMetrics& m, MetricMap* out) {
   Put(out, "", "duplicate_landmarks", m.duplicate_landmarks);
   Put(out, "", "false_landmarks", m.false_landmarks);
   Put(out, "", "landmark_rmse_m", m.landmark_rmse_m);
+  Put(out, "", "object_landmark_rmse_m", m.object_landmark_rmse_m);
+  Put(out, "", "false_landmark_frac", m.false_landmark_frac);
+  Put(out, "", "duplicate_landmark_frac", m.duplicate_landmark_frac);
 }
 
 void AddMetrics(const AssociationMetrics& m, MetricMap* out) {
   Put(out, "", "correct_associations", m.correct_associations);
   Put(out, "", "association_errors", m.association_errors);
+  Put(out, "", "association_error_frac", m.association_error_frac);
   Put(out, "", "unassociated_observations", m.unassociated_observations);
 }
 

@@ -9,3 +9,8 @@ gates:
   final_position_error_m: {median: {max: 0.05}}
   final_heading_error_deg: {median: {max: 0.75}}
   landmark_rmse_m: {median: {max: 0.15}}
+  object_landmark_rmse_m: {median: {max: 0.15}}
+  false_landmark_frac: {median: {max: 0.10}}
+  duplicate_landmark_frac: {median: {max: 0.10}}
+  association_error_frac: {median: {max: 0.01}}
+  wrong_loop_closures: {max: {max: 0}}

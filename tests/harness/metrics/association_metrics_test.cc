@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace salsa::harness {
@@ -23,6 +24,13 @@ TEST(AssociationMetrics, CountsObservationsAgainstTheirLandmarksLabel) {
   EXPECT_EQ(m.correct_associations, 3);
   EXPECT_EQ(m.association_errors, 1);
   EXPECT_EQ(m.unassociated_observations, 1);
+  EXPECT_DOUBLE_EQ(m.association_error_frac, 0.25);
+}
+
+TEST(AssociationMetrics, TheErrorFractionIsNaNWithoutAssociations) {
+  const std::vector<LabelledObservation> obs = {{0, "poster_a"}, {-1, "none"}};
+  const AssociationMetrics m = ComputeAssociationMetrics(obs, MajorityLabels(obs));
+  EXPECT_TRUE(std::isnan(m.association_error_frac));
 }
 
 TEST(AssociationMetrics, AnObservationOfNothingOnANonObjectLandmarkIsConsistent) {

@@ -43,6 +43,10 @@ TEST(LandmarkMetrics, CountsDuplicatesFalseLandmarksAndUniqueObjects) {
   EXPECT_EQ(m.duplicate_landmarks, 1);
   EXPECT_EQ(m.false_landmarks, 1);
   EXPECT_NEAR(m.landmark_rmse_m, std::sqrt((0.16 + 0.09 + 0.0) / 3.0), 1e-12);
+  // Per object, the first landmark (id 2 for poster_a, 0.3 m off) and the fridge's.
+  EXPECT_NEAR(m.object_landmark_rmse_m, std::sqrt((0.09 + 0.0) / 2.0), 1e-12);
+  EXPECT_DOUBLE_EQ(m.false_landmark_frac, 0.25);
+  EXPECT_DOUBLE_EQ(m.duplicate_landmark_frac, 0.25);
   ASSERT_EQ(m.per_landmark.size(), 4u);
   EXPECT_EQ(m.per_landmark[0].id, 2);
   EXPECT_FALSE(m.per_landmark[0].duplicate);
@@ -58,6 +62,26 @@ TEST(LandmarkMetrics, RmseIsNaNWithoutLabelledLandmarks) {
   EXPECT_EQ(m.false_landmarks, 1);
   EXPECT_EQ(m.objects_mapped, 0);
   EXPECT_TRUE(std::isnan(m.landmark_rmse_m));
+  EXPECT_TRUE(std::isnan(m.object_landmark_rmse_m));
+  EXPECT_DOUBLE_EQ(m.false_landmark_frac, 1.0);
+  EXPECT_DOUBLE_EQ(m.duplicate_landmark_frac, 0.0);
+}
+
+// A duplicate moves landmark_rmse_m, near its object (down) or far (up), but not
+// object_landmark_rmse_m; an empty map has no fractions.
+TEST(LandmarkMetrics, ObjectRmseIgnoresDuplicatesEitherWay) {
+  const std::map<std::string, Eigen::Vector2d> objects = {{"poster_a", {0.0, 0.0}}};
+  const EstimatedLandmark first{.id = 1, .x_m = 0.5, .truth_object = "poster_a"};
+  for (const double dup_x : {0.0, 3.0}) {
+    const LandmarkMetrics m = ComputeLandmarkMetrics(
+        {first, {.id = 2, .x_m = dup_x, .truth_object = "poster_a"}}, objects);
+    EXPECT_NEAR(m.object_landmark_rmse_m, 0.5, 1e-12) << dup_x;
+    EXPECT_NEAR(m.landmark_rmse_m, std::sqrt((0.25 + dup_x * dup_x) / 2.0), 1e-12) << dup_x;
+    EXPECT_DOUBLE_EQ(m.duplicate_landmark_frac, 0.5);
+  }
+  const LandmarkMetrics empty = ComputeLandmarkMetrics({}, objects);
+  EXPECT_TRUE(std::isnan(empty.false_landmark_frac));
+  EXPECT_TRUE(std::isnan(empty.duplicate_landmark_frac));
 }
 
 TEST(LandmarkMetrics, AnUnknownObjectLabelIsAnError) {

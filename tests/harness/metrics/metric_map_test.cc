@@ -25,7 +25,7 @@ TEST(MetricMap, EveryNameItWritesIsAKnownMetric) {
   }
   AddMetrics(FaultCounts{}, &m);
   AddMetrics(MovedObjectMetrics{}, &m);
-  EXPECT_EQ(m.size(), 60u);
+  EXPECT_EQ(m.size(), 64u);
   for (const auto& [name, v] : m) EXPECT_TRUE(IsKnownMetric(name)) << name;
   // What is known but not written here comes from elsewhere in the runner.
   for (const auto& name : KnownMetricNames()) {
