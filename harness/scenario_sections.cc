@@ -107,6 +107,10 @@ void BindDetector(YamlSection& s, saliency::DetectorOptions* o) {
   s.Field("contour_attach_frac", &o->contour_attach_frac);
   s.Field("contour_texture_frac", &o->contour_texture_frac);
   s.Field("contour_texture_max_vertices", &o->contour_texture_max_vertices);
+  s.Field("contour_only_max_vertices", &o->contour_only_max_vertices);
+  s.Field("contour_only_upright_tol_deg", &o->contour_only_upright_tol_deg);
+  s.Field("contour_only_min_interior_std", &o->contour_only_min_interior_std);
+  s.Field("contour_only_max_cluster_frac", &o->contour_only_max_cluster_frac);
   s.Field("contour_only_candidates", &o->contour_only_candidates);
   s.Field("min_saturation_for_hue", &o->min_saturation_for_hue);
   s.Field("sigma_hue_deg", &o->sigma_hue_deg);

@@ -64,6 +64,15 @@ struct SplitRule {
   double radius_px = 1.0;  // of the disk a keypoint textures
   // > 0: only a convex outline of at most this many corners joins for its texture
   int max_vertices = 0;
+  // a contour that does not join goes to `apart` only when it passes each test that is on: a
+  // convex polygon of at most apart_max_vertices corners (> 0), two sides within
+  // apart_upright_tol_deg of the image's vertical (> 0), a grey-level standard deviation of at
+  // least apart_min_interior_std inside it, its edge left out (> 0), and cluster regions on at
+  // most apart_max_cluster_frac of it (< 1); the others are background
+  int apart_max_vertices = 0;
+  double apart_upright_tol_deg = 0.0;
+  double apart_min_interior_std = 0.0;
+  double apart_max_cluster_frac = 1.0;
 };
 
 // The short side of the contour's minimum-area rectangle, px.
@@ -72,17 +81,64 @@ double ShortSide(const std::vector<cv::Point>& contour) {
   return std::min(size.width, size.height);
 }
 
-// True when the contour, simplified by Douglas-Peucker at 2 % of its perimeter, is a
-// convex polygon of at most max_vertices corners (a poster's frame seen in perspective:
-// four).
-bool IsSimpleConvexOutline(const std::vector<cv::Point>& contour, int max_vertices) {
+// The contour simplified by Douglas-Peucker at 2 % of its perimeter.
+std::vector<cv::Point> Simplified(const std::vector<cv::Point>& contour) {
   std::vector<cv::Point> polygon;
   cv::approxPolyDP(contour, polygon, 0.02 * cv::arcLength(contour, true), true);
+  return polygon;
+}
+
+// How many sides of the closed polygon lie within tol_deg of the image's vertical.
+int UprightSides(const std::vector<cv::Point>& polygon, double tol_deg) {
+  const double tan_tol = std::tan(tol_deg * CV_PI / 180.0);
+  int n = 0;
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    const cv::Point d = polygon[(i + 1) % polygon.size()] - polygon[i];
+    if (d.y != 0 && std::abs(d.x) <= tan_tol * std::abs(d.y)) ++n;
+  }
+  return n;
+}
+
+// The standard deviation of grey over filled (both box-sized) without its outer 3 px.
+double InteriorStd(const cv::Mat& grey_box, const cv::Mat& filled) {
+  cv::Mat inner;
+  // Outside the box counts as outside the contour (erode's default border would keep it).
+  cv::erode(filled, inner, cv::getStructuringElement(cv::MORPH_RECT, {7, 7}), {-1, -1}, 1,
+            cv::BORDER_CONSTANT, cv::Scalar(0));
+  if (cv::countNonZero(inner) == 0) return 0.0;
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(grey_box, mean, stddev, inner);
+  return stddev[0];
+}
+
+// True when the polygon is convex with 3..max_vertices corners.
+bool IsConvexWithAtMost(const std::vector<cv::Point>& polygon, int max_vertices) {
   return polygon.size() >= 3 && static_cast<int>(polygon.size()) <= max_vertices &&
          cv::isContourConvex(polygon);
 }
 
-void SplitContours(const cv::Mat& cluster_mask, const std::vector<cv::KeyPoint>& keypoints,
+// True when the contour, simplified, is a convex polygon of at most max_vertices corners
+// (a poster's frame seen in perspective: four).
+bool IsSimpleConvexOutline(const std::vector<cv::Point>& contour, int max_vertices) {
+  return IsConvexWithAtMost(Simplified(contour), max_vertices);
+}
+
+// SplitRule's test for a contour that joins no cluster region (see apart_max_vertices).
+bool KeepsApart(const std::vector<cv::Point>& contour, const cv::Mat& grey_box,
+                const cv::Mat& filled, const SplitRule& rule) {
+  if (rule.apart_max_vertices > 0 || rule.apart_upright_tol_deg > 0.0) {
+    const std::vector<cv::Point> polygon = Simplified(contour);
+    if (rule.apart_max_vertices > 0 && !IsConvexWithAtMost(polygon, rule.apart_max_vertices))
+      return false;
+    if (rule.apart_upright_tol_deg > 0.0 && UprightSides(polygon, rule.apart_upright_tol_deg) < 2)
+      return false;
+  }
+  return rule.apart_min_interior_std <= 0.0 ||
+         InteriorStd(grey_box, filled) >= rule.apart_min_interior_std;
+}
+
+void SplitContours(const cv::Mat& grey, const cv::Mat& cluster_mask,
+                   const std::vector<cv::KeyPoint>& keypoints,
                    const std::vector<std::vector<cv::Point>>& contours, const SplitRule& rule,
                    cv::Mat* joined, cv::Mat* apart) {
   *joined = cluster_mask.clone();
@@ -120,6 +176,9 @@ void SplitContours(const cv::Mat& cluster_mask, const std::vector<cv::KeyPoint>&
         join = cv::countNonZero(covered) >= rule.texture_frac * area;
       }
     }
+    if (!join && (on_clusters > rule.apart_max_cluster_frac * area ||
+                  !KeepsApart(contour, grey(box), filled, rule)))
+      continue;
     cv::Mat target = join ? (*joined)(box) : (*apart)(box);
     target |= filled;
   }
@@ -164,9 +223,11 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
     LabelComponents(out.feature_mask, 0.0, out.labels, out.regions);
   } else {
     cv::Mat joined, apart;
-    SplitContours(out.cluster_mask, out.keypoints, contours.contours,
+    SplitContours(grey, out.cluster_mask, out.keypoints, contours.contours,
                   {options.contour_attach_frac, options.contour_texture_frac,
-                   options.min_cluster_keypoints, link_px, options.contour_texture_max_vertices},
+                   options.min_cluster_keypoints, link_px, options.contour_texture_max_vertices,
+                   options.contour_only_max_vertices, options.contour_only_upright_tol_deg,
+                   options.contour_only_min_interior_std, options.contour_only_max_cluster_frac},
                   &joined, &apart);
     // Cluster regions with the contours that joined them, then the other contours'
     // pieces (small leftovers dropped), labelled after them.

@@ -28,6 +28,12 @@ std::optional<std::string> DetectorOptions::Validate() const {
           OutOfRange("contour_texture_frac", o.contour_texture_frac, Closed(0, 1)),
           OutOfRange("contour_texture_max_vertices", o.contour_texture_max_vertices,
                      Closed(0, 1000)),
+          OutOfRange("contour_only_max_vertices", o.contour_only_max_vertices, Closed(0, 1000)),
+          OutOfRange("contour_only_upright_tol_deg", o.contour_only_upright_tol_deg, Closed(0, 90)),
+          OutOfRange("contour_only_min_interior_std", o.contour_only_min_interior_std,
+                     Closed(0, 255)),
+          OutOfRange("contour_only_max_cluster_frac", o.contour_only_max_cluster_frac,
+                     Closed(0, 1)),
           OutOfRange("min_saturation_for_hue", o.min_saturation_for_hue, Closed(0, 255)),
           OutOfRange("sigma_hue_deg", o.sigma_hue_deg, OpenLow(0, 360)),
           OutOfRange("sigma_sat", o.sigma_sat, OpenLow(0, 255)),
@@ -67,6 +73,10 @@ DetectorOptions DetectorOptions::Paper() {
   o.min_surround_frac = 0.0;
   o.contour_texture_frac = 0.0;
   o.contour_texture_max_vertices = 0;
+  o.contour_only_max_vertices = 0;
+  o.contour_only_upright_tol_deg = 0.0;
+  o.contour_only_min_interior_std = 0.0;
+  o.contour_only_max_cluster_frac = 1.0;
   return o;
 }
 

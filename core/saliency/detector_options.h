@@ -91,10 +91,29 @@ struct DetectorOptions {
   // outline of a table with its legs or of a fridge with what stands around it (without it, at
   // 0.6, precision fell by a quarter on the train apartments). 0: any outline.
   int contour_texture_max_vertices = 4;
-  bool contour_only_candidates = false;  // kSplit: true keeps the contours that join no cluster
-                                         // (clusters cut out) as candidates; false makes them
-                                         // background: textureless outlines (walls, plain
-                                         // furniture, door frames) carry no SIFT to associate
+  // kSplit: true keeps the contours that join no cluster (clusters cut out) as candidates, those
+  // the frame rules below admit; false makes them all background. A choice beyond the paper's
+  // union: with the frame rules, detection recall on train apartments 0-29 rose 0.28 -> 0.44
+  // with precision and the trajectory unchanged (docs/TUNING.md, 2026-12-25); every outline
+  // kept, precision fell 0.76 -> 0.44 (walls, plain furniture, door frames).
+  bool contour_only_candidates = true;
+  // With contour_only_candidates, choices beyond the paper that keep a contour which joins no
+  // cluster only when it looks like a poster's frame on a wall (the dark, low-texture and finely
+  // striped posters on which SIFT finds no cluster); the others are background:
+  // - contour_only_max_vertices > 0: it simplifies (as above) to a convex polygon of at most this
+  //   many corners (0: any outline);
+  // - contour_only_upright_tol_deg > 0: at least two of that polygon's sides lie within this
+  //   angle of the image's vertical, as a wall rectangle's do for a level camera (a floor tile or
+  //   a table top seen ahead has none; 0: off);
+  // - contour_only_min_interior_std > 0: the grey levels inside it, its outer 3 px left out, have
+  //   at least this standard deviation (a plain coloured panel has about none; 0: off).
+  // - contour_only_max_cluster_frac < 1: cluster regions cover at most this share of it (a
+  //   poster's frame around the cluster on part of it would be that frame with the cluster cut
+  //   out, its centroid off the poster's centre; 1: any that did not join).
+  int contour_only_max_vertices = 4;
+  double contour_only_upright_tol_deg = 10.0;  // degrees
+  double contour_only_min_interior_std = 8.0;  // grey levels
+  double contour_only_max_cluster_frac = 0.1;  // share [0, 1]
 
   // --- HSV (§2.2). ---
   int min_saturation_for_hue = 30;  // S (0–255); below it hue is undefined: no hue histogram,

@@ -22,6 +22,10 @@ TEST(DetectorOptions, PaperOptionsAreValidAndTurnEveryChoiceBeyondThePaperOff) {
   EXPECT_EQ(p.candidate_form, CandidateForm::kUnion);
   EXPECT_FALSE(p.scale_large_region_entropy);
   EXPECT_DOUBLE_EQ(p.min_contrast_ratio, 2.0);
+  EXPECT_EQ(p.contour_only_max_vertices, 0);
+  EXPECT_DOUBLE_EQ(p.contour_only_upright_tol_deg, 0.0);
+  EXPECT_DOUBLE_EQ(p.contour_only_min_interior_std, 0.0);
+  EXPECT_DOUBLE_EQ(p.contour_only_max_cluster_frac, 1.0);
 }
 
 TEST(DetectorOptions, DefaultsMatchThePaperNotes) {
@@ -45,7 +49,11 @@ TEST(DetectorOptions, DefaultsBeyondThePaper) {
   EXPECT_EQ(o.contour_levels, ContourLevels::kAll);
   EXPECT_EQ(o.candidate_form, CandidateForm::kSplit);
   EXPECT_DOUBLE_EQ(o.contour_attach_frac, 0.5);
-  EXPECT_FALSE(o.contour_only_candidates);
+  EXPECT_TRUE(o.contour_only_candidates);  // with the frame rules:
+  EXPECT_EQ(o.contour_only_max_vertices, 4);
+  EXPECT_DOUBLE_EQ(o.contour_only_upright_tol_deg, 10.0);
+  EXPECT_DOUBLE_EQ(o.contour_only_min_interior_std, 8.0);
+  EXPECT_DOUBLE_EQ(o.contour_only_max_cluster_frac, 0.1);
   EXPECT_TRUE(o.scale_large_region_entropy);
   EXPECT_DOUBLE_EQ(o.min_contrast_ratio, 1.5);  // the paper notes: 2
 }
@@ -79,6 +87,13 @@ TEST(DetectorOptions, EachBrokenFieldIsNamedWithItsValue) {
       {"contour_texture_frac", [](DetectorOptions& o) { o.contour_texture_frac = 1.5; }},
       {"contour_texture_max_vertices",
        [](DetectorOptions& o) { o.contour_texture_max_vertices = -1; }},
+      {"contour_only_max_vertices", [](DetectorOptions& o) { o.contour_only_max_vertices = -2; }},
+      {"contour_only_upright_tol_deg",
+       [](DetectorOptions& o) { o.contour_only_upright_tol_deg = 91.0; }},
+      {"contour_only_min_interior_std",
+       [](DetectorOptions& o) { o.contour_only_min_interior_std = -1.0; }},
+      {"contour_only_max_cluster_frac",
+       [](DetectorOptions& o) { o.contour_only_max_cluster_frac = 1.5; }},
       {"min_saturation_for_hue", [](DetectorOptions& o) { o.min_saturation_for_hue = 300; }},
       {"sigma_hue_deg", [](DetectorOptions& o) { o.sigma_hue_deg = 0.0; }},
       {"sigma_sat", [](DetectorOptions& o) { o.sigma_sat = -3.0; }},

@@ -376,6 +376,7 @@ TEST(ComputeCandidates, ATexturedOutlineJoinsAsTheWholePoster) {
   const SparsePoster p =
       SparselyTexturedPoster({box.tl(), {box.br().x, box.y}, box.br(), {box.x, box.br().y}});
   DetectorOptions o;
+  o.contour_only_candidates = false;  // the frame on its own would cover the poster
   o.contour_texture_frac = 0.0;
   const Candidates plain = ComputeCandidates(p.grey, o);
   EXPECT_GE(plain.num_clusters, 1);
@@ -396,6 +397,7 @@ TEST(ComputeCandidates, OnlyASimpleConvexTexturedOutlineJoinsWithMaxVertices) {
   const SparsePoster p = SparselyTexturedPoster(
       {{200, 130}, {420, 130}, {420, 220}, {300, 220}, {300, 310}, {200, 310}});
   DetectorOptions o;
+  o.contour_only_candidates = false;  // the frame on its own would cover the poster
   o.contour_texture_frac = 0.6;
   o.contour_texture_max_vertices = 0;
   EXPECT_GT(PosterCover(ComputeCandidates(p.grey, o), p.poster), 0.9);
@@ -427,6 +429,7 @@ TEST(ComputeCandidates, AThinOutlineBesideAClusterDoesNotJoinForTexture) {
   cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
   mask(strip).setTo(255);
   DetectorOptions o;
+  o.contour_only_candidates = false;  // the frame on its own would cover the poster
   o.contour_texture_frac = 0.0;
   ASSERT_LT(PosterCover(ComputeCandidates(grey, o), mask), 0.5);  // the clusters do not take it
   o.contour_texture_frac = 0.6;                  // its keypoints' 38 px disks would cover all of it
