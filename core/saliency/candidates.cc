@@ -64,6 +64,8 @@ struct SplitRule {
   double radius_px = 1.0;  // of the disk a keypoint textures
   // > 0: only a convex outline of at most this many corners joins for its texture
   int max_vertices = 0;
+  // false: a contour that does not join is background (`apart` stays empty, nothing is tested)
+  bool keep_apart = false;
   // a contour that does not join goes to `apart` only when it passes each test that is on: a
   // convex polygon of at most apart_max_vertices corners (> 0), two sides within
   // apart_upright_tol_deg of the image's vertical (> 0), a grey-level standard deviation of at
@@ -176,7 +178,7 @@ void SplitContours(const cv::Mat& grey, const cv::Mat& cluster_mask,
         join = cv::countNonZero(covered) >= rule.texture_frac * area;
       }
     }
-    if (!join && (on_clusters > rule.apart_max_cluster_frac * area ||
+    if (!join && (!rule.keep_apart || on_clusters > rule.apart_max_cluster_frac * area ||
                   !KeepsApart(contour, grey(box), filled, rule)))
       continue;
     cv::Mat target = join ? (*joined)(box) : (*apart)(box);
@@ -223,12 +225,13 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
     LabelComponents(out.feature_mask, 0.0, out.labels, out.regions);
   } else {
     cv::Mat joined, apart;
-    SplitContours(grey, out.cluster_mask, out.keypoints, contours.contours,
-                  {options.contour_attach_frac, options.contour_texture_frac,
-                   options.min_cluster_keypoints, link_px, options.contour_texture_max_vertices,
-                   options.contour_only_max_vertices, options.contour_only_upright_tol_deg,
-                   options.contour_only_min_interior_std, options.contour_only_max_cluster_frac},
-                  &joined, &apart);
+    SplitContours(
+        grey, out.cluster_mask, out.keypoints, contours.contours,
+        {options.contour_attach_frac, options.contour_texture_frac, options.min_cluster_keypoints,
+         link_px, options.contour_texture_max_vertices, options.contour_only_candidates,
+         options.contour_only_max_vertices, options.contour_only_upright_tol_deg,
+         options.contour_only_min_interior_std, options.contour_only_max_cluster_frac},
+        &joined, &apart);
     // Cluster regions with the contours that joined them, then the other contours'
     // pieces (small leftovers dropped), labelled after them.
     LabelComponents(joined, 0.0, out.labels, out.regions);

@@ -16,11 +16,11 @@ namespace salsa::saliency {
 // default CandidateForm::kSplit a filled contour joins the cluster regions that
 // cover at least contour_attach_frac of it, and the visual-feature candidates
 // are the 8-connected components of those; a contour that joins none is a
-// candidate of its own (clusters cut out) only with contour_only_candidates,
-// background otherwise. With kUnion (the paper) the candidates are the
-// components of (cluster regions ∪ filled contours). The background candidate
-// is every other pixel.
-// grey: CV_8UC1, not empty (asserted; FeatureDetector::Detect checks its input).
+// candidate of its own (clusters cut out) only with contour_only_candidates and
+// when it passes the frame rules (contour_only_max_vertices, _upright_tol_deg,
+// _min_interior_std, _max_cluster_frac), background otherwise. With kUnion (the paper) the
+// candidates are the components of (cluster regions ∪ filled contours). The background candidate is
+// every other pixel. grey: CV_8UC1, not empty (asserted; FeatureDetector::Detect checks its input).
 // options must be valid. Images smaller than kMinSiftSide on a side get no keypoints.
 // timings (optional): fills sift_ms, clusters_ms, contours_ms, components_ms.
 Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options,
