@@ -95,6 +95,7 @@ void BindDetector(YamlSection& s, saliency::DetectorOptions* o) {
   s.Field("hull_margin_px", &o->hull_margin_px);
   s.Field("canny_low", &o->canny_low);
   s.Field("canny_high", &o->canny_high);
+  s.Field("canny_colour", &o->canny_colour);
   s.Field("close_kernel_px", &o->close_kernel_px);
   s.Field("min_contour_area_px", &o->min_contour_area_px);
   s.Field("max_contour_area_frac", &o->max_contour_area_frac);
@@ -110,6 +111,7 @@ void BindDetector(YamlSection& s, saliency::DetectorOptions* o) {
   s.Field("contour_only_max_vertices", &o->contour_only_max_vertices);
   s.Field("contour_only_upright_tol_deg", &o->contour_only_upright_tol_deg);
   s.Field("contour_only_min_interior_std", &o->contour_only_min_interior_std);
+  s.Field("contour_only_min_interior_chroma_std", &o->contour_only_min_interior_chroma_std);
   s.Field("contour_only_max_cluster_frac", &o->contour_only_max_cluster_frac);
   s.Field("contour_only_candidates", &o->contour_only_candidates);
   s.Field("min_saturation_for_hue", &o->min_saturation_for_hue);

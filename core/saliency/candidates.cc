@@ -69,11 +69,14 @@ struct SplitRule {
   // a contour that does not join goes to `apart` only when it passes each test that is on: a
   // convex polygon of at most apart_max_vertices corners (> 0), two sides within
   // apart_upright_tol_deg of the image's vertical (> 0), a grey-level standard deviation of at
-  // least apart_min_interior_std inside it, its edge left out (> 0), and cluster regions on at
-  // most apart_max_cluster_frac of it (< 1); the others are background
+  // least apart_min_interior_std inside it, its edge left out (> 0), or a chroma standard
+  // deviation there of at least apart_min_interior_chroma_std (> 0, with a colour image) (the
+  // interior passes either test that is on; both off: no interior test),
+  // and cluster regions on at most apart_max_cluster_frac of it (< 1); the others are background
   int apart_max_vertices = 0;
   double apart_upright_tol_deg = 0.0;
   double apart_min_interior_std = 0.0;
+  double apart_min_interior_chroma_std = 0.0;
   double apart_max_cluster_frac = 1.0;
 };
 
@@ -101,16 +104,39 @@ int UprightSides(const std::vector<cv::Point>& polygon, double tol_deg) {
   return n;
 }
 
-// The standard deviation of grey over filled (both box-sized) without its outer 3 px.
-double InteriorStd(const cv::Mat& grey_box, const cv::Mat& filled) {
+// filled (box-sized) without its outer 3 px.
+cv::Mat Interior(const cv::Mat& filled) {
   cv::Mat inner;
   // Outside the box counts as outside the contour (erode's default border would keep it).
   cv::erode(filled, inner, cv::getStructuringElement(cv::MORPH_RECT, {7, 7}), {-1, -1}, 1,
             cv::BORDER_CONSTANT, cv::Scalar(0));
+  return inner;
+}
+
+// The standard deviation of grey over inner (both box-sized); 0 when inner is empty.
+double InteriorStd(const cv::Mat& grey_box, const cv::Mat& inner) {
   if (cv::countNonZero(inner) == 0) return 0.0;
   cv::Scalar mean, stddev;
   cv::meanStdDev(grey_box, mean, stddev, inner);
   return stddev[0];
+}
+
+// sqrt(var r + var g) of the chromaticity (r, g) = (R, G) / (R + G + B) over the pixels of
+// inner with R + G + B >= kMinChromaSum (a darker pixel's chromaticity is mostly noise);
+// 0 when there are none. Shading scales R, G and B alike and leaves (r, g) as it was.
+constexpr double kMinChromaSum = 30.0;
+double InteriorChromaStd(const cv::Mat& bgr_box, const cv::Mat& inner) {
+  cv::Mat bgr;
+  bgr_box.convertTo(bgr, CV_32F);
+  std::vector<cv::Mat> c;
+  cv::split(bgr, c);
+  const cv::Mat sum = c[0] + c[1] + c[2];
+  const cv::Mat use = inner & (sum >= kMinChromaSum);
+  if (cv::countNonZero(use) == 0) return 0.0;
+  cv::Scalar mean_r, std_r, mean_g, std_g;
+  cv::meanStdDev(c[2] / cv::max(sum, 1.0), mean_r, std_r, use);
+  cv::meanStdDev(c[1] / cv::max(sum, 1.0), mean_g, std_g, use);
+  return std::hypot(std_r[0], std_g[0]);
 }
 
 // True when the polygon is convex with 3..max_vertices corners.
@@ -126,8 +152,9 @@ bool IsSimpleConvexOutline(const std::vector<cv::Point>& contour, int max_vertic
 }
 
 // SplitRule's test for a contour that joins no cluster region (see apart_max_vertices).
+// bgr_box may be empty (no colour: the chroma alternative is off).
 bool KeepsApart(const std::vector<cv::Point>& contour, const cv::Mat& grey_box,
-                const cv::Mat& filled, const SplitRule& rule) {
+                const cv::Mat& bgr_box, const cv::Mat& filled, const SplitRule& rule) {
   if (rule.apart_max_vertices > 0 || rule.apart_upright_tol_deg > 0.0) {
     const std::vector<cv::Point> polygon = Simplified(contour);
     if (rule.apart_max_vertices > 0 && !IsConvexWithAtMost(polygon, rule.apart_max_vertices))
@@ -135,11 +162,16 @@ bool KeepsApart(const std::vector<cv::Point>& contour, const cv::Mat& grey_box,
     if (rule.apart_upright_tol_deg > 0.0 && UprightSides(polygon, rule.apart_upright_tol_deg) < 2)
       return false;
   }
-  return rule.apart_min_interior_std <= 0.0 ||
-         InteriorStd(grey_box, filled) >= rule.apart_min_interior_std;
+  const bool grey_test = rule.apart_min_interior_std > 0.0;
+  const bool chroma_test = rule.apart_min_interior_chroma_std > 0.0;
+  if (!grey_test && !chroma_test) return true;
+  const cv::Mat inner = Interior(filled);
+  if (grey_test && InteriorStd(grey_box, inner) >= rule.apart_min_interior_std) return true;
+  return chroma_test && !bgr_box.empty() &&
+         InteriorChromaStd(bgr_box, inner) >= rule.apart_min_interior_chroma_std;
 }
 
-void SplitContours(const cv::Mat& grey, const cv::Mat& cluster_mask,
+void SplitContours(const cv::Mat& grey, const cv::Mat& bgr, const cv::Mat& cluster_mask,
                    const std::vector<cv::KeyPoint>& keypoints,
                    const std::vector<std::vector<cv::Point>>& contours, const SplitRule& rule,
                    cv::Mat* joined, cv::Mat* apart) {
@@ -179,7 +211,7 @@ void SplitContours(const cv::Mat& grey, const cv::Mat& cluster_mask,
       }
     }
     if (!join && (!rule.keep_apart || on_clusters > rule.apart_max_cluster_frac * area ||
-                  !KeepsApart(contour, grey(box), filled, rule)))
+                  !KeepsApart(contour, grey(box), bgr.empty() ? bgr : bgr(box), filled, rule)))
       continue;
     cv::Mat target = join ? (*joined)(box) : (*apart)(box);
     target |= filled;
@@ -191,7 +223,13 @@ void SplitContours(const cv::Mat& grey, const cv::Mat& cluster_mask,
 
 Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options,
                              StageTimings* timings) {
+  return ComputeCandidates(grey, cv::Mat(), options, timings);
+}
+
+Candidates ComputeCandidates(const cv::Mat& grey, const cv::Mat& bgr,
+                             const DetectorOptions& options, StageTimings* timings) {
   assert(!grey.empty() && grey.type() == CV_8UC1);
+  assert(bgr.empty() || (bgr.type() == CV_8UC3 && bgr.size() == grey.size()));
   assert(!options.Validate().has_value());
   StageTimings local;
   StageTimings& t = timings != nullptr ? *timings : local;
@@ -214,7 +252,7 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
   t.clusters_ms = MsSince(t0);
 
   t0 = Clock::now();
-  ContourRegions contours = FilledContours(grey, options);
+  ContourRegions contours = FilledContours(grey, bgr, options);
   out.contour_mask = contours.mask;
   out.num_contours = contours.count;
   t.contours_ms = MsSince(t0);
@@ -226,11 +264,12 @@ Candidates ComputeCandidates(const cv::Mat& grey, const DetectorOptions& options
   } else {
     cv::Mat joined, apart;
     SplitContours(
-        grey, out.cluster_mask, out.keypoints, contours.contours,
+        grey, bgr, out.cluster_mask, out.keypoints, contours.contours,
         {options.contour_attach_frac, options.contour_texture_frac, options.min_cluster_keypoints,
          link_px, options.contour_texture_max_vertices, options.contour_only_candidates,
          options.contour_only_max_vertices, options.contour_only_upright_tol_deg,
-         options.contour_only_min_interior_std, options.contour_only_max_cluster_frac},
+         options.contour_only_min_interior_std, options.contour_only_min_interior_chroma_std,
+         options.contour_only_max_cluster_frac},
         &joined, &apart);
     // Cluster regions with the contours that joined them, then the other contours'
     // pieces (small leftovers dropped), labelled after them.

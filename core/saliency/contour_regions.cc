@@ -6,12 +6,15 @@
 
 namespace salsa::saliency {
 
-ContourRegions FilledContours(const cv::Mat& grey, const DetectorOptions& options) {
+ContourRegions FilledContours(const cv::Mat& grey, const cv::Mat& bgr,
+                              const DetectorOptions& options) {
   assert(!grey.empty() && grey.type() == CV_8UC1);
+  assert(bgr.empty() || (bgr.type() == CV_8UC3 && bgr.size() == grey.size()));
   ContourRegions out;
   out.mask = cv::Mat::zeros(grey.size(), CV_8U);
   cv::Mat edges;
-  cv::Canny(grey, edges, options.canny_low, options.canny_high);
+  cv::Canny(options.canny_colour && !bgr.empty() ? bgr : grey, edges, options.canny_low,
+            options.canny_high);
   if (options.close_kernel_px > 1) {
     const cv::Mat kernel = cv::getStructuringElement(
         cv::MORPH_RECT, cv::Size(options.close_kernel_px, options.close_kernel_px));

@@ -20,6 +20,8 @@ struct ContourRegions {
 // min_contour_area_px <= area <= max_contour_area_frac × image area.
 // contour_levels kOuter: RETR_EXTERNAL (the paper); kAll: RETR_LIST, so an outline
 // nested inside another (a poster on a wall whose outline closed) is kept too.
-ContourRegions FilledContours(const cv::Mat& grey, const DetectorOptions& options);
+// bgr (CV_8UC3, grey's size, or empty): the edges' image under canny_colour.
+ContourRegions FilledContours(const cv::Mat& grey, const cv::Mat& bgr,
+                              const DetectorOptions& options);
 
 }  // namespace salsa::saliency

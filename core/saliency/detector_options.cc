@@ -32,6 +32,8 @@ std::optional<std::string> DetectorOptions::Validate() const {
           OutOfRange("contour_only_upright_tol_deg", o.contour_only_upright_tol_deg, Closed(0, 90)),
           OutOfRange("contour_only_min_interior_std", o.contour_only_min_interior_std,
                      Closed(0, 255)),
+          OutOfRange("contour_only_min_interior_chroma_std", o.contour_only_min_interior_chroma_std,
+                     Closed(0, 1)),
           OutOfRange("contour_only_max_cluster_frac", o.contour_only_max_cluster_frac,
                      Closed(0, 1)),
           OutOfRange("min_saturation_for_hue", o.min_saturation_for_hue, Closed(0, 255)),
@@ -76,6 +78,7 @@ DetectorOptions DetectorOptions::Paper() {
   o.contour_only_max_vertices = 0;
   o.contour_only_upright_tol_deg = 0.0;
   o.contour_only_min_interior_std = 0.0;
+  o.contour_only_min_interior_chroma_std = 0.0;
   o.contour_only_max_cluster_frac = 1.0;
   return o;
 }

@@ -62,7 +62,14 @@ struct DetectorOptions {
   // --- Contours (§2.1). ---
   double canny_low = 50.0;    // grey levels; Canny hysteresis low threshold
   double canny_high = 150.0;  // grey levels; Canny hysteresis high threshold
-  int close_kernel_px = 3;    // px; side of the square closing kernel on the edges, 1 = none
+  // An option beyond the paper: Canny on the colour image (OpenCV's Canny on BGR: at each
+  // pixel the gradient of the channel where it is largest), so the outline between two
+  // colours of about the same grey closes (a blue poster on a mauve wall); an edge between
+  // greys is the same in every channel, so the thresholds keep their meaning. false (the
+  // paper's grey): on, train recall rose but the shipped scenarios lost passes
+  // (docs/TUNING.md, 2026-12-25, colour for the frames).
+  bool canny_colour = false;
+  int close_kernel_px = 3;  // px; side of the square closing kernel on the edges, 1 = none
   double min_contour_area_px = 400.0;  // px²; smaller filled outer contours are dropped
   double max_contour_area_frac =
       0.5;  // of the image area; larger filled outer contours are dropped
@@ -106,14 +113,21 @@ struct DetectorOptions {
   //   angle of the image's vertical, as a wall rectangle's do for a level camera (a floor tile or
   //   a table top seen ahead has none; 0: off);
   // - contour_only_min_interior_std > 0: the grey levels inside it, its outer 3 px left out, have
-  //   at least this standard deviation (a plain coloured panel has about none; 0: off).
+  //   at least this standard deviation (a plain coloured panel has about none; 0: off),
+  //   or contour_only_min_interior_chroma_std > 0: its chromaticity there has at least this
+  //   one, sqrt(var r + var g) of (r, g) = (R, G) / (R + G + B) over pixels with R + G + B >= 30
+  //   (a poster that is a smooth colour gradient varies in hue, not in grey; shading, which
+  //   scales R, G and B alike, leaves a plain panel's (r, g) as it was; 0: off). With both on,
+  //   passing either is enough; with both off there is no interior test (the chroma test is
+  //   off by default, for the reason canny_colour is: docs/TUNING.md);
   // - contour_only_max_cluster_frac < 1: cluster regions cover at most this share of it (a
   //   poster's frame around the cluster on part of it would be that frame with the cluster cut
   //   out, its centroid off the poster's centre; 1: any that did not join).
   int contour_only_max_vertices = 4;
-  double contour_only_upright_tol_deg = 10.0;  // degrees
-  double contour_only_min_interior_std = 8.0;  // grey levels
-  double contour_only_max_cluster_frac = 0.1;  // share [0, 1]
+  double contour_only_upright_tol_deg = 10.0;         // degrees
+  double contour_only_min_interior_std = 8.0;         // grey levels
+  double contour_only_min_interior_chroma_std = 0.0;  // chromaticity, unitless
+  double contour_only_max_cluster_frac = 0.1;         // share [0, 1]
 
   // --- HSV (§2.2). ---
   int min_saturation_for_hue = 30;  // S (0–255); below it hue is undefined: no hue histogram,

@@ -50,7 +50,7 @@ DetectionResult FeatureDetector::Detect(const cv::Mat& image, DetectionDebug* de
   }
 
   StageTimings timings;
-  Candidates candidates = ComputeCandidates(grey, options_, &timings);
+  Candidates candidates = ComputeCandidates(grey, bgr, options_, &timings);
   const cv::Mat saliency =
       ComputeSaliencyMap(bgr, candidates.feature_mask, options_, &timings, debug);
   DetectionResult result = SelectCandidates(candidates, saliency, options_, &timings);

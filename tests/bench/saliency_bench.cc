@@ -107,7 +107,14 @@ void BM_KeypointClusters(benchmark::State& state) {
 
 void BM_Contours(benchmark::State& state) {
   const DetectorOptions o = Options(state);
-  for (auto _ : state) benchmark::DoNotOptimize(FilledContours(Grey(), o).mask.data);
+  for (auto _ : state) benchmark::DoNotOptimize(FilledContours(Grey(), cv::Mat(), o).mask.data);
+}
+
+// The same on the colour image (DetectorOptions::canny_colour): compare with BM_Contours.
+void BM_ContoursColour(benchmark::State& state) {
+  DetectorOptions o = Options(state);
+  o.canny_colour = true;
+  for (auto _ : state) benchmark::DoNotOptimize(FilledContours(Grey(), Frame(), o).mask.data);
 }
 
 void BM_Candidates(benchmark::State& state) {  // SIFT + clusters + contours + components
@@ -214,6 +221,7 @@ void BM_DetectorVsSift(benchmark::State& state) {
 SALSA_BENCH(BM_Sift);
 SALSA_BENCH(BM_KeypointClusters);
 SALSA_BENCH(BM_Contours);
+SALSA_BENCH(BM_ContoursColour);
 SALSA_BENCH(BM_Candidates);
 SALSA_BENCH(BM_Hsv);
 SALSA_BENCH(BM_Uniformity);

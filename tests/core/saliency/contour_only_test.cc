@@ -1,7 +1,7 @@
 // The shape, upright and interior tests of the contour-only candidates
 // (DetectorOptions::contour_only_max_vertices, contour_only_upright_tol_deg,
-// contour_only_min_interior_std): an outline that joins no keypoint cluster is a
-// candidate of its own only when it looks like a poster's frame on a wall.
+// contour_only_min_interior_std, contour_only_min_interior_chroma_std): an outline that joins no
+// keypoint cluster is a candidate of its own only when it looks like a poster's frame on a wall.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
@@ -97,6 +97,53 @@ TEST(ContourOnlyCandidates, TheInteriorRuleDropsAPlainPanelAndKeepsAGradient) {
   EXPECT_GT(Cover(ComputeCandidates(gradient.grey, o), gradient.mask), 0.9);
   o.contour_only_min_interior_std = 0.0;
   EXPECT_GT(Cover(ComputeCandidates(plain.grey, o), plain.mask), 0.9);
+}
+
+// A wall with one filled rectangle whose hue runs from magenta to blue, left to right, at nearly
+// constant grey (a smooth colour-gradient poster), or of one colour shaded from 60 % to 100 %
+// brightness, left to right (a painted panel lit from one side).
+struct ColourOutline {
+  cv::Mat bgr, grey, mask;
+};
+
+ColourOutline ColourRectangle(bool hue_gradient) {
+  ColourOutline out;
+  out.bgr = cv::Mat(480, 640, CV_8UC3, cv::Scalar(200, 200, 200));
+  out.mask = cv::Mat::zeros(out.bgr.size(), CV_8U);
+  cv::fillPoly(out.mask, std::vector<std::vector<cv::Point>>{kRectangle}, cv::Scalar(255));
+  const cv::Rect box = cv::boundingRect(kRectangle);
+  for (int y = box.y; y < box.br().y; ++y) {
+    for (int x = box.x; x < box.br().x; ++x) {
+      const double t = (x - box.x) / static_cast<double>(box.width);  // 0..1
+      const cv::Vec3d colour = hue_gradient ? cv::Vec3d(130 + 60 * t, 40 + 20 * t, 170 - 60 * t)
+                                            : cv::Vec3d(40, 90, 170) * (0.6 + 0.4 * t);
+      out.bgr.at<cv::Vec3b>(y, x) = cv::Vec3b(colour);
+    }
+  }
+  cv::cvtColor(out.bgr, out.grey, cv::COLOR_BGR2GRAY);
+  return out;
+}
+
+TEST(ContourOnlyCandidates, TheChromaAlternativeKeepsAHueGradientAndDropsAShadedPanel) {
+  DetectorOptions o = ContourOnly();
+  o.contour_only_max_vertices = 4;
+  o.contour_only_min_interior_std = 8.0;
+  const ColourOutline gradient = ColourRectangle(true);
+  cv::Scalar mean, grey_std;
+  cv::meanStdDev(gradient.grey, mean, grey_std, gradient.mask);
+  ASSERT_LT(grey_std[0], 8.0);  // the grey test alone drops it
+  EXPECT_LT(Cover(ComputeCandidates(gradient.grey, gradient.bgr, o), gradient.mask), 0.1);
+  o.contour_only_min_interior_chroma_std = 0.02;  // the ramp's: about 0.058
+  EXPECT_GT(Cover(ComputeCandidates(gradient.grey, gradient.bgr, o), gradient.mask), 0.9);
+  EXPECT_LT(Cover(ComputeCandidates(gradient.grey, o), gradient.mask), 0.1);  // no colour given
+  o.contour_only_min_interior_std = 0.0;  // the chroma test on its own
+  EXPECT_GT(Cover(ComputeCandidates(gradient.grey, gradient.bgr, o), gradient.mask), 0.9);
+  const ColourOutline panel = ColourRectangle(false);
+  cv::meanStdDev(panel.grey, mean, grey_std, panel.mask);
+  ASSERT_GT(grey_std[0], 8.0);  // the shading varies its grey; its chromaticity stays
+  EXPECT_LT(Cover(ComputeCandidates(panel.grey, panel.bgr, o), panel.mask), 0.1);
+  o.contour_only_min_interior_std = 8.0;  // passing either test is enough
+  EXPECT_GT(Cover(ComputeCandidates(panel.grey, panel.bgr, o), panel.mask), 0.9);
 }
 
 // A frame with a keypoint cluster on one corner of it, too small a share to join: by default

@@ -25,6 +25,7 @@ TEST(DetectorOptions, PaperOptionsAreValidAndTurnEveryChoiceBeyondThePaperOff) {
   EXPECT_EQ(p.contour_only_max_vertices, 0);
   EXPECT_DOUBLE_EQ(p.contour_only_upright_tol_deg, 0.0);
   EXPECT_DOUBLE_EQ(p.contour_only_min_interior_std, 0.0);
+  EXPECT_DOUBLE_EQ(p.contour_only_min_interior_chroma_std, 0.0);
   EXPECT_DOUBLE_EQ(p.contour_only_max_cluster_frac, 1.0);
 }
 
@@ -92,6 +93,8 @@ TEST(DetectorOptions, EachBrokenFieldIsNamedWithItsValue) {
        [](DetectorOptions& o) { o.contour_only_upright_tol_deg = 91.0; }},
       {"contour_only_min_interior_std",
        [](DetectorOptions& o) { o.contour_only_min_interior_std = -1.0; }},
+      {"contour_only_min_interior_chroma_std",
+       [](DetectorOptions& o) { o.contour_only_min_interior_chroma_std = 1.5; }},
       {"contour_only_max_cluster_frac",
        [](DetectorOptions& o) { o.contour_only_max_cluster_frac = 1.5; }},
       {"min_saturation_for_hue", [](DetectorOptions& o) { o.min_saturation_for_hue = 300; }},
