@@ -14,7 +14,7 @@ const cv::Rect kPoster(220, 140, 200, 180);
 // A mauve wall with a blue rectangle on it; both BGR colours have grey 113 to within a level.
 cv::Mat IsoluminantPoster() {
   cv::Mat bgr(480, 640, CV_8UC3, cv::Scalar(120, 105, 125));  // mauve: grey 112.7
-  bgr(kPoster).setTo(cv::Scalar(210, 121, 60));                 // blue: grey 112.8
+  bgr(kPoster).setTo(cv::Scalar(210, 121, 60));               // blue: grey 112.8
   return bgr;
 }
 
