@@ -222,6 +222,10 @@ void TickProcessor::Consume(const Tick& t, const pipeline::FrameMeasurement& mea
                        std::string(slam::DecisionName(outcome.decision)),
                        outcome.mahalanobis_sq,
                        outcome.descriptor_matches};
+    if (outcome.anchored_z) {
+      row.anchored_range_m = outcome.anchored_z->x();
+      row.anchored_bearing_rad = outcome.anchored_z->y();
+    }
     if (truth_index[i] >= 0) {
       const StereoSample sample{truth, features_[truth_index[i]].position_world.head<2>(),
                                 o.range_m, o.bearing_rad, o.covariance};

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/geometry/angles.h"
 #include "core/slam/descriptor_matching.h"
@@ -19,6 +20,7 @@ struct Candidate {
   int matches = 0;
   double mahalanobis_sq = 0.0;
   std::vector<bool> rows;
+  std::optional<Eigen::Vector2d> anchored_z;
 };
 
 bool BetterScore(const Candidate& a, const Candidate& b) {
@@ -85,23 +87,45 @@ std::vector<AssociationProposal> AssociateObservations(
       const double d2 = state.Innovate(j, z, o.covariance).mahalanobis_sq;
       min_d2 = std::min(min_d2, d2);
       const bool gated = d2 <= options.association_gate_chi2;
-      if (!gated && !(distinct_may_start && d2 <= options.new_landmark_gate_chi2)) continue;
+      const bool near = d2 <= options.new_landmark_gate_chi2;
+      // An anchored measurement is gated on the anchored point, so a region on a
+      // part of the object, off by more than the association gate, still counts.
+      const bool anchored_mode = options.anchored_measurement;
+      if (!gated && !((distinct_may_start || anchored_mode) && near)) continue;
       DescriptorMatch m =
           MatchDescriptors(o.descriptors, database[j].descriptors, options.descriptor_ratio);
       near_matches[i] = std::max(near_matches[i], m.matches);
-      if (!gated) continue;
-      in_association_gate[i] = true;
-      oc.descriptor_matches = std::max(oc.descriptor_matches, m.matches);
+      if (!gated && !anchored_mode) continue;
+      if (gated) {
+        in_association_gate[i] = true;
+        oc.descriptor_matches = std::max(oc.descriptor_matches, m.matches);
+      }
       if (m.matches < options.min_descriptor_matches) continue;
-      if (options.anchor_gate_chi2 > 0.0) {
+      std::optional<Eigen::Vector2d> anchored_z;
+      double pair_d2 = d2;
+      if (anchored_mode || options.anchor_gate_chi2 > 0.0) {
         const auto anchored = AnchoredPoint(o, m.landmark_row, database[j].row_offsets_m, heading,
                                             std::max(options.min_descriptor_matches, 1));
-        if (anchored && AnchorDisagreementChi2(o, *anchored) > options.anchor_gate_chi2) {
+        if (anchored && anchored_mode) {
+          anchored_z = RangeBearingOf(*anchored);
+          // Gated with the observation's own covariance: the scale is for the
+          // update's weight; the gate keeps its meaning.
+          pair_d2 = state.Innovate(j, *anchored_z, o.covariance).mahalanobis_sq;
+          if (pair_d2 > options.association_gate_chi2) {
+            if (gated) off_anchor[i] = true;
+            continue;
+          }
+          in_association_gate[i] = true;
+          oc.descriptor_matches = std::max(oc.descriptor_matches, m.matches);
+        } else if (!gated) {
+          continue;
+        } else if (anchored && AnchorDisagreementChi2(o, *anchored) > options.anchor_gate_chi2) {
           off_anchor[i] = true;
           continue;
         }
       }
-      candidates.push_back({i, j, m.matches, d2, std::move(m.observation_row_matched)});
+      candidates.push_back(
+          {i, j, m.matches, pair_d2, std::move(m.observation_row_matched), anchored_z});
     }
     oc.mahalanobis_sq = n_lm > 0 ? min_d2 : -1.0;
     oc.decision = AssociationDecision::kLostConflict;  // provisional, resolved below
@@ -118,6 +142,7 @@ std::vector<AssociationProposal> AssociateObservations(
     oc.landmark_id = c.landmark;
     oc.mahalanobis_sq = c.mahalanobis_sq;
     oc.descriptor_matches = c.matches;
+    oc.anchored_z = c.anchored_z;
     out[c.observation].observation_row_matched = std::move(c.rows);
   }
 

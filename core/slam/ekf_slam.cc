@@ -1,5 +1,6 @@
 #include "core/slam/ekf_slam.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <unordered_set>
@@ -68,6 +69,12 @@ UpdateSummary EkfSlam::UpdateWithKnownAssociation(std::span<const stereo::Observ
       DescriptorMatch m = MatchDescriptors(o.descriptors, database_[it->second].descriptors,
                                            options_.descriptor_ratio);
       oc.descriptor_matches = m.matches;
+      if (options_.anchored_measurement) {
+        const auto anchored =
+            AnchoredPoint(o, m.landmark_row, database_[it->second].row_offsets_m,
+                          state_.pose().theta_rad, std::max(options_.min_descriptor_matches, 1));
+        if (anchored) oc.anchored_z = RangeBearingOf(*anchored);
+      }
       proposals[i].observation_row_matched = std::move(m.observation_row_matched);
     } else if (o.range_m < options_.min_new_landmark_range_m ||
                o.range_m > options_.max_new_landmark_range_m) {
@@ -104,9 +111,14 @@ UpdateSummary EkfSlam::Apply(std::span<const stereo::Observation> observations,
       event.pose_covariance_before = state_.pose_covariance();
     }
     database_[oc.landmark_id].sight_sum += SightOf(state_.pose(), o);
-    oc.nis = state_.Update(oc.landmark_id, MeasurementOf(o), o.covariance).mahalanobis_sq;
+    const Eigen::Vector2d z = oc.anchored_z ? *oc.anchored_z : MeasurementOf(o);
+    const Eigen::Matrix2d R =
+        oc.anchored_z ? Eigen::Matrix2d(options_.anchored_covariance_scale * o.covariance)
+                      : o.covariance;
+    oc.nis = state_.Update(oc.landmark_id, z, R).mahalanobis_sq;
+    const Eigen::Vector2d point(z(0) * std::cos(z(1)), z(0) * std::sin(z(1)));
     database_.RecordSighting(oc.landmark_id, o.descriptors, proposals[i].observation_row_matched,
-                             frame_, travel_m_, RowOffsets(o, state_.pose().theta_rad));
+                             frame_, travel_m_, RowOffsets(o, point, state_.pose().theta_rad));
     ++summary.associated;
     if (loop) {
       event.frame = frame_;

@@ -21,10 +21,19 @@ Eigen::Matrix2d Rotation(double theta) {
 }  // namespace
 
 std::vector<Eigen::Vector2d> RowOffsets(const stereo::Observation& o, double heading_rad) {
+  const Eigen::Vector2d p(o.range_m * std::cos(o.bearing_rad), o.range_m * std::sin(o.bearing_rad));
+  return RowOffsets(o, p, heading_rad);
+}
+
+Eigen::Vector2d RangeBearingOf(const Eigen::Vector2d& p) {
+  return {p.norm(), std::atan2(p.y(), p.x())};
+}
+
+std::vector<Eigen::Vector2d> RowOffsets(const stereo::Observation& o, const Eigen::Vector2d& p,
+                                        double heading_rad) {
   std::vector<Eigen::Vector2d> out;
   if (o.row_points_robot_m.empty()) return out;
   assert(static_cast<int>(o.row_points_robot_m.size()) == o.descriptors.rows);
-  const Eigen::Vector2d p(o.range_m * std::cos(o.bearing_rad), o.range_m * std::sin(o.bearing_rad));
   const Eigen::Matrix2d R = Rotation(heading_rad);
   out.reserve(o.row_points_robot_m.size());
   for (const Eigen::Vector2d& q : o.row_points_robot_m) out.push_back(R * (q - p));

@@ -26,6 +26,13 @@ namespace salsa::slam {
 // has no row points.
 std::vector<Eigen::Vector2d> RowOffsets(const stereo::Observation& observation, double heading_rad);
 
+// The same, from a given robot-frame point p instead of the observation's.
+std::vector<Eigen::Vector2d> RowOffsets(const stereo::Observation& observation,
+                                        const Eigen::Vector2d& point_robot_m, double heading_rad);
+
+// (range, bearing) of a robot-frame point.
+Eigen::Vector2d RangeBearingOf(const Eigen::Vector2d& point_robot_m);
+
 // The robot-frame anchored point: component-wise median over the observation rows
 // paired with a stored row (landmark_row[k] >= 0) of q_k - R(θ)ᵀ o_l. nullopt when
 // either side has no row geometry or fewer than min_pairs rows are paired.

@@ -35,6 +35,10 @@ std::optional<std::string> SlamOptions::Validate() const {
   if (!(anchor_gate_chi2 == -1.0 || (anchor_gate_chi2 > 0.0 && anchor_gate_chi2 <= 1e6))) {
     return core::WithValue("anchor_gate_chi2 must be -1 (off) or in (0, 1e6]", anchor_gate_chi2);
   }
+  if (!(anchored_covariance_scale > 0.0 && anchored_covariance_scale <= 1e3)) {
+    return core::WithValue("anchored_covariance_scale must be in (0, 1000]",
+                           anchored_covariance_scale);
+  }
   if (anchor_descriptors_per_landmark < 0 ||
       anchor_descriptors_per_landmark > max_descriptors_per_landmark) {
     return core::WithValue(

@@ -42,6 +42,23 @@ struct SlamOptions {
   // (Δzᵀ R⁻¹ Δz, R the observation's covariance) is dropped: the region is a
   // part of the object (kOffAnchor). chi2(2) at 0.99. -1: off.
   double anchor_gate_chi2 = 9.21;
+  // An associated observation whose rows pair with at least min_descriptor_matches
+  // stored rows updates the filter with its anchored point (keypoint_anchor.h)
+  // instead of its own: the point its matched keypoints put the landmark at, so a
+  // region on a part of the object measures the landmark, not the part's centroid.
+  // The pair is gated on the anchored point, with the observation's own
+  // covariance (outside association_gate_chi2: kOffAnchor), and anchor_gate_chi2
+  // is not applied to it. Rows stored from it
+  // keep their offsets from the anchored point. With the scale below, over train
+  // apartments 30-59 (seed 1) the ATE went 0.30 -> 0.24 m and the final heading
+  // 2.3 -> 1.7 deg; the shipped loop's final heading 0.26 -> 0.13 deg (seeds
+  // 1-20; docs/TUNING.md, 2026-12-25 anchored measurements).
+  bool anchored_measurement = true;
+  // ... and the update's covariance is the observation's times this: the region's
+  // covariance allows for the scatter of the region's own centroid (its boundary
+  // and its offset from the keypoints' median), which the anchored point does
+  // not share. 0.25 and 0.1 measured alike; 1 gave half the gain.
+  double anchored_covariance_scale = 0.25;
 
   // Landmark database.
   int max_descriptors_per_landmark = 64;     // rows kept per landmark

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -39,6 +40,9 @@ struct ObservationOutcome {
              // landmarks, at gating time (before this frame's updates); -1: no landmarks
   int descriptor_matches = 0;  // with the chosen landmark, else the most with any gated landmark
   double nis = -1.0;           // nu^T S^-1 nu of the sequential update that used it; -1: no update
+  // SlamOptions::anchored_measurement: the (range_m, bearing_rad) the update used
+  // in place of the observation's own; unset when it used its own.
+  std::optional<Eigen::Vector2d> anchored_z;
 };
 
 // A re-association with a landmark last seen more than loop_min_travel_m of travel ago.

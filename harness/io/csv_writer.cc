@@ -33,14 +33,16 @@ std::string FormatOdometryCsv(const std::vector<OdometryRow>& rows) {
 std::string FormatObservationsCsv(const std::vector<ObservationRow>& rows) {
   std::string out =
       "t_s,frame,range_m,bearing_rad,var_range_m2,cov_range_bearing,var_bearing_rad2,landmark_id,"
-      "truth_object,decision,mahalanobis_sq,descriptor_matches,range_error_m,bearing_error_rad\n";
+      "truth_object,decision,mahalanobis_sq,descriptor_matches,range_error_m,bearing_error_rad,"
+      "anchored_range_m,anchored_bearing_rad\n";
   for (const ObservationRow& r : rows) {
     out += N(r.t_s) + "," + std::to_string(r.frame) + "," + N(r.range_m) + "," + N(r.bearing_rad) +
            "," + N(r.var_range_m2) + "," + N(r.cov_range_bearing) + "," + N(r.var_bearing_rad2) +
            "," + std::to_string(r.landmark_id) + "," + CsvField(r.truth_object) + "," +
            CsvField(r.decision) + "," + N(r.mahalanobis_sq) + "," +
            std::to_string(r.descriptor_matches) + "," + N(r.range_error_m) + "," +
-           N(r.bearing_error_rad) + "\n";
+           N(r.bearing_error_rad) + "," + N(r.anchored_range_m) + "," + N(r.anchored_bearing_rad) +
+           "\n";
   }
   return out;
 }

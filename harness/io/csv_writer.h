@@ -24,7 +24,8 @@ struct OdometryRow {
 
 // observations.csv:
 // t_s,frame,range_m,bearing_rad,var_range_m2,cov_range_bearing,var_bearing_rad2,landmark_id,truth_object,
-// decision,mahalanobis_sq,descriptor_matches,range_error_m,bearing_error_rad
+// decision,mahalanobis_sq,descriptor_matches,range_error_m,bearing_error_rad,anchored_range_m,
+// anchored_bearing_rad
 // — every observation the filter received; landmark_id -1 when none, a new
 // landmark's new id; truth_object "none" when on no feature object. The next
 // three columns (after DESIGN.md's nine) say why: the association decision
@@ -33,6 +34,8 @@ struct OdometryRow {
 // matches (with the chosen landmark, else the most with any gated one). The last
 // two are the measurement's error against the truth object's range and bearing
 // from the true pose (as stereo_metrics.h; nan when truth_object is "none").
+// The anchored pair is the (range, bearing) the filter's update used in place of
+// the observation's own (slam.anchored_measurement); nan when it used its own.
 struct ObservationRow {
   double t_s = 0.0;
   int frame = 0;
@@ -48,6 +51,8 @@ struct ObservationRow {
   int descriptor_matches = 0;
   double range_error_m = std::numeric_limits<double>::quiet_NaN();
   double bearing_error_rad = std::numeric_limits<double>::quiet_NaN();
+  double anchored_range_m = std::numeric_limits<double>::quiet_NaN();
+  double anchored_bearing_rad = std::numeric_limits<double>::quiet_NaN();
 };
 
 // landmarks.csv: id,x_m,y_m,cov_xx,cov_xy,cov_yy,truth_object,error_m — the

@@ -98,6 +98,8 @@ TEST(Scenario, RangeErrorsNameTheValue) {
        "stereo.sift: SIFT is set once, for both images, by detector.sift_*"},
       {"grid: {cell_m: -0.5}\n", "dir/s.yaml: grid: cell_m must be in [0.01, 10] (got -0.5)"},
       {"slam: {anchor_gate_chi2: 0}\n", "anchor_gate_chi2 must be -1 (off) or in (0, 1e6] (got 0"},
+      {"slam: {anchored_covariance_scale: 0}\n",
+       "anchored_covariance_scale must be in (0, 1000] (got 0"},
       {"detector: {sift_nfeatures: -3}\n", "-3"},
   };
   for (const auto& [yaml, expected] : cases) {

@@ -284,6 +284,13 @@ struct Keypoints {
   cv::Mat descriptors;
 };
 
+Keypoints ObjectAcrossTheView(sim::GaussianStream& rng) {
+  Keypoints k;
+  for (int r = 0; r < 30; ++r) k.world.emplace_back(3.0, -0.58 + 0.04 * r);
+  k.descriptors = RandomDescriptors(30, rng);
+  return k;
+}
+
 // The view from the filter's pose of rows [first, last) with its point at their
 // mean, bearing σ 1.5 deg.
 stereo::Observation ViewOfRows(const EkfSlam& slam, const Keypoints& k, int first, int last,
@@ -301,27 +308,72 @@ stereo::Observation ViewOfRows(const EkfSlam& slam, const Keypoints& k, int firs
 }
 
 TEST_F(Association, APartOfTheObjectIsOffItsAnchor) {
-  Keypoints k;
-  for (int r = 0; r < 30; ++r) k.world.emplace_back(3.0, -0.58 + 0.04 * r);
-  k.descriptors = RandomDescriptors(30, rng_);
-  slam_.Update(std::vector{ViewOfRows(slam_, k, 0, 30, rng_)});
-  ASSERT_EQ(slam_.database()[0].row_offsets_m.size(), 30u);
+  const Keypoints k = ObjectAcrossTheView(rng_);
+  SlamOptions gate;  // the anchor gate alone, without the anchored measurement
+  gate.anchored_measurement = false;
+  EkfSlam slam(gate, Pose2{});
+  slam.Update(std::vector{ViewOfRows(slam, k, 0, 30, rng_)});
+  ASSERT_EQ(slam.database()[0].row_offsets_m.size(), 30u);
 
   // The left half alone (its point 0.30 m, 5.7 deg, off the object's centre:
   // inside the association gate, outside the anchor gate), then the whole.
-  UpdateSummary s = slam_.Update(std::vector{ViewOfRows(slam_, k, 15, 30, rng_)});
+  UpdateSummary s = slam.Update(std::vector{ViewOfRows(slam, k, 15, 30, rng_)});
   EXPECT_LE(s.outcomes[0].mahalanobis_sq, SlamOptions{}.association_gate_chi2);
   EXPECT_EQ(s.outcomes[0].decision, AD::kOffAnchor);
   EXPECT_GE(s.outcomes[0].descriptor_matches, 10);
-  s = slam_.Update(std::vector{ViewOfRows(slam_, k, 0, 30, rng_)});
+  s = slam.Update(std::vector{ViewOfRows(slam, k, 0, 30, rng_)});
   EXPECT_EQ(s.outcomes[0].decision, AD::kAssociated);
 
-  SlamOptions off;
+  SlamOptions off = gate;
   off.anchor_gate_chi2 = -1.0;
   EkfSlam plain(off, Pose2{});
   plain.Update(std::vector{ViewOfRows(plain, k, 0, 30, rng_)});
   s = plain.Update(std::vector{ViewOfRows(plain, k, 15, 30, rng_)});
   EXPECT_EQ(s.outcomes[0].decision, AD::kAssociated);
+}
+
+TEST_F(Association, AnAnchoredMeasurementOfAPartMeasuresTheWholeObject) {
+  const Keypoints k = ObjectAcrossTheView(rng_);
+  EkfSlam slam(SlamOptions{}, Pose2{});  // anchored measurements on by default
+  slam.Update(std::vector{ViewOfRows(slam, k, 0, 30, rng_)});
+  const Eigen::Vector2d first = slam.state().landmark(0);
+
+  // The left half, 0.30 m off the centre: associated, and measured at the centre.
+  for (int i = 0; i < 5; ++i) {
+    const UpdateSummary s = slam.Update(std::vector{ViewOfRows(slam, k, 15, 30, rng_)});
+    ASSERT_EQ(s.outcomes[0].decision, AD::kAssociated);
+    ASSERT_TRUE(s.outcomes[0].anchored_z.has_value());
+    const Eigen::Vector2d z = *s.outcomes[0].anchored_z;
+    EXPECT_NEAR(z.x(), first.norm(), 1e-6);
+    EXPECT_NEAR(z.y(), std::atan2(first.y(), first.x()), 1e-6);
+  }
+  EXPECT_LT((slam.state().landmark(0) - first).norm(), 1e-3);
+
+  // Without anchors or the anchored measurement the landmark walks to the half.
+  SlamOptions off;
+  off.anchored_measurement = false;
+  off.anchor_gate_chi2 = -1.0;
+  EkfSlam plain(off, Pose2{});
+  plain.Update(std::vector{ViewOfRows(plain, k, 0, 30, rng_)});
+  for (int i = 0; i < 5; ++i) plain.Update(std::vector{ViewOfRows(plain, k, 15, 30, rng_)});
+  EXPECT_GT((plain.state().landmark(0) - first).norm(), 0.1);
+}
+
+TEST_F(Association, RowsFirstStoredFromAnAnchoredViewKeepTheLandmarksPoint) {
+  const Keypoints k = ObjectAcrossTheView(rng_);
+  EkfSlam slam(SlamOptions{}, Pose2{});  // anchored measurements on by default
+  slam.Update(std::vector{ViewOfRows(slam, k, 0, 20, rng_)});  // rows 0-19: point at y -0.20
+  const Eigen::Vector2d first = slam.state().landmark(0);
+  // Rows 10-29: rows 20-29 are new, stored with offsets from the anchored point.
+  UpdateSummary s = slam.Update(std::vector{ViewOfRows(slam, k, 10, 30, rng_)});
+  ASSERT_EQ(s.outcomes[0].decision, AD::kAssociated);
+  ASSERT_EQ(slam.database()[0].row_offsets_m.size(), 30u);
+  // Their offsets are from the landmark's point (heading 0), not from this view's
+  // point at y +0.20 (0.40 m away).
+  for (int r = 20; r < 30; ++r) {
+    const Eigen::Vector2d expected = k.world[r] - first;
+    EXPECT_LT((slam.database()[0].row_offsets_m[r] - expected).norm(), 1e-6) << "row " << r;
+  }
 }
 
 TEST(DecisionName, NamesEveryDecision) {

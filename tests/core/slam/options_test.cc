@@ -39,6 +39,8 @@ TEST(SlamOptions, ValidateNamesTheBrokenField) {
   ExpectNamed([](SlamOptions& o) { o.min_descriptor_matches = -1; }, "min_descriptor_matches");
   ExpectNamed([](SlamOptions& o) { o.descriptor_ratio = 1.5; }, "descriptor_ratio");
   ExpectNamed([](SlamOptions& o) { o.anchor_gate_chi2 = 0.0; }, "anchor_gate_chi2");
+  ExpectNamed([](SlamOptions& o) { o.anchored_covariance_scale = 0.0; },
+              "anchored_covariance_scale");
   ExpectNamed([](SlamOptions& o) { o.max_descriptors_per_landmark = 0; },
               "max_descriptors_per_landmark");
   ExpectNamed([](SlamOptions& o) { o.anchor_descriptors_per_landmark = 65; },

@@ -60,16 +60,19 @@ TEST(FormatObservationsCsv, WritesEveryColumnInTheDesignOrder) {
                    .mahalanobis_sq = 0.75,
                    .descriptor_matches = 42,
                    .range_error_m = -0.125,
-                   .bearing_error_rad = 0.0625};
+                   .bearing_error_rad = 0.0625,
+                   .anchored_range_m = 2.5,
+                   .anchored_bearing_rad = -0.25};
   const auto lines = Lines(FormatObservationsCsv({r, ObservationRow{}}));
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0],
             "t_s,frame,range_m,bearing_rad,var_range_m2,cov_range_bearing,var_bearing_rad2,"
             "landmark_id,truth_object,decision,mahalanobis_sq,descriptor_matches,range_error_m,"
-            "bearing_error_rad");
+            "bearing_error_rad,anchored_range_m,anchored_bearing_rad");
   EXPECT_EQ(lines[1],
-            "1.5,15,2.25,-0.5,0.01,0,1e-04,3,feature_fridge,associated,0.75,42,-0.125,0.0625");
-  EXPECT_EQ(lines[2], "0,0,0,0,0,0,0,-1,none,invalid_measurement,-1,0,nan,nan");
+            "1.5,15,2.25,-0.5,0.01,0,1e-04,3,feature_fridge,associated,0.75,42,-0.125,0.0625,2.5,"
+            "-0.25");
+  EXPECT_EQ(lines[2], "0,0,0,0,0,0,0,-1,none,invalid_measurement,-1,0,nan,nan,nan,nan");
 }
 
 TEST(FormatLandmarksCsv, WritesNanForAFalseLandmarksError) {
