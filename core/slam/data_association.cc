@@ -69,6 +69,9 @@ std::vector<AssociationProposal> AssociateObservations(
   std::vector<bool> in_association_gate(n_obs, false);
 
   const bool distinct_may_start = options.new_landmark_max_gated_matches >= 0;
+  // An anchored measurement is gated on the anchored point, so a region on a part
+  // of the object, off by more than the association gate, still counts.
+  const bool anchored_mode = options.anchored_measurement;
   std::vector<int> near_matches(n_obs,
                                 0);  // most matches with a landmark inside the new-landmark gate
   std::vector<bool> off_anchor(n_obs, false);
@@ -88,9 +91,6 @@ std::vector<AssociationProposal> AssociateObservations(
       min_d2 = std::min(min_d2, d2);
       const bool gated = d2 <= options.association_gate_chi2;
       const bool near = d2 <= options.new_landmark_gate_chi2;
-      // An anchored measurement is gated on the anchored point, so a region on a
-      // part of the object, off by more than the association gate, still counts.
-      const bool anchored_mode = options.anchored_measurement;
       if (!gated && !((distinct_may_start || anchored_mode) && near)) continue;
       DescriptorMatch m =
           MatchDescriptors(o.descriptors, database[j].descriptors, options.descriptor_ratio);

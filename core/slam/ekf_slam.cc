@@ -116,9 +116,8 @@ UpdateSummary EkfSlam::Apply(std::span<const stereo::Observation> observations,
         oc.anchored_z ? Eigen::Matrix2d(options_.anchored_covariance_scale * o.covariance)
                       : o.covariance;
     oc.nis = state_.Update(oc.landmark_id, z, R).mahalanobis_sq;
-    const Eigen::Vector2d point(z(0) * std::cos(z(1)), z(0) * std::sin(z(1)));
     database_.RecordSighting(oc.landmark_id, o.descriptors, proposals[i].observation_row_matched,
-                             frame_, travel_m_, RowOffsets(o, point, state_.pose().theta_rad));
+                             frame_, travel_m_, RowOffsets(o, PointOf(z), state_.pose().theta_rad));
     ++summary.associated;
     if (loop) {
       event.frame = frame_;

@@ -21,12 +21,15 @@ Eigen::Matrix2d Rotation(double theta) {
 }  // namespace
 
 std::vector<Eigen::Vector2d> RowOffsets(const stereo::Observation& o, double heading_rad) {
-  const Eigen::Vector2d p(o.range_m * std::cos(o.bearing_rad), o.range_m * std::sin(o.bearing_rad));
-  return RowOffsets(o, p, heading_rad);
+  return RowOffsets(o, PointOf({o.range_m, o.bearing_rad}), heading_rad);
 }
 
 Eigen::Vector2d RangeBearingOf(const Eigen::Vector2d& p) {
   return {p.norm(), std::atan2(p.y(), p.x())};
+}
+
+Eigen::Vector2d PointOf(const Eigen::Vector2d& z) {
+  return {z(0) * std::cos(z(1)), z(0) * std::sin(z(1))};
 }
 
 std::vector<Eigen::Vector2d> RowOffsets(const stereo::Observation& o, const Eigen::Vector2d& p,

@@ -30,8 +30,9 @@ std::vector<Eigen::Vector2d> RowOffsets(const stereo::Observation& observation, 
 std::vector<Eigen::Vector2d> RowOffsets(const stereo::Observation& observation,
                                         const Eigen::Vector2d& point_robot_m, double heading_rad);
 
-// (range, bearing) of a robot-frame point.
+// (range, bearing) of a robot-frame point, and back.
 Eigen::Vector2d RangeBearingOf(const Eigen::Vector2d& point_robot_m);
+Eigen::Vector2d PointOf(const Eigen::Vector2d& range_bearing);
 
 // The robot-frame anchored point: component-wise median over the observation rows
 // paired with a stored row (landmark_row[k] >= 0) of q_k - R(θ)ᵀ o_l. nullopt when

@@ -48,11 +48,11 @@ struct SlamOptions {
   // region on a part of the object measures the landmark, not the part's centroid.
   // The pair is gated on the anchored point, with the observation's own
   // covariance (outside association_gate_chi2: kOffAnchor), and anchor_gate_chi2
-  // is not applied to it. Rows stored from it
-  // keep their offsets from the anchored point. With the scale below, over train
-  // apartments 30-59 (seed 1) the ATE went 0.30 -> 0.24 m and the final heading
-  // 2.3 -> 1.7 deg; the shipped loop's final heading 0.26 -> 0.13 deg (seeds
-  // 1-20; docs/TUNING.md, 2026-12-25 anchored measurements).
+  // is not applied to it. Rows stored from it keep their offsets from the
+  // anchored point. With the scale below, over train apartments 30-59 (seed 1)
+  // the ATE went 0.30 -> 0.24 m and the final heading 2.3 -> 1.7 deg; the shipped
+  // loop's final heading 0.26 -> 0.13 deg (seeds 1-20; docs/TUNING.md, 2026-12-25
+  // anchored measurements).
   bool anchored_measurement = true;
   // ... and the update's covariance is the observation's times this: the region's
   // covariance allows for the scatter of the region's own centroid (its boundary
