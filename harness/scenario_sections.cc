@@ -206,9 +206,12 @@ void BindSlam(YamlSection& s, slam::SlamOptions* o) {
   s.Field("min_descriptor_matches", &o->min_descriptor_matches);
   s.Field("new_landmark_max_gated_matches", &o->new_landmark_max_gated_matches);
   s.Field("descriptor_ratio", &o->descriptor_ratio);
+  s.Field("track_min_descriptor_matches", &o->track_min_descriptor_matches);
+  s.Field("track_max_travel_m", &o->track_max_travel_m);
   s.Field("anchor_gate_chi2", &o->anchor_gate_chi2);
   s.Field("anchored_measurement", &o->anchored_measurement);
   s.Field("anchored_covariance_scale", &o->anchored_covariance_scale);
+  s.Field("anchored_spread_covariance", &o->anchored_spread_covariance);
   s.Field("max_descriptors_per_landmark", &o->max_descriptors_per_landmark);
   s.Field("anchor_descriptors_per_landmark", &o->anchor_descriptors_per_landmark);
   s.Field("min_new_landmark_descriptors", &o->min_new_landmark_descriptors);

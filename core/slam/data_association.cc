@@ -21,6 +21,7 @@ struct Candidate {
   double mahalanobis_sq = 0.0;
   std::vector<bool> rows;
   std::optional<Eigen::Vector2d> anchored_z;
+  Eigen::Matrix2d anchored_covariance = Eigen::Matrix2d::Zero();
 };
 
 bool BetterScore(const Candidate& a, const Candidate& b) {
@@ -61,7 +62,8 @@ bool IsValidObservation(const stereo::Observation& o) {
 
 std::vector<AssociationProposal> AssociateObservations(
     const EkfState& state, const LandmarkDatabase& database,
-    std::span<const stereo::Observation> observations, const SlamOptions& options) {
+    std::span<const stereo::Observation> observations, const SlamOptions& options,
+    double travel_m) {
   const int n_obs = static_cast<int>(observations.size());
   const int n_lm = state.landmark_count();
   std::vector<AssociationProposal> out(n_obs);
@@ -76,6 +78,8 @@ std::vector<AssociationProposal> AssociateObservations(
                                 0);  // most matches with a landmark inside the new-landmark gate
   std::vector<bool> off_anchor(n_obs, false);
   const double heading = state.pose().theta_rad;
+  const bool tracking = options.track_min_descriptor_matches >= 0;
+  std::vector<double> d2s(n_lm);
 
   for (int i = 0; i < n_obs; ++i) {
     const stereo::Observation& o = observations[i];
@@ -86,9 +90,14 @@ std::vector<AssociationProposal> AssociateObservations(
     }
     const Eigen::Vector2d z = MeasurementOf(o);
     double min_d2 = std::numeric_limits<double>::infinity();
+    int near_count = 0;
     for (int j = 0; j < n_lm; ++j) {
-      const double d2 = state.Innovate(j, z, o.covariance).mahalanobis_sq;
-      min_d2 = std::min(min_d2, d2);
+      d2s[j] = state.Innovate(j, z, o.covariance).mahalanobis_sq;
+      min_d2 = std::min(min_d2, d2s[j]);
+      if (d2s[j] <= options.new_landmark_gate_chi2) ++near_count;
+    }
+    for (int j = 0; j < n_lm; ++j) {
+      const double d2 = d2s[j];
       const bool gated = d2 <= options.association_gate_chi2;
       const bool near = d2 <= options.new_landmark_gate_chi2;
       if (!gated && !((distinct_may_start || anchored_mode) && near)) continue;
@@ -100,14 +109,24 @@ std::vector<AssociationProposal> AssociateObservations(
         in_association_gate[i] = true;
         oc.descriptor_matches = std::max(oc.descriptor_matches, m.matches);
       }
-      if (m.matches < options.min_descriptor_matches) continue;
+      const bool tracked = tracking && near && near_count == 1 &&
+                           travel_m - database[j].last_seen_travel_m <= options.track_max_travel_m;
+      const int needed =
+          tracked ? options.track_min_descriptor_matches : options.min_descriptor_matches;
+      if (m.matches < needed) continue;
       std::optional<Eigen::Vector2d> anchored_z;
+      Eigen::Matrix2d anchored_covariance = Eigen::Matrix2d::Zero();
       double pair_d2 = d2;
       if (anchored_mode || options.anchor_gate_chi2 > 0.0) {
-        const auto anchored = AnchoredPoint(o, m.landmark_row, database[j].row_offsets_m, heading,
-                                            std::max(options.min_descriptor_matches, 1));
+        const std::optional<Anchor> anchor =
+            AnchorOf(o, m.landmark_row, database[j].row_offsets_m, heading, std::max(needed, 1));
+        const std::optional<Eigen::Vector2d> anchored =
+            anchor ? std::optional(anchor->point_robot_m) : std::nullopt;
         if (anchored && anchored_mode) {
           anchored_z = RangeBearingOf(*anchored);
+          anchored_covariance =
+              AnchoredCovariance(*anchor, o.covariance, options.anchored_covariance_scale,
+                                 options.anchored_spread_covariance);
           // Gated with the observation's own covariance: the scale is for the
           // update's weight; the gate keeps its meaning.
           pair_d2 = state.Innovate(j, *anchored_z, o.covariance).mahalanobis_sq;
@@ -124,8 +143,8 @@ std::vector<AssociationProposal> AssociateObservations(
           continue;
         }
       }
-      candidates.push_back(
-          {i, j, m.matches, pair_d2, std::move(m.observation_row_matched), anchored_z});
+      candidates.push_back({i, j, m.matches, pair_d2, std::move(m.observation_row_matched),
+                            anchored_z, anchored_covariance});
     }
     oc.mahalanobis_sq = n_lm > 0 ? min_d2 : -1.0;
     oc.decision = AssociationDecision::kLostConflict;  // provisional, resolved below
@@ -143,6 +162,7 @@ std::vector<AssociationProposal> AssociateObservations(
     oc.mahalanobis_sq = c.mahalanobis_sq;
     oc.descriptor_matches = c.matches;
     oc.anchored_z = c.anchored_z;
+    oc.anchored_covariance = c.anchored_covariance;
     out[c.observation].observation_row_matched = std::move(c.rows);
   }
 

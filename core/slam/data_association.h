@@ -5,6 +5,9 @@
 //  1. Candidates of observation i: landmarks j with d2(i, j) <= association_gate_chi2
 //     (d2: squared Mahalanobis distance of the innovation, S = H P H^T + R) AND at
 //     least min_descriptor_matches ratio-test descriptor matches (MatchDescriptors).
+//     With track_min_descriptor_matches >= 0, a landmark last seen at most
+//     track_max_travel_m of travel ago that is the only one with d2 <=
+//     new_landmark_gate_chi2 needs only track_min_descriptor_matches (tracking).
 //  2. Score of a candidate pair: more descriptor matches first, then smaller d2.
 //  3. Conflicts (one observation per landmark per frame): pairs are taken greedily
 //     in score order, skipping observations and landmarks already taken; an
@@ -61,9 +64,10 @@ inline Eigen::Vector2d SightOf(const geometry::Pose2& pose, const stereo::Observ
 }
 
 // One proposal per observation, same order. O(observations x landmarks) gating plus
-// descriptor matching against the gated landmarks only.
+// descriptor matching against the gated landmarks only. travel_m: the odometry
+// distance travelled so far (the landmarks' last_seen_travel_m are on its scale).
 std::vector<AssociationProposal> AssociateObservations(
     const EkfState& state, const LandmarkDatabase& database,
-    std::span<const stereo::Observation> observations, const SlamOptions& options);
+    std::span<const stereo::Observation> observations, const SlamOptions& options, double travel_m);
 
 }  // namespace salsa::slam

@@ -42,7 +42,7 @@ void EkfSlam::Predict(const geometry::OdometryIncrement& u) {
 
 UpdateSummary EkfSlam::Update(std::span<const stereo::Observation> observations) {
   std::vector<AssociationProposal> proposals =
-      AssociateObservations(state_, database_, observations, options_);
+      AssociateObservations(state_, database_, observations, options_, travel_m_);
   return Apply(observations, proposals);
 }
 
@@ -70,10 +70,15 @@ UpdateSummary EkfSlam::UpdateWithKnownAssociation(std::span<const stereo::Observ
                                            options_.descriptor_ratio);
       oc.descriptor_matches = m.matches;
       if (options_.anchored_measurement) {
-        const auto anchored =
-            AnchoredPoint(o, m.landmark_row, database_[it->second].row_offsets_m,
-                          state_.pose().theta_rad, std::max(options_.min_descriptor_matches, 1));
-        if (anchored) oc.anchored_z = RangeBearingOf(*anchored);
+        const std::optional<Anchor> anchor =
+            AnchorOf(o, m.landmark_row, database_[it->second].row_offsets_m,
+                     state_.pose().theta_rad, std::max(options_.min_descriptor_matches, 1));
+        if (anchor) {
+          oc.anchored_z = RangeBearingOf(anchor->point_robot_m);
+          oc.anchored_covariance =
+              AnchoredCovariance(*anchor, o.covariance, options_.anchored_covariance_scale,
+                                 options_.anchored_spread_covariance);
+        }
       }
       proposals[i].observation_row_matched = std::move(m.observation_row_matched);
     } else if (o.range_m < options_.min_new_landmark_range_m ||
@@ -112,9 +117,7 @@ UpdateSummary EkfSlam::Apply(std::span<const stereo::Observation> observations,
     }
     database_[oc.landmark_id].sight_sum += SightOf(state_.pose(), o);
     const Eigen::Vector2d z = oc.anchored_z ? *oc.anchored_z : MeasurementOf(o);
-    const Eigen::Matrix2d R =
-        oc.anchored_z ? Eigen::Matrix2d(options_.anchored_covariance_scale * o.covariance)
-                      : o.covariance;
+    const Eigen::Matrix2d R = oc.anchored_z ? oc.anchored_covariance : o.covariance;
     oc.nis = state_.Update(oc.landmark_id, z, R).mahalanobis_sq;
     database_.RecordSighting(oc.landmark_id, o.descriptors, proposals[i].observation_row_matched,
                              frame_, travel_m_, RowOffsets(o, PointOf(z), state_.pose().theta_rad));

@@ -47,6 +47,27 @@ std::optional<Eigen::Vector2d> AnchoredPoint(const stereo::Observation& o,
                                              const std::vector<int>& landmark_row,
                                              const std::vector<Eigen::Vector2d>& offsets,
                                              double heading_rad, int min_pairs) {
+  const std::optional<Anchor> a = AnchorOf(o, landmark_row, offsets, heading_rad, min_pairs);
+  if (!a) return std::nullopt;
+  return a->point_robot_m;
+}
+
+Eigen::Matrix2d AnchoredCovariance(const Anchor& anchor, const Eigen::Matrix2d& observation_cov,
+                                   double scale, bool from_spread) {
+  if (!from_spread) return scale * observation_cov;
+  if (anchor.pairs < 3) return observation_cov;
+  const Eigen::Vector2d& p = anchor.point_robot_m;
+  const double r2 = p.squaredNorm();
+  const double r = std::sqrt(r2);
+  Eigen::Matrix2d J;
+  J << p.x() / r, p.y() / r, -p.y() / r2, p.x() / r2;
+  const Eigen::Matrix2d median_cov = (geometry::kPi / 2.0) * anchor.spread_m2 / anchor.pairs;
+  return scale * observation_cov + J * median_cov * J.transpose();
+}
+
+std::optional<Anchor> AnchorOf(const stereo::Observation& o, const std::vector<int>& landmark_row,
+                               const std::vector<Eigen::Vector2d>& offsets, double heading_rad,
+                               int min_pairs) {
   if (o.row_points_robot_m.empty() || offsets.empty()) return std::nullopt;
   assert(landmark_row.size() == o.row_points_robot_m.size());
   const Eigen::Matrix2d Rt = Rotation(heading_rad).transpose();
@@ -59,8 +80,22 @@ std::optional<Eigen::Vector2d> AnchoredPoint(const stereo::Observation& o,
     xs.push_back(a.x());
     ys.push_back(a.y());
   }
-  if (static_cast<int>(xs.size()) < std::max(min_pairs, 1)) return std::nullopt;
-  return Eigen::Vector2d(core::Median(xs), core::Median(ys));
+  const int n = static_cast<int>(xs.size());
+  if (n < std::max(min_pairs, 1)) return std::nullopt;
+  Anchor a;
+  a.pairs = n;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (int k = 0; k < n; ++k) mean += Eigen::Vector2d(xs[k], ys[k]);
+  mean /= n;
+  if (n > 1) {
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector2d d = Eigen::Vector2d(xs[k], ys[k]) - mean;
+      a.spread_m2 += d * d.transpose();
+    }
+    a.spread_m2 /= (n - 1);
+  }
+  a.point_robot_m = Eigen::Vector2d(core::Median(xs), core::Median(ys));  // reorders xs, ys
+  return a;
 }
 
 double AnchorDisagreementChi2(const stereo::Observation& o, const Eigen::Vector2d& a) {

@@ -41,6 +41,27 @@ std::optional<Eigen::Vector2d> AnchoredPoint(
     const stereo::Observation& observation, const std::vector<int>& landmark_row,
     const std::vector<Eigen::Vector2d>& landmark_row_offsets_m, double heading_rad, int min_pairs);
 
+// The anchored point with the spread of the points its pairs imply.
+struct Anchor {
+  Eigen::Vector2d point_robot_m = Eigen::Vector2d::Zero();  // the component-wise median
+  Eigen::Matrix2d spread_m2 = Eigen::Matrix2d::Zero();  // sample covariance of the implied points
+  int pairs = 0;
+};
+std::optional<Anchor> AnchorOf(const stereo::Observation& observation,
+                               const std::vector<int>& landmark_row,
+                               const std::vector<Eigen::Vector2d>& landmark_row_offsets_m,
+                               double heading_rad, int min_pairs);
+
+// The (range, bearing) covariance of an update with the anchored point:
+// scale * observation_cov, and with from_spread the covariance of the median of
+// the anchor's pairs added, (π/2) J spread Jᵀ / pairs (J the Jacobian of
+// RangeBearingOf at the point; π/2 the median's variance over the mean's for
+// Gaussian points). A few pairs of keypoints far away, whose own stereo ranges
+// scatter by decimetres, then weigh what they are worth. With from_spread and
+// fewer than 3 pairs (no spread to speak of) it is observation_cov itself.
+Eigen::Matrix2d AnchoredCovariance(const Anchor& anchor, const Eigen::Matrix2d& observation_cov,
+                                   double scale, bool from_spread);
+
 // Δzᵀ R⁻¹ Δz, Δz = (range, bearing) of the observation minus that of the anchored
 // point (bearing wrapped), R the observation's covariance.
 double AnchorDisagreementChi2(const stereo::Observation& observation,

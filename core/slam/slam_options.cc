@@ -29,6 +29,16 @@ std::optional<std::string> SlamOptions::Validate() const {
         "new_landmark_max_gated_matches must be -1 or in [0, min_descriptor_matches)",
         new_landmark_max_gated_matches);
   }
+  if (track_min_descriptor_matches < -1 || track_min_descriptor_matches > min_descriptor_matches) {
+    return core::WithValue(
+        "track_min_descriptor_matches must be -1 (off) or in [0, "
+        "min_descriptor_matches]",
+        track_min_descriptor_matches);
+  }
+  if (!(track_max_travel_m > 0.0 && track_max_travel_m <= loop_min_travel_m)) {
+    return core::WithValue("track_max_travel_m must be in (0, loop_min_travel_m]",
+                           track_max_travel_m);
+  }
   if (!(descriptor_ratio > 0.0 && descriptor_ratio <= 1.0)) {
     return core::WithValue("descriptor_ratio must be in (0, 1]", descriptor_ratio);
   }

@@ -36,7 +36,22 @@ struct SlamOptions {
   // position is still poorly known). -1: never inside the gate (the observation
   // does neither, kNoDescriptorMatch).
   int new_landmark_max_gated_matches = 1;
-  double descriptor_ratio = 0.8;  // Lowe ratio: nearest / second-nearest L2 distance below this
+  // Tracking: a landmark last seen at most track_max_travel_m of odometry travel
+  // ago needs only track_min_descriptor_matches matches (instead of
+  // min_descriptor_matches), provided it is the only landmark inside the
+  // observation's new-landmark gate. Seen that recently, the pose relative to it
+  // is known as well as the last sighting left it, so the gate is tight; the 10
+  // matches guard against a wrong poster inside the wide gate of a loop closure.
+  // A region seen again a frame later often shares only 3-9 ratio-test matches
+  // with the first view's rows (the object's scale changed as the robot
+  // approached), and without this rule every one of those sightings is refused
+  // (kNoDescriptorMatch) while the robot drifts. With anchored_spread_covariance,
+  // over train apartments 0-29 at seed 1 and at seeds 2-3, and 30-59 at seed 1,
+  // the ATE went 0.26 -> 0.20, 0.18 -> 0.14 and 0.24 -> 0.17 m; 5 instead of 3 and 0.5 or 2 m
+  // instead of 1 measured alike (docs/TUNING.md, 2026-12-25 tracking). -1: off.
+  int track_min_descriptor_matches = 3;
+  double track_max_travel_m = 1.0;  // m of odometry travel since the landmark's last sighting
+  double descriptor_ratio = 0.8;    // Lowe ratio: nearest / second-nearest L2 distance below this
   // A candidate whose observed point disagrees with the point its matched
   // keypoints imply for the landmark (keypoint_anchor.h) by more than this
   // (Δzᵀ R⁻¹ Δz, R the observation's covariance) is dropped: the region is a
@@ -59,6 +74,13 @@ struct SlamOptions {
   // and its offset from the keypoints' median), which the anchored point does
   // not share. 0.25 and 0.1 measured alike; 1 gave half the gain.
   double anchored_covariance_scale = 0.25;
+  // ... plus the covariance of the median of the pairs' implied points, from
+  // their spread (keypoint_anchor.h, AnchoredCovariance): a handful of keypoints
+  // on a poster 6 m away, each with its own stereo range, scatter by decimetres,
+  // and their median is worth less than the scaled region covariance says.
+  // Without it, tracking's few-pair anchors made the filter over-confident and
+  // a run of them at 6-8 m threw train apartment 8 from 3 to -19 deg.
+  bool anchored_spread_covariance = true;
 
   // Landmark database.
   int max_descriptors_per_landmark = 64;     // rows kept per landmark

@@ -43,6 +43,8 @@ struct ObservationOutcome {
   // SlamOptions::anchored_measurement: the (range_m, bearing_rad) the update used
   // in place of the observation's own; unset when it used its own.
   std::optional<Eigen::Vector2d> anchored_z;
+  // ... and the covariance the update used with it (AnchoredCovariance); zero when unset.
+  Eigen::Matrix2d anchored_covariance = Eigen::Matrix2d::Zero();
 };
 
 // A re-association with a landmark last seen more than loop_min_travel_m of travel ago.

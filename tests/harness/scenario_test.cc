@@ -100,6 +100,11 @@ TEST(Scenario, RangeErrorsNameTheValue) {
       {"slam: {anchor_gate_chi2: 0}\n", "anchor_gate_chi2 must be -1 (off) or in (0, 1e6] (got 0"},
       {"slam: {anchored_covariance_scale: 0}\n",
        "anchored_covariance_scale must be in (0, 1000] (got 0"},
+      {"slam: {track_min_descriptor_matches: 11}\n",
+       "track_min_descriptor_matches must be -1 (off) or in [0, min_descriptor_matches] (got 11"},
+      {"slam: {track_max_travel_m: 6}\n",
+       "track_max_travel_m must be in (0, loop_min_travel_m] (got 6"},
+      {"slam: {anchored_spread_covariance: maybe}\n", "anchored_spread_covariance"},
       {"detector: {sift_nfeatures: -3}\n", "-3"},
   };
   for (const auto& [yaml, expected] : cases) {

@@ -7,6 +7,7 @@
 
 #include "core/slam/ekf_slam.h"
 #include "core/slam/observation_model.h"
+#include "sighting.h"
 #include "synthetic_world.h"
 
 namespace salsa::slam {
@@ -18,14 +19,8 @@ using testing::MakeObservation;
 using testing::NoisyCopy;
 using testing::RandomDescriptors;
 
-const Eigen::Matrix2d kR =
-    Eigen::Vector2d(0.05 * 0.05, std::pow(geometry::DegToRad(1.0), 2)).asDiagonal();
-
-// z of a world point seen from the filter's current pose.
-stereo::Observation See(const EkfSlam& slam, const Eigen::Vector2d& p, const cv::Mat& d) {
-  const Eigen::Vector2d z = PredictObservation(slam.pose(), p);
-  return MakeObservation(z.x(), z.y(), kR, d);
-}
+const Eigen::Matrix2d& kR = testing::kSightingR;
+using testing::See;
 
 class Association : public ::testing::Test {
  protected:
@@ -216,7 +211,10 @@ TEST(MinimumSeparation, CountsTheMeanLineOfSightOfEverySighting) {
 }
 
 TEST_F(Association, AFewMatchesInsideTheGateAreNoDescriptorMatch) {
-  slam_.Update(std::vector{See(slam_, a_, desc_a_)});
+  SlamOptions o;  // without tracking, which takes a few matches of a landmark just
+  o.track_min_descriptor_matches = -1;  // seen (tracking_association_test.cc)
+  EkfSlam slam(o, Pose2{});
+  slam.Update(std::vector{See(slam, a_, desc_a_)});
   // Half of A's keypoints (a partial view): more than the distinct rule allows,
   // fewer than an association needs.
   cv::Mat d;
@@ -224,11 +222,11 @@ TEST_F(Association, AFewMatchesInsideTheGateAreNoDescriptorMatch) {
   const cv::Mat others = RandomDescriptors(7, rng_);
   const cv::Mat noisy = NoisyCopy(desc_a_.rowRange(0, 5), 0.02, rng_);
   cv::vconcat(noisy, others, d);
-  const UpdateSummary s = slam_.Update(std::vector{See(slam_, a_, d)});
+  const UpdateSummary s = slam.Update(std::vector{See(slam, a_, d)});
   EXPECT_EQ(s.outcomes[0].decision, AD::kNoDescriptorMatch);
-  EXPECT_GT(s.outcomes[0].descriptor_matches, slam_.options().new_landmark_max_gated_matches);
-  EXPECT_LT(s.outcomes[0].descriptor_matches, slam_.options().min_descriptor_matches);
-  EXPECT_EQ(slam_.landmark_count(), 1);
+  EXPECT_GT(s.outcomes[0].descriptor_matches, slam.options().new_landmark_max_gated_matches);
+  EXPECT_LT(s.outcomes[0].descriptor_matches, slam.options().min_descriptor_matches);
+  EXPECT_EQ(slam.landmark_count(), 1);
 }
 
 TEST_F(Association, OneObservationPerLandmarkPerFrame) {
@@ -340,12 +338,16 @@ TEST_F(Association, AnAnchoredMeasurementOfAPartMeasuresTheWholeObject) {
 
   // The left half, 0.30 m off the centre: associated, and measured at the centre.
   for (int i = 0; i < 5; ++i) {
-    const UpdateSummary s = slam.Update(std::vector{ViewOfRows(slam, k, 15, 30, rng_)});
+    const stereo::Observation half = ViewOfRows(slam, k, 15, 30, rng_);
+    const UpdateSummary s = slam.Update(std::vector{half});
     ASSERT_EQ(s.outcomes[0].decision, AD::kAssociated);
     ASSERT_TRUE(s.outcomes[0].anchored_z.has_value());
     const Eigen::Vector2d z = *s.outcomes[0].anchored_z;
     EXPECT_NEAR(z.x(), first.norm(), 1e-6);
     EXPECT_NEAR(z.y(), std::atan2(first.y(), first.x()), 1e-6);
+    // Exact keypoints imply one point (no spread): the scaled covariance alone.
+    const Eigen::Matrix2d scaled = slam.options().anchored_covariance_scale * half.covariance;
+    EXPECT_LT((s.outcomes[0].anchored_covariance - scaled).norm(), 1e-9 * scaled.norm());
   }
   EXPECT_LT((slam.state().landmark(0) - first).norm(), 1e-3);
 

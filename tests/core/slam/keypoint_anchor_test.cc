@@ -100,5 +100,41 @@ TEST(KeypointAnchor, MedianIgnoresAWrongPair) {
               0.02);
 }
 
+// Each pair implies the point plus its keypoint's own range error: the spread
+// is their sample covariance, and the anchored covariance adds the median's
+// share of it, in (range, bearing), to the scaled region covariance.
+TEST(KeypointAnchor, CovarianceGrowsWithTheSpreadOfFewPairs) {
+  const Eigen::Vector2d centre(6.0, 0.0);
+  const std::vector<Eigen::Vector2d> kps = ObjectKeypoints(centre);
+  const auto offsets = RowOffsets(View({}, kps, centre), 0.0);
+  stereo::Observation o = View({}, kps, centre);
+  const double errs[4] = {0.3, -0.3, 0.3, -0.3};  // along the line of sight (x)
+  std::vector<int> pairs(12, -1);
+  for (int k = 0; k < 4; ++k) {
+    o.row_points_robot_m[k].x() += errs[k];
+    pairs[k] = k;
+  }
+  const std::optional<Anchor> a = AnchorOf(o, pairs, offsets, 0.0, 3);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->pairs, 4);
+  EXPECT_NEAR(a->spread_m2(0, 0), 4 * 0.09 / 3, 1e-9);  // sample variance, n - 1
+  EXPECT_NEAR(a->spread_m2(1, 1), 0.0, 1e-12);
+  EXPECT_NEAR((a->point_robot_m - centre).norm(), 0.0, 1e-9);
+
+  const Eigen::Matrix2d R = o.covariance;
+  EXPECT_EQ(AnchoredCovariance(*a, R, 0.25, false), Eigen::Matrix2d(0.25 * R));
+  const Eigen::Matrix2d C = AnchoredCovariance(*a, R, 0.25, true);
+  // Range along x at bearing 0: var(range) gains (pi/2) * 0.12 / 4, bearing nothing.
+  EXPECT_NEAR(C(0, 0), 0.25 * R(0, 0) + geometry::kPi / 2 * 0.12 / 4, 1e-9);
+  EXPECT_NEAR(C(1, 1), 0.25 * R(1, 1), 1e-12);
+  EXPECT_NEAR(C(0, 1), C(1, 0), 1e-15);
+
+  // Fewer than 3 pairs: nothing to estimate a spread from, the region's own covariance.
+  const std::vector<int> two = {0, 1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
+  const std::optional<Anchor> b = AnchorOf(o, two, offsets, 0.0, 1);
+  ASSERT_TRUE(b);
+  EXPECT_EQ(AnchoredCovariance(*b, R, 0.25, true), R);
+}
+
 }  // namespace
 }  // namespace salsa::slam
