@@ -19,7 +19,6 @@ using testing::NoisyCopy;
 using testing::RandomDescriptors;
 using testing::See;
 
-
 SlamOptions Tracking(int matches) {
   SlamOptions o;
   o.track_min_descriptor_matches = matches;
