@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <numbers>
 #include <vector>
 
 namespace salsa::core {
@@ -23,6 +24,13 @@ inline double UpperMedian(std::vector<double>& v) {
   const size_t mid = v.size() / 2;
   std::nth_element(v.begin(), v.begin() + mid, v.end());
   return v[mid];
+}
+
+// The variance of the median of n independent Gaussian samples over the variance
+// of one, for large n: π / (2 n) (the median's efficiency against the mean, 2/π).
+inline double MedianVarianceFactor(int n) {
+  assert(n > 0);
+  return std::numbers::pi / (2.0 * n);
 }
 
 }  // namespace salsa::core

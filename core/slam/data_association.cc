@@ -120,10 +120,8 @@ std::vector<AssociationProposal> AssociateObservations(
       if (anchored_mode || options.anchor_gate_chi2 > 0.0) {
         const std::optional<Anchor> anchor =
             AnchorOf(o, m.landmark_row, database[j].row_offsets_m, heading, std::max(needed, 1));
-        const std::optional<Eigen::Vector2d> anchored =
-            anchor ? std::optional(anchor->point_robot_m) : std::nullopt;
-        if (anchored && anchored_mode) {
-          anchored_z = RangeBearingOf(*anchored);
+        if (anchor && anchored_mode) {
+          anchored_z = RangeBearingOf(anchor->point_robot_m);
           anchored_covariance =
               AnchoredCovariance(*anchor, o.covariance, options.anchored_covariance_scale,
                                  options.anchored_spread_covariance);
@@ -138,7 +136,8 @@ std::vector<AssociationProposal> AssociateObservations(
           oc.descriptor_matches = std::max(oc.descriptor_matches, m.matches);
         } else if (!gated) {
           continue;
-        } else if (anchored && AnchorDisagreementChi2(o, *anchored) > options.anchor_gate_chi2) {
+        } else if (anchor &&
+                   AnchorDisagreementChi2(o, anchor->point_robot_m) > options.anchor_gate_chi2) {
           off_anchor[i] = true;
           continue;
         }

@@ -61,7 +61,7 @@ Eigen::Matrix2d AnchoredCovariance(const Anchor& anchor, const Eigen::Matrix2d& 
   const double r = std::sqrt(r2);
   Eigen::Matrix2d J;
   J << p.x() / r, p.y() / r, -p.y() / r2, p.x() / r2;
-  const Eigen::Matrix2d median_cov = (geometry::kPi / 2.0) * anchor.spread_m2 / anchor.pairs;
+  const Eigen::Matrix2d median_cov = core::MedianVarianceFactor(anchor.pairs) * anchor.spread_m2;
   return scale * observation_cov + J * median_cov * J.transpose();
 }
 

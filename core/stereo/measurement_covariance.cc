@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cassert>
-#include <numbers>
 
+#include "core/median.h"
 #include "core/stereo/range_bearing.h"
 #include "core/stereo/triangulation.h"
 
@@ -27,7 +27,7 @@ Eigen::Matrix2d RangeBearingCovariance(const StereoRig& rig, const StereoOptions
   assert(p_camera_m.z() > 0.0 && num_matches > 0);
   const Eigen::Vector3d uvd = ProjectToUvd(rig, p_camera_m);
   const double s_px2 = options.pixel_sigma_px * options.pixel_sigma_px;
-  const double median_factor = std::numbers::pi / (2.0 * num_matches);
+  const double median_factor = core::MedianVarianceFactor(num_matches);
   double var_d = options.disparity_sigma_px * options.disparity_sigma_px;
   if (options.covariance_model == PointCovarianceModel::kMedianOfMatches) var_d *= median_factor;
   const Eigen::Vector3d var_uvd(s_px2, s_px2, var_d);
